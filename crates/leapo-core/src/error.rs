@@ -1,0 +1,20 @@
+//! The crate's error type, composed of the module errors.
+
+use crate::{chance::ChanceError, gp::GpError, gru::GruError, predictor::PredictorError};
+
+/// Any error of leapo-core.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// From the GP module.
+    #[error(transparent)]
+    Gp(#[from] GpError),
+    /// From the GRU module.
+    #[error(transparent)]
+    Gru(#[from] GruError),
+    /// From the chance-constraint module.
+    #[error(transparent)]
+    Chance(#[from] ChanceError),
+    /// From the predictor module.
+    #[error(transparent)]
+    Predictor(#[from] PredictorError),
+}

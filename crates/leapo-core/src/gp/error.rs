@@ -1,0 +1,28 @@
+//! Errors of the GP module.
+
+/// What can go wrong when fitting or conditioning a GP.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GpError {
+    /// A setting is out of its valid range.
+    #[error("invalid GP setting `{field}`: {reason}")]
+    InvalidSettings {
+        /// The offending field, as a path (`bounds.lower.length_scale`).
+        field: String,
+        /// Why it is invalid.
+        reason: String,
+    },
+    /// Training data is not usable.
+    #[error("invalid GP data: {reason}")]
+    InvalidData {
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The covariance matrix stayed indefinite even with the largest jitter.
+    #[error("GP covariance is not positive definite (n = {n}, largest jitter tried {jitter:e})")]
+    NotPositiveDefinite {
+        /// Number of training points.
+        n: usize,
+        /// The largest diagonal jitter that was tried.
+        jitter: f64,
+    },
+}

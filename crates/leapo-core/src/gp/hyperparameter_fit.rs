@@ -1,0 +1,234 @@
+//! Bounded maximum-likelihood fit of the hyperparameters, warm-started from the last fit.
+
+use super::{
+    GpError, GpHyperparameters, GpPosterior, GpSettings, PriorMean,
+    negative_log_marginal_likelihood,
+};
+
+/// What one fit did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GpFitReport {
+    /// The fitted hyperparameters.
+    pub hyperparameters: GpHyperparameters,
+    /// NLL at the fitted hyperparameters.
+    pub nll: f64,
+    /// Quasi-Newton iterations, over both starts when the fallback ran.
+    pub iterations: usize,
+    /// Whether the projected-gradient test was met (false: stopped on the iteration limit or
+    /// because no descent step could be found).
+    pub converged: bool,
+    /// Whether the fallback start ([`GpSettings::initial`]) was also tried.
+    pub used_fallback: bool,
+}
+
+/// Fits one axis' GP at every new measurement, warm-starting from its previous fit.
+#[derive(Debug, Clone)]
+pub struct GpFitter {
+    settings: GpSettings,
+    last: Option<GpHyperparameters>,
+}
+
+struct Minimum {
+    x: [f64; 3],
+    f: f64,
+    iterations: usize,
+    converged: bool,
+}
+
+impl GpFitter {
+    /// A fitter with no history.
+    ///
+    /// # Errors
+    /// [`GpError::InvalidSettings`] if `settings` does not validate.
+    pub fn new(settings: GpSettings) -> Result<Self, GpError> {
+        settings.validate()?;
+        Ok(Self {
+            settings,
+            last: None,
+        })
+    }
+
+    /// Its settings.
+    pub fn settings(&self) -> &GpSettings {
+        &self.settings
+    }
+
+    /// The last fitted hyperparameters, if any.
+    pub fn last(&self) -> Option<&GpHyperparameters> {
+        self.last.as_ref()
+    }
+
+    /// Forgets the warm start.
+    pub fn reset(&mut self) {
+        self.last = None;
+    }
+
+    /// Fits the hyperparameters to `(times, targets)` and returns the conditioned posterior.
+    ///
+    /// Starts from the last fit (or [`GpSettings::initial`]); when that fit did not converge, or
+    /// the fallback start has a lower NLL than the fit reached, it also fits from the fallback
+    /// start and keeps the better of the two. With fewer than
+    /// [`GpSettings::min_points_to_fit`] points it keeps the start.
+    ///
+    /// # Errors
+    /// As [`negative_log_marginal_likelihood`].
+    pub fn fit(
+        &mut self,
+        times: &[f64],
+        targets: &[f64],
+        prior: PriorMean<'_>,
+    ) -> Result<(GpPosterior, GpFitReport), GpError> {
+        let start = self.last.unwrap_or(self.settings.initial);
+        if times.len() < self.settings.min_points_to_fit {
+            let posterior = GpPosterior::new(times, targets, prior, start)?;
+            let report = GpFitReport {
+                hyperparameters: start,
+                nll: posterior.nll(),
+                iterations: 0,
+                converged: false,
+                used_fallback: false,
+            };
+            return Ok((posterior, report));
+        }
+        let objective = |x: &[f64; 3]| {
+            negative_log_marginal_likelihood(times, targets, prior, &GpHyperparameters::from_log(x))
+        };
+        let mut best = self.minimize(&objective, self.settings.bounds.clamp(start).to_log())?;
+        let mut used_fallback = false;
+        if self.last.is_some() {
+            let fallback = self.settings.bounds.clamp(self.settings.initial).to_log();
+            if !best.converged || objective(&fallback)?.nll < best.f {
+                used_fallback = true;
+                let other = self.minimize(&objective, fallback)?;
+                let iterations = best.iterations + other.iterations;
+                if other.f < best.f {
+                    best = other;
+                }
+                best.iterations = iterations;
+            }
+        }
+        let hyperparameters = GpHyperparameters::from_log(&best.x);
+        self.last = Some(hyperparameters);
+        let posterior = GpPosterior::new(times, targets, prior, hyperparameters)?;
+        let report = GpFitReport {
+            hyperparameters,
+            nll: posterior.nll(),
+            iterations: best.iterations,
+            converged: best.converged,
+            used_fallback,
+        };
+        Ok((posterior, report))
+    }
+
+    /// Projected BFGS in log space with an Armijo backtracking line search on the box.
+    fn minimize(
+        &self,
+        objective: &impl Fn(&[f64; 3]) -> Result<super::NllEvaluation, GpError>,
+        x0: [f64; 3],
+    ) -> Result<Minimum, GpError> {
+        // Largest step per coordinate in log space: a factor e² per iteration.
+        const MAX_STEP: f64 = 2.0;
+        let lo = self.settings.bounds.lower.to_log();
+        let hi = self.settings.bounds.upper.to_log();
+        let project = |x: [f64; 3]| std::array::from_fn(|i| x[i].clamp(lo[i], hi[i]));
+        let mut x = project(x0);
+        let first = objective(&x)?;
+        let (mut f, mut g) = (first.nll, first.gradient);
+        let mut inv_hessian = identity();
+        for iteration in 0..self.settings.max_iterations {
+            // A coordinate at a bound whose gradient pushes outwards is held there.
+            let free: [bool; 3] = std::array::from_fn(|i| {
+                !((x[i] <= lo[i] && g[i] > 0.0) || (x[i] >= hi[i] && g[i] < 0.0))
+            });
+            let projected_gradient = (0..3)
+                .filter(|&i| free[i])
+                .map(|i| g[i].abs())
+                .fold(0.0, f64::max);
+            if projected_gradient < self.settings.gradient_tolerance {
+                return Ok(Minimum {
+                    x,
+                    f,
+                    iterations: iteration,
+                    converged: true,
+                });
+            }
+            let mut d = descent_direction(&inv_hessian, &g, &free);
+            if (0..3).map(|i| d[i] * g[i]).sum::<f64>() >= 0.0 {
+                inv_hessian = identity();
+                d = descent_direction(&inv_hessian, &g, &free);
+            }
+            let longest = d.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            if longest > MAX_STEP {
+                d.iter_mut().for_each(|v| *v *= MAX_STEP / longest);
+            }
+            let mut step = 1.0;
+            let mut accepted = None;
+            for _ in 0..30 {
+                let candidate: [f64; 3] = project(std::array::from_fn(|i| x[i] + step * d[i]));
+                let decrease: f64 = (0..3).map(|i| g[i] * (candidate[i] - x[i])).sum();
+                if decrease < 0.0 {
+                    let e = objective(&candidate)?;
+                    if e.nll.is_finite() && e.nll <= f + 1e-4 * decrease {
+                        accepted = Some((candidate, e));
+                        break;
+                    }
+                }
+                step *= 0.5;
+            }
+            let Some((x_new, e)) = accepted else {
+                return Ok(Minimum {
+                    x,
+                    f,
+                    iterations: iteration,
+                    converged: false,
+                });
+            };
+            let s: [f64; 3] = std::array::from_fn(|i| x_new[i] - x[i]);
+            let y: [f64; 3] = std::array::from_fn(|i| e.gradient[i] - g[i]);
+            bfgs_update(&mut inv_hessian, &s, &y);
+            x = x_new;
+            f = e.nll;
+            g = e.gradient;
+        }
+        Ok(Minimum {
+            x,
+            f,
+            iterations: self.settings.max_iterations,
+            converged: false,
+        })
+    }
+}
+
+fn identity() -> [[f64; 3]; 3] {
+    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+}
+
+/// −H g restricted to the free coordinates.
+fn descent_direction(h: &[[f64; 3]; 3], g: &[f64; 3], free: &[bool; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| {
+        if free[i] {
+            -(0..3)
+                .filter(|&j| free[j])
+                .map(|j| h[i][j] * g[j])
+                .sum::<f64>()
+        } else {
+            0.0
+        }
+    })
+}
+
+/// The BFGS update of the inverse Hessian; skipped when the curvature condition fails.
+fn bfgs_update(h: &mut [[f64; 3]; 3], s: &[f64; 3], y: &[f64; 3]) {
+    let sy: f64 = (0..3).map(|i| s[i] * y[i]).sum();
+    if sy <= 1e-12 {
+        return;
+    }
+    let rho = 1.0 / sy;
+    let hy: [f64; 3] = std::array::from_fn(|i| (0..3).map(|j| h[i][j] * y[j]).sum());
+    let yhy: f64 = (0..3).map(|i| y[i] * hy[i]).sum();
+    for i in 0..3 {
+        for j in 0..3 {
+            h[i][j] += (1.0 + rho * yhy) * rho * s[i] * s[j] - rho * (hy[i] * s[j] + s[i] * hy[j]);
+        }
+    }
+}

@@ -1,0 +1,60 @@
+//! Settings of the hyperparameter fit.
+
+use serde::{Deserialize, Serialize};
+
+use super::{GpBounds, GpError, GpHyperparameters};
+
+/// How the GP hyperparameters are fitted at every new measurement.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GpSettings {
+    /// Start of the first fit, and the fallback start when the warm-started fit is poor.
+    /// Default: [`GpHyperparameters::default`].
+    pub initial: GpHyperparameters,
+    /// Bounds of the fit. Default: [`GpBounds::default`].
+    pub bounds: GpBounds,
+    /// Largest number of quasi-Newton iterations per fit. Default 30.
+    pub max_iterations: usize,
+    /// The fit stops when the projected gradient of the NLL in log space is below this
+    /// (∞-norm). Default 1e-3.
+    pub gradient_tolerance: f64,
+    /// Below this many points the marginal likelihood is degenerate: the start is kept
+    /// instead of fitted. Default 3.
+    pub min_points_to_fit: usize,
+}
+
+impl Default for GpSettings {
+    fn default() -> Self {
+        Self {
+            initial: GpHyperparameters::default(),
+            bounds: GpBounds::default(),
+            max_iterations: 30,
+            gradient_tolerance: 1e-3,
+            min_points_to_fit: 3,
+        }
+    }
+}
+
+impl GpSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`GpError::InvalidSettings`] naming the first bad field.
+    pub fn validate(&self) -> Result<(), GpError> {
+        self.initial.validate("initial")?;
+        self.bounds.validate()?;
+        if self.max_iterations == 0 {
+            return Err(GpError::InvalidSettings {
+                field: "max_iterations".into(),
+                reason: "must be at least 1".into(),
+            });
+        }
+        if !(self.gradient_tolerance.is_finite() && self.gradient_tolerance > 0.0) {
+            return Err(GpError::InvalidSettings {
+                field: "gradient_tolerance".into(),
+                reason: format!("must be finite and > 0, got {}", self.gradient_tolerance),
+            });
+        }
+        Ok(())
+    }
+}

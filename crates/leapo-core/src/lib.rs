@@ -1,0 +1,15 @@
+//! # leapo-core
+//!
+//! The LEAP-O method: online-learned, uncertainty-aware prediction of moving obstacles
+//! (Gaussian processes whose mean is a GRU) and chance-constrained trajectory planning.
+//!
+//! Data flows one way: observations → [`predictor`] → inflated obstacles → planner → plan.
+//! This crate does no I/O, prints nothing and holds no global state.
+
+pub mod chance;
+mod error;
+pub mod gp;
+pub mod gru;
+pub mod predictor;
+
+pub use error::Error;

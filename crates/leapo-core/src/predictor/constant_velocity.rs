@@ -1,0 +1,181 @@
+//! Constant-velocity baseline whose variance is learned from its own past misses.
+
+use std::collections::VecDeque;
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::{ObservationWindow, Prediction, Predictor, PredictorError};
+use crate::chance::ConfidenceSchedule;
+
+/// Settings of [`ConstantVelocityPredictor`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ConstantVelocitySettings {
+    /// Horizon H. Default 8.
+    pub horizon: usize,
+    /// Step τ, seconds. Default 0.1.
+    pub dt: f64,
+    /// The velocity is the mean of this many latest displacements. Default 1 (the literature's
+    /// constant-velocity model).
+    pub velocity_window: usize,
+    /// Past misses kept per horizon step for the variance. Default 100.
+    pub error_window: usize,
+    /// Until a step has 3 recorded misses its standard deviation per axis is
+    /// `prior_speed_std` · i τ: an unknown speed change of this size. Default 2 m/s.
+    pub prior_speed_std: f64,
+    /// γ_i for the boxes. Default constant 0.95.
+    pub confidence: ConfidenceSchedule,
+}
+
+impl Default for ConstantVelocitySettings {
+    fn default() -> Self {
+        Self {
+            horizon: 8,
+            dt: 0.1,
+            velocity_window: 1,
+            error_window: 100,
+            prior_speed_std: 2.0,
+            confidence: ConfidenceSchedule::default(),
+        }
+    }
+}
+
+impl ConstantVelocitySettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`PredictorError::InvalidSettings`] or [`PredictorError::Chance`] naming the bad field.
+    pub fn validate(&self) -> Result<(), PredictorError> {
+        let bad = |field, reason: String| Err(PredictorError::InvalidSettings { field, reason });
+        if self.horizon == 0 {
+            return bad("horizon", "must be at least 1 step".into());
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return bad("dt", format!("must be finite and > 0, got {}", self.dt));
+        }
+        if self.velocity_window == 0 {
+            return bad("velocity_window", "must be at least 1".into());
+        }
+        if self.error_window == 0 {
+            return bad("error_window", "must be at least 1".into());
+        }
+        if !(self.prior_speed_std.is_finite() && self.prior_speed_std > 0.0) {
+            return bad(
+                "prior_speed_std",
+                format!("must be finite and > 0, got {}", self.prior_speed_std),
+            );
+        }
+        self.confidence.validate()?;
+        Ok(())
+    }
+}
+
+/// Misses need this many samples before they replace the prior variance.
+const MIN_MISSES: usize = 3;
+
+/// p̄_i = p_t + i v̂, v̂ the mean of the latest displacements; the variance of step i is the mean
+/// squared miss of its own past i-step predictions.
+#[derive(Debug, Clone)]
+pub struct ConstantVelocityPredictor {
+    settings: ConstantVelocitySettings,
+    window: ObservationWindow,
+    /// Predictions not yet fully scored: (time made, means of steps 1..H).
+    pending: VecDeque<(f64, Vec<Vector2<f64>>)>,
+    /// Squared misses per step and axis, most recent last.
+    misses: Vec<VecDeque<Vector2<f64>>>,
+}
+
+impl ConstantVelocityPredictor {
+    /// A predictor with no data.
+    ///
+    /// # Errors
+    /// As [`ConstantVelocitySettings::validate`].
+    pub fn new(settings: ConstantVelocitySettings) -> Result<Self, PredictorError> {
+        settings.validate()?;
+        Ok(Self {
+            window: ObservationWindow::new(settings.dt, settings.velocity_window),
+            pending: VecDeque::new(),
+            misses: vec![VecDeque::new(); settings.horizon],
+            settings,
+        })
+    }
+
+    fn mean_now(&self) -> Option<Vec<Vector2<f64>>> {
+        let (_, p) = self.window.last()?;
+        let d = self.window.displacements();
+        let velocity = if d.is_empty() {
+            Vector2::zeros()
+        } else {
+            d.iter().sum::<Vector2<f64>>() / d.len() as f64
+        };
+        Some(
+            (1..=self.settings.horizon)
+                .map(|i| p + velocity * i as f64)
+                .collect(),
+        )
+    }
+
+    fn record_misses(&mut self, time: f64, position: Vector2<f64>) {
+        let (dt, h) = (self.settings.dt, self.settings.horizon);
+        for (made, means) in &self.pending {
+            let steps = (time - made) / dt;
+            let i = steps.round();
+            if (steps - i).abs() < 0.25 && i >= 1.0 && i <= h as f64 {
+                let i = i as usize;
+                let miss = position - means[i - 1];
+                let buffer = &mut self.misses[i - 1];
+                buffer.push_back(miss.component_mul(&miss));
+                if buffer.len() > self.settings.error_window {
+                    buffer.pop_front();
+                }
+            }
+        }
+        let horizon_time = (h as f64 + 0.5) * dt;
+        self.pending.retain(|(made, _)| time - made < horizon_time);
+    }
+}
+
+impl Predictor for ConstantVelocityPredictor {
+    fn observe(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
+        self.window.push(time, position)?;
+        self.record_misses(time, position);
+        if let Some(mean) = self.mean_now() {
+            self.pending.push_back((time, mean));
+        }
+        Ok(())
+    }
+
+    fn predict(&self) -> Result<Prediction, PredictorError> {
+        let (t, _) = self.window.last().ok_or(PredictorError::NoObservations)?;
+        let mean = self.mean_now().ok_or(PredictorError::NoObservations)?;
+        let s = &self.settings;
+        let variance = (1..=s.horizon)
+            .map(|i| {
+                let buffer = &self.misses[i - 1];
+                if buffer.len() >= MIN_MISSES {
+                    buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64
+                } else {
+                    let sd = s.prior_speed_std * i as f64 * s.dt;
+                    Vector2::repeat(sd * sd)
+                }
+            })
+            .collect();
+        let times = (1..=s.horizon).map(|i| t + i as f64 * s.dt).collect();
+        Ok(Prediction::new(times, mean, variance, &s.confidence))
+    }
+
+    fn reset(&mut self) {
+        self.window.clear();
+        self.pending.clear();
+        self.misses.iter_mut().for_each(VecDeque::clear);
+    }
+
+    fn n_observations(&self) -> usize {
+        self.window.observations()
+    }
+
+    fn horizon(&self) -> usize {
+        self.settings.horizon
+    }
+}

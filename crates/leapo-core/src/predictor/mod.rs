@@ -1,0 +1,23 @@
+//! Online prediction of an obstacle's centre with uncertainty (paper Sec. IV).
+//!
+//! [`ObstaclePredictor`] is LEAP-O's predictor; [`ConstantVelocityPredictor`] is a baseline behind
+//! the same [`Predictor`] trait (the GP with a constant mean is [`ObstaclePredictor`] with
+//! [`MeanFunction::Constant`]).
+
+mod constant_velocity;
+mod error;
+mod observation_window;
+mod obstacle_predictor;
+mod prediction;
+mod predictor_trait;
+mod propagation;
+mod settings;
+
+pub use constant_velocity::{ConstantVelocityPredictor, ConstantVelocitySettings};
+pub use error::PredictorError;
+pub use observation_window::ObservationWindow;
+pub use obstacle_predictor::{MeanSource, ObstaclePredictor, PredictorStats};
+pub use prediction::Prediction;
+pub use predictor_trait::Predictor;
+pub use propagation::Propagation;
+pub use settings::{MeanFunction, PredictorSettings};

@@ -1,0 +1,99 @@
+//! The data an obstacle predictor keeps since detection.
+
+use nalgebra::Vector2;
+
+use super::PredictorError;
+
+/// The obstacle's displacements since detection, capped at a window of the most recent ones.
+///
+/// A displacement z_τ = p_{τ'} − p_τ is stored with the time τ of its start, rescaled to one
+/// nominal step τ_s (z · τ_s / (τ' − τ)), so that an observation that arrives late or a missed one
+/// does not read as a jump in speed.
+#[derive(Debug, Clone)]
+pub struct ObservationWindow {
+    dt: f64,
+    capacity: usize,
+    last: Option<(f64, Vector2<f64>)>,
+    times: Vec<f64>,
+    displacements: Vec<Vector2<f64>>,
+    observations: usize,
+}
+
+impl ObservationWindow {
+    /// An empty window of at most `capacity` displacements, nominal step `dt`.
+    pub fn new(dt: f64, capacity: usize) -> Self {
+        Self {
+            dt,
+            capacity,
+            last: None,
+            times: Vec::with_capacity(capacity + 1),
+            displacements: Vec::with_capacity(capacity + 1),
+            observations: 0,
+        }
+    }
+
+    /// Adds an observation.
+    ///
+    /// # Errors
+    /// [`PredictorError::NonFinitePosition`], [`PredictorError::NonFiniteTime`] or
+    /// [`PredictorError::NonIncreasingTime`]; the window is unchanged then.
+    pub fn push(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
+        if !time.is_finite() {
+            return Err(PredictorError::NonFiniteTime { time });
+        }
+        if !(position.x.is_finite() && position.y.is_finite()) {
+            return Err(PredictorError::NonFinitePosition {
+                x: position.x,
+                y: position.y,
+            });
+        }
+        if let Some((t0, p0)) = self.last {
+            if time <= t0 {
+                return Err(PredictorError::NonIncreasingTime { previous: t0, time });
+            }
+            self.times.push(t0);
+            self.displacements
+                .push((position - p0) * (self.dt / (time - t0)));
+            if self.times.len() > self.capacity {
+                self.times.remove(0);
+                self.displacements.remove(0);
+            }
+        }
+        self.last = Some((time, position));
+        self.observations += 1;
+        Ok(())
+    }
+
+    /// Forgets everything.
+    pub fn clear(&mut self) {
+        self.last = None;
+        self.times.clear();
+        self.displacements.clear();
+        self.observations = 0;
+    }
+
+    /// Positions observed since the last clear.
+    pub fn observations(&self) -> usize {
+        self.observations
+    }
+
+    /// The latest observation (time, position).
+    pub fn last(&self) -> Option<(f64, Vector2<f64>)> {
+        self.last
+    }
+
+    /// Start times of the stored displacements, oldest first.
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// The stored displacements per nominal step, oldest first.
+    pub fn displacements(&self) -> &[Vector2<f64>] {
+        &self.displacements
+    }
+
+    /// The nominal step τ_s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+}

@@ -1,0 +1,30 @@
+//! The interface every obstacle predictor offers.
+
+use nalgebra::Vector2;
+
+use super::{Prediction, PredictorError};
+
+/// An online predictor of one obstacle's centre: fed one observation per period, asked for the
+/// distribution of the next H positions.
+pub trait Predictor: Send {
+    /// Takes the obstacle's observed centre at `time` (seconds) and updates the model.
+    ///
+    /// # Errors
+    /// Non-finite values, or a time not after the previous one; the predictor is unchanged then.
+    fn observe(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError>;
+
+    /// The prediction for steps 1..H after the latest observation.
+    ///
+    /// # Errors
+    /// [`PredictorError::NoObservations`] before the first observation.
+    fn predict(&self) -> Result<Prediction, PredictorError>;
+
+    /// Forgets the obstacle (it left the detection range).
+    fn reset(&mut self);
+
+    /// Positions observed since the last reset.
+    fn n_observations(&self) -> usize;
+
+    /// The horizon H.
+    fn horizon(&self) -> usize;
+}

@@ -1,0 +1,53 @@
+//! From the posterior over future displacements to the distribution of future positions.
+
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+/// How per-step displacement uncertainty accumulates into position uncertainty.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Propagation {
+    /// The paper's (12): v_{i+1} = v_i + v(t_i) + σ², as if the steps were independent.
+    Independent,
+    /// Exact: v_i = 1ᵀ(Σ_{1..i} + σ²I)1 from the joint posterior covariance Σ of the future
+    /// displacements. Positively correlated steps make this larger than `Independent`; it is the
+    /// calibrated one (see the README's coverage table).
+    #[default]
+    Joint,
+}
+
+impl Propagation {
+    /// Cumulative mean displacement and position variance at steps 1..H for one axis.
+    ///
+    /// `velocity_mean` and `velocity_covariance` are the GP posterior of the latent velocity at
+    /// the H future step times, `noise_variance` its noise σ², `dt` the step: one step's
+    /// displacement is the velocity times `dt`.
+    pub fn propagate_axis(
+        &self,
+        velocity_mean: &DVector<f64>,
+        velocity_covariance: &DMatrix<f64>,
+        noise_variance: f64,
+        dt: f64,
+    ) -> (Vec<f64>, Vec<f64>) {
+        let h = velocity_mean.len();
+        let dt2 = dt * dt;
+        let mut mean = Vec::with_capacity(h);
+        let mut variance = Vec::with_capacity(h);
+        let (mut m, mut v) = (0.0, 0.0);
+        for i in 0..h {
+            m += velocity_mean[i] * dt;
+            v += match self {
+                Self::Independent => velocity_covariance[(i, i)] + noise_variance,
+                // 1ᵀΣ_{1..i+1}1 − 1ᵀΣ_{1..i}1 = Σ_ii + 2 Σ_{j<i} Σ_ij.
+                Self::Joint => {
+                    let cross: f64 = (0..i).map(|j| velocity_covariance[(i, j)]).sum();
+                    velocity_covariance[(i, i)] + 2.0 * cross + noise_variance
+                }
+            } * dt2;
+            mean.push(m);
+            // A sum of covariance terms can round below zero; a variance cannot.
+            variance.push(if v < 0.0 { 0.0 } else { v });
+        }
+        (mean, variance)
+    }
+}

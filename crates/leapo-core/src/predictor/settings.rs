@@ -1,0 +1,113 @@
+//! Settings of the LEAP-O predictor.
+
+use serde::{Deserialize, Serialize};
+
+use super::{PredictorError, Propagation};
+use crate::{chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings};
+
+/// The prior mean of the GP.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MeanFunction {
+    /// A fitted constant until `gru_min_points` displacements, the GRU's output from then on
+    /// (the LEAP-O predictor).
+    #[default]
+    Gru,
+    /// A fitted constant throughout (the paper's GP baseline).
+    Constant,
+}
+
+/// Settings of [`super::ObstaclePredictor`], with the paper's values as defaults.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PredictorSettings {
+    /// Horizon H, in steps. Default 8.
+    pub horizon: usize,
+    /// Step τ between predicted positions, in seconds. Default 0.1.
+    pub dt: f64,
+    /// Most displacements kept; older ones are dropped. Default 60.
+    pub window: usize,
+    /// n0: displacements needed before the GRU replaces the constant mean. Default 9.
+    pub gru_min_points: usize,
+    /// The GP's prior mean. Default [`MeanFunction::Gru`].
+    pub mean: MeanFunction,
+    /// Variance propagation. Default [`Propagation::Joint`].
+    pub propagation: Propagation,
+    /// γ_i for the boxes. Default constant 0.95.
+    pub confidence: ConfidenceSchedule,
+    /// The hyperparameter fit.
+    pub gp: GpSettings,
+    /// The GRU and its online training.
+    pub gru: GruSettings,
+}
+
+impl Default for PredictorSettings {
+    fn default() -> Self {
+        Self {
+            horizon: 8,
+            dt: 0.1,
+            window: 60,
+            gru_min_points: 9,
+            mean: MeanFunction::default(),
+            propagation: Propagation::default(),
+            confidence: ConfidenceSchedule::default(),
+            gp: GpSettings::default(),
+            gru: GruSettings::default(),
+        }
+    }
+}
+
+fn invalid(field: &'static str, reason: impl Into<String>) -> PredictorError {
+    PredictorError::InvalidSettings {
+        field,
+        reason: reason.into(),
+    }
+}
+
+impl PredictorSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`PredictorError`] naming the first bad field.
+    pub fn validate(&self) -> Result<(), PredictorError> {
+        if self.horizon == 0 {
+            return Err(invalid("horizon", "must be at least 1 step"));
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(invalid(
+                "dt",
+                format!("must be finite and > 0, got {}", self.dt),
+            ));
+        }
+        if self.window < 2 {
+            return Err(invalid(
+                "window",
+                format!("must keep at least 2 displacements, got {}", self.window),
+            ));
+        }
+        if self.mean == MeanFunction::Gru {
+            if self.gru_min_points < 3 {
+                return Err(invalid(
+                    "gru_min_points",
+                    format!(
+                        "the GRU needs at least 3 displacements, got {}",
+                        self.gru_min_points
+                    ),
+                ));
+            }
+            if self.gru_min_points > self.window {
+                return Err(invalid(
+                    "gru_min_points",
+                    format!(
+                        "{} exceeds the window of {} displacements, so the GRU would never run",
+                        self.gru_min_points, self.window
+                    ),
+                ));
+            }
+        }
+        self.confidence.validate()?;
+        self.gp.validate()?;
+        self.gru.validate()?;
+        Ok(())
+    }
+}

@@ -1,0 +1,2 @@
+mod confidence_schedule;
+mod inflation;

@@ -1,0 +1,118 @@
+use leapo_core::gp::{
+    GpFitter, GpHyperparameters, GpSettings, PriorMean, negative_log_marginal_likelihood,
+};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// Samples from a GP-like smooth signal plus noise of known size.
+fn noisy_signal(n: usize, noise_std: f64, seed: u64) -> (Vec<f64>, Vec<f64>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let times: Vec<f64> = (0..n).map(|i| 0.1 * i as f64).collect();
+    let y = times
+        .iter()
+        .map(|t| {
+            let w: f64 = StandardNormal.sample(&mut rng);
+            5.0 * (std::f64::consts::FRAC_PI_4 * t).cos() + noise_std * w
+        })
+        .collect();
+    (times, y)
+}
+
+#[test]
+fn fit_lowers_the_nll_and_stays_in_bounds() {
+    let (t, y) = noisy_signal(60, 1.0, 3);
+    let settings = GpSettings::default();
+    let mut fitter = GpFitter::new(settings).unwrap();
+    let start =
+        negative_log_marginal_likelihood(&t, &y, PriorMean::FittedConstant, &settings.initial)
+            .unwrap()
+            .nll;
+    let (posterior, report) = fitter.fit(&t, &y, PriorMean::FittedConstant).unwrap();
+    assert!(
+        report.nll < start - 1.0,
+        "fit {} vs start {start}",
+        report.nll
+    );
+    assert!(report.converged);
+    let h = report.hyperparameters;
+    let (lo, hi) = (settings.bounds.lower, settings.bounds.upper);
+    assert!((lo.signal_variance..=hi.signal_variance).contains(&h.signal_variance));
+    assert!((lo.length_scale..=hi.length_scale).contains(&h.length_scale));
+    assert!((lo.noise_variance..=hi.noise_variance).contains(&h.noise_variance));
+    // The noise is N(0, 1): the fitted noise variance finds it within a factor of two.
+    assert!(
+        (0.5..2.0).contains(&h.noise_variance),
+        "noise variance {}",
+        h.noise_variance
+    );
+    assert_eq!(posterior.hyperparameters(), &h);
+    // The projected gradient is small at the optimum.
+    let g = negative_log_marginal_likelihood(&t, &y, PriorMean::FittedConstant, &h).unwrap();
+    for (k, v) in h.to_log().iter().enumerate() {
+        let at_bound = *v <= lo.to_log()[k] + 1e-12 || *v >= hi.to_log()[k] - 1e-12;
+        assert!(
+            at_bound || g.gradient[k].abs() < 1e-2,
+            "gradient {:?}",
+            g.gradient
+        );
+    }
+}
+
+#[test]
+fn warm_start_converges_in_fewer_iterations() {
+    let (t, y) = noisy_signal(40, 1.0, 5);
+    let mut fitter = GpFitter::new(GpSettings::default()).unwrap();
+    let (_, cold) = fitter
+        .fit(&t[..39], &y[..39], PriorMean::FittedConstant)
+        .unwrap();
+    let (_, warm) = fitter.fit(&t, &y, PriorMean::FittedConstant).unwrap();
+    assert!(
+        warm.iterations < cold.iterations,
+        "warm {} cold {}",
+        warm.iterations,
+        cold.iterations
+    );
+}
+
+#[test]
+fn poor_warm_start_falls_back_to_the_initial_start() {
+    let (t, y) = noisy_signal(30, 0.3, 9);
+    let settings = GpSettings {
+        max_iterations: 3,
+        ..GpSettings::default()
+    };
+    let mut fitter = GpFitter::new(settings).unwrap();
+    // Fit something very different first, so that the warm start is poor for the new data.
+    let flat: Vec<f64> = t.iter().map(|_| 0.0).collect();
+    fitter.fit(&t, &flat, PriorMean::FittedConstant).unwrap();
+    let (_, report) = fitter.fit(&t, &y, PriorMean::FittedConstant).unwrap();
+    assert!(report.used_fallback);
+    let initial =
+        negative_log_marginal_likelihood(&t, &y, PriorMean::FittedConstant, &settings.initial)
+            .unwrap()
+            .nll;
+    assert!(report.nll <= initial);
+}
+
+#[test]
+fn too_few_points_keep_the_start() {
+    let mut fitter = GpFitter::new(GpSettings::default()).unwrap();
+    let (_, report) = fitter
+        .fit(&[0.0, 0.1], &[1.0, 1.2], PriorMean::FittedConstant)
+        .unwrap();
+    assert_eq!(report.hyperparameters, GpHyperparameters::default());
+    assert_eq!(report.iterations, 0);
+}
+
+#[test]
+fn invalid_settings_name_the_field() {
+    let mut s = GpSettings::default();
+    s.bounds.lower.length_scale = 200.0;
+    let err = GpFitter::new(s).unwrap_err().to_string();
+    assert!(err.contains("bounds.length_scale"), "{err}");
+    let mut s = GpSettings::default();
+    s.initial.noise_variance = -1.0;
+    let err = GpFitter::new(s).unwrap_err().to_string();
+    assert!(err.contains("initial.noise_variance"), "{err}");
+}

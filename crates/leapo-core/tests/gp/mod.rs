@@ -1,0 +1,2 @@
+mod hyperparameter_fit;
+mod posterior;

@@ -1,0 +1,6 @@
+//! Behaviour tests of leapo-core; the modules mirror `src/`.
+
+mod chance;
+mod gp;
+mod gru;
+mod predictor;

@@ -1,0 +1,3 @@
+mod constant_velocity;
+mod obstacle_predictor;
+mod propagation;

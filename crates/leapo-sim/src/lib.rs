@@ -1,0 +1,14 @@
+//! # leapo-sim
+//!
+//! Scenarios, the simulated world, metrics and the `leapo-sim` command line for the LEAP-O
+//! method of [`leapo_core`].
+
+mod error;
+mod oracle;
+pub mod predict_eval;
+mod predictor_kind;
+pub mod scenario;
+
+pub use error::SimError;
+pub use oracle::OraclePredictor;
+pub use predictor_kind::{PredictorConfig, PredictorKind};

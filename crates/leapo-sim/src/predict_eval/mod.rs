@@ -1,0 +1,110 @@
+//! Prediction evaluation: the robot follows its reference exactly (no planner), every obstacle is
+//! observed from its detection on, and at every step each predictor predicts H steps ahead.
+
+mod report;
+
+use std::time::Instant;
+
+use leapo_core::predictor::Predictor;
+use nalgebra::Vector2;
+
+pub use report::{PredictEvalReport, TimingSummary};
+
+use crate::{
+    PredictorConfig, SimError,
+    scenario::{Scenario, obstacle_trajectories},
+};
+
+/// The steps at which the paper's Table I reports the RMSE.
+pub const TABLE_STEPS: [usize; 5] = [10, 20, 30, 40, 50];
+
+/// Accumulated scores of one evaluation.
+#[derive(Debug, Default)]
+struct Scores {
+    /// RMSE per (step k) over every prediction made at step k.
+    rmse_by_time: Vec<Vec<f64>>,
+    inside_by_step: Vec<usize>,
+    predictions: usize,
+    update_us: Vec<f64>,
+}
+
+/// Runs `seeds` seeds (0..seeds) of `scenario` with predictors built from `config`.
+///
+/// # Errors
+/// [`SimError`] from an invalid scenario or predictor setting, or a predictor failure.
+pub fn predict_eval(
+    scenario: &Scenario,
+    config: &PredictorConfig,
+    seeds: u64,
+) -> Result<PredictEvalReport, SimError> {
+    scenario.validate()?;
+    let h = config.horizon;
+    let mut scores = Scores {
+        rmse_by_time: vec![Vec::new(); scenario.steps + 1],
+        inside_by_step: vec![0; h],
+        ..Scores::default()
+    };
+    for seed in 0..seeds {
+        evaluate_seed(scenario, config, seed, &mut scores)?;
+    }
+    Ok(PredictEvalReport::new(
+        scenario,
+        config,
+        seeds,
+        &scores.rmse_by_time,
+        &scores.inside_by_step,
+        scores.predictions,
+        scores.update_us,
+    ))
+}
+
+fn evaluate_seed(
+    scenario: &Scenario,
+    config: &PredictorConfig,
+    seed: u64,
+    scores: &mut Scores,
+) -> Result<(), SimError> {
+    let h = config.horizon;
+    let truth = obstacle_trajectories(scenario, seed, scenario.steps + h);
+    let config = PredictorConfig {
+        seed,
+        ..config.clone()
+    };
+    let mut predictors: Vec<Box<dyn Predictor>> = scenario
+        .obstacles
+        .iter()
+        .map(|o| config.build(o))
+        .collect::<Result<_, _>>()?;
+    for k in 0..=scenario.steps {
+        let t = k as f64 * scenario.dt;
+        let robot = scenario.reference.at(t);
+        for (track, predictor) in truth.iter().zip(predictors.iter_mut()) {
+            let position = track[k];
+            if (position - robot).norm() > scenario.detection_range {
+                // Out of range: forget it, as the paper does.
+                if predictor.n_observations() > 0 {
+                    predictor.reset();
+                }
+                continue;
+            }
+            let start = Instant::now();
+            predictor.observe(t, position)?;
+            let prediction = predictor.predict()?;
+            scores.update_us.push(start.elapsed().as_secs_f64() * 1e6);
+            let future: &[Vector2<f64>] = &track[k + 1..=k + h];
+            let squared: f64 = future
+                .iter()
+                .zip(&prediction.mean)
+                .map(|(p, m)| (p - m).norm_squared())
+                .sum();
+            scores.rmse_by_time[k].push((squared / h as f64).sqrt());
+            for (i, p) in future.iter().enumerate() {
+                if prediction.box_contains(i + 1, p) {
+                    scores.inside_by_step[i] += 1;
+                }
+            }
+            scores.predictions += 1;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,118 @@
+//! The JSON report of a prediction evaluation.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use super::TABLE_STEPS;
+use crate::{PredictorConfig, scenario::Scenario};
+
+/// Median and 99th percentile of a set of durations.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TimingSummary {
+    /// Median.
+    pub median: f64,
+    /// 99th percentile (nearest rank).
+    pub p99: f64,
+}
+
+impl TimingSummary {
+    /// Summarises `values` (NaN-free); zeros when empty.
+    pub fn of(mut values: Vec<f64>) -> Self {
+        if values.is_empty() {
+            return Self {
+                median: 0.0,
+                p99: 0.0,
+            };
+        }
+        values.sort_by(f64::total_cmp);
+        let rank =
+            |q: f64| values[((q * values.len() as f64).ceil() as usize).clamp(1, values.len()) - 1];
+        Self {
+            median: rank(0.5),
+            p99: rank(0.99),
+        }
+    }
+}
+
+/// What `leapo-sim predict-eval --json` prints.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PredictEvalReport {
+    /// Scenario name.
+    pub scenario: String,
+    /// Predictor name.
+    pub predictor: String,
+    /// `independent` or `joint`.
+    pub propagation: String,
+    /// γ.
+    pub confidence: f64,
+    /// Seeds run (0..seeds).
+    pub seeds: u64,
+    /// Horizon H.
+    pub horizon: usize,
+    /// RMSE sqrt(1/H Σ_i ||p_{t+i} − p̄_{i|t}||²) at steps 10..50, mean over the seeds (and
+    /// obstacles) that have a prediction then; `null` where none has.
+    pub rmse_at: BTreeMap<String, Option<f64>>,
+    /// Mean of the `rmse_at` values (comparable with the paper's Table I row mean).
+    pub rmse_at_mean: Option<f64>,
+    /// Mean RMSE over every step that has a prediction.
+    pub rmse_mean: Option<f64>,
+    /// Fraction of true future centres inside the predicted γ-boxes, all steps.
+    pub coverage: f64,
+    /// Coverage per horizon step i = 1..H.
+    pub coverage_by_step: Vec<f64>,
+    /// Predictions scored.
+    pub predictions: usize,
+    /// One predictor update plus prediction, µs.
+    pub update_us: TimingSummary,
+}
+
+fn mean(values: &[f64]) -> Option<f64> {
+    (!values.is_empty()).then(|| values.iter().sum::<f64>() / values.len() as f64)
+}
+
+impl PredictEvalReport {
+    pub(super) fn new(
+        scenario: &Scenario,
+        config: &PredictorConfig,
+        seeds: u64,
+        rmse_by_time: &[Vec<f64>],
+        inside_by_step: &[usize],
+        predictions: usize,
+        update_us: Vec<f64>,
+    ) -> Self {
+        let rmse_at: BTreeMap<String, Option<f64>> = TABLE_STEPS
+            .iter()
+            .map(|&k| (k.to_string(), rmse_by_time.get(k).and_then(|v| mean(v))))
+            .collect();
+        let present: Vec<f64> = rmse_at.values().flatten().copied().collect();
+        let all: Vec<f64> = rmse_by_time.iter().flatten().copied().collect();
+        let per_step = |inside: usize| {
+            if predictions == 0 {
+                0.0
+            } else {
+                inside as f64 / predictions as f64
+            }
+        };
+        let coverage_by_step: Vec<f64> = inside_by_step.iter().map(|&c| per_step(c)).collect();
+        Self {
+            scenario: scenario.name.clone(),
+            predictor: config.kind.name().to_string(),
+            propagation: match config.propagation {
+                leapo_core::predictor::Propagation::Independent => "independent",
+                leapo_core::predictor::Propagation::Joint => "joint",
+            }
+            .to_string(),
+            confidence: config.confidence.at(1, config.horizon),
+            seeds,
+            horizon: config.horizon,
+            rmse_at_mean: mean(&present),
+            rmse_at,
+            rmse_mean: mean(&all),
+            coverage: mean(&coverage_by_step).unwrap_or(0.0),
+            coverage_by_step,
+            predictions,
+            update_us: TimingSummary::of(update_us),
+        }
+    }
+}

@@ -1,0 +1,100 @@
+//! Choosing a predictor by name.
+
+use leapo_core::{
+    chance::ConfidenceSchedule,
+    predictor::{
+        ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction, ObstaclePredictor,
+        Predictor, PredictorError, PredictorSettings, Propagation,
+    },
+};
+use serde::{Deserialize, Serialize};
+
+use crate::{OraclePredictor, scenario::ObstacleSpec};
+
+/// The predictors the simulator can run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum PredictorKind {
+    /// LEAP-O: GP whose mean is the online GRU.
+    Gru,
+    /// The paper's baseline: GP with a fitted constant mean.
+    Gp,
+    /// Constant velocity, variance from its own past misses.
+    Cv,
+    /// Knows the noise-free motion (simulation only).
+    Oracle,
+}
+
+impl PredictorKind {
+    /// Every kind, in report order.
+    pub const ALL: [Self; 4] = [Self::Gru, Self::Gp, Self::Cv, Self::Oracle];
+
+    /// Its name on the command line and in reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Gru => "gru",
+            Self::Gp => "gp",
+            Self::Cv => "cv",
+            Self::Oracle => "oracle",
+        }
+    }
+}
+
+/// What every predictor of a run shares.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PredictorConfig {
+    /// Which predictor.
+    pub kind: PredictorKind,
+    /// Horizon H.
+    pub horizon: usize,
+    /// Step τ, s.
+    pub dt: f64,
+    /// Variance propagation (GP-based kinds).
+    pub propagation: Propagation,
+    /// γ_i.
+    pub confidence: ConfidenceSchedule,
+    /// Seed of the GRU's initial weights.
+    pub seed: u64,
+}
+
+impl PredictorConfig {
+    /// A fresh predictor for obstacle `spec`.
+    ///
+    /// # Errors
+    /// [`PredictorError`] naming an invalid setting.
+    pub fn build(&self, spec: &ObstacleSpec) -> Result<Box<dyn Predictor>, PredictorError> {
+        let leapo = |mean| {
+            let mut s = PredictorSettings {
+                horizon: self.horizon,
+                dt: self.dt,
+                mean,
+                propagation: self.propagation,
+                confidence: self.confidence,
+                ..PredictorSettings::default()
+            };
+            s.gru.seed = self.seed;
+            ObstaclePredictor::new(s)
+        };
+        Ok(match self.kind {
+            PredictorKind::Gru => Box::new(leapo(MeanFunction::Gru)?),
+            PredictorKind::Gp => Box::new(leapo(MeanFunction::Constant)?),
+            PredictorKind::Cv => {
+                Box::new(ConstantVelocityPredictor::new(ConstantVelocitySettings {
+                    horizon: self.horizon,
+                    dt: self.dt,
+                    confidence: self.confidence,
+                    ..ConstantVelocitySettings::default()
+                })?)
+            }
+            PredictorKind::Oracle => {
+                self.confidence.validate()?;
+                Box::new(OraclePredictor::new(
+                    spec.clone(),
+                    self.horizon,
+                    self.dt,
+                    self.confidence,
+                ))
+            }
+        })
+    }
+}

@@ -1,0 +1,13 @@
+//! Scenarios: the reference path, obstacle motions (TOML), and their seeded ground truth.
+
+mod builtin;
+mod error;
+mod motion;
+mod scenario_spec;
+mod truth;
+
+pub use builtin::{builtin_names, builtin_toml};
+pub use error::ScenarioError;
+pub use motion::Motion;
+pub use scenario_spec::{ObstacleSpec, Reference, Scenario};
+pub use truth::obstacle_trajectories;
