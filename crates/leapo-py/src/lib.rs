@@ -1,1 +1,16 @@
-//! Python bindings of leapo.
+//! Python bindings of leapo: thin wrappers that convert arguments, release the GIL around the
+//! work, and turn every Rust error into a Python exception of `leapo._errors`.
+
+mod errors;
+mod predictor_py;
+
+use pyo3::prelude::*;
+
+/// The extension module `leapo._leapo`.
+#[pymodule]
+fn _leapo(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<predictor_py::ObstaclePredictorPy>()?;
+    m.add_class::<predictor_py::PredictionPy>()?;
+    Ok(())
+}

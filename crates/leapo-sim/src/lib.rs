@@ -8,7 +8,9 @@ mod oracle;
 pub mod predict_eval;
 mod predictor_kind;
 pub mod scenario;
+mod tracking;
 
 pub use error::SimError;
 pub use oracle::OraclePredictor;
 pub use predictor_kind::{PredictorConfig, PredictorKind};
+pub use tracking::TrackedObstacle;

@@ -5,13 +5,12 @@ mod report;
 
 use std::time::Instant;
 
-use leapo_core::predictor::Predictor;
 use nalgebra::Vector2;
 
 pub use report::{PredictEvalReport, TimingSummary};
 
 use crate::{
-    PredictorConfig, SimError,
+    PredictorConfig, SimError, TrackedObstacle,
     scenario::{Scenario, obstacle_trajectories},
 };
 
@@ -70,26 +69,18 @@ fn evaluate_seed(
         seed,
         ..config.clone()
     };
-    let mut predictors: Vec<Box<dyn Predictor>> = scenario
+    let mut tracked: Vec<TrackedObstacle> = scenario
         .obstacles
         .iter()
-        .map(|o| config.build(o))
+        .map(|o| config.build(o).map(TrackedObstacle::new))
         .collect::<Result<_, _>>()?;
     for k in 0..=scenario.steps {
         let t = k as f64 * scenario.dt;
         let robot = scenario.reference.at(t);
-        for (track, predictor) in truth.iter().zip(predictors.iter_mut()) {
-            let position = track[k];
-            if (position - robot).norm() > scenario.detection_range {
-                // Out of range: forget it, as the paper does.
-                if predictor.n_observations() > 0 {
-                    predictor.reset();
-                }
-                continue;
-            }
+        for (track, obstacle) in truth.iter().zip(tracked.iter_mut()) {
             let start = Instant::now();
-            predictor.observe(t, position)?;
-            let prediction = predictor.predict()?;
+            let update = obstacle.update(t, robot, track[k], scenario.detection_range)?;
+            let Some(prediction) = update else { continue };
             scores.update_us.push(start.elapsed().as_secs_f64() * 1e6);
             let future: &[Vector2<f64>] = &track[k + 1..=k + h];
             let squared: f64 = future

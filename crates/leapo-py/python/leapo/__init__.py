@@ -1,0 +1,16 @@
+"""leapo: learned, uncertainty-aware obstacle prediction and chance-constrained planning.
+
+The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with numpy arrays.
+"""
+
+from ._errors import InvalidInputError, LeapoError, SolverError
+from ._leapo import ObstaclePredictor, Prediction, __version__
+
+__all__ = [
+    "InvalidInputError",
+    "LeapoError",
+    "ObstaclePredictor",
+    "Prediction",
+    "SolverError",
+    "__version__",
+]

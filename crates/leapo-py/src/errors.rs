@@ -1,0 +1,32 @@
+//! Rust errors as the Python exception classes defined in `leapo/_errors.py`.
+
+use leapo_core::{gp::GpError, predictor::PredictorError};
+use pyo3::{exceptions::PyRuntimeError, prelude::*};
+
+fn raise(py: Python<'_>, class: &str, message: String) -> PyErr {
+    let made = py
+        .import("leapo._errors")
+        .and_then(|m| m.getattr(class))
+        .and_then(|c| c.call1((message.clone(),)));
+    match made {
+        Ok(instance) => PyErr::from_value(instance),
+        // Only if the package is broken: still an exception, never a panic.
+        Err(_) => PyRuntimeError::new_err(message),
+    }
+}
+
+/// `leapo.InvalidInputError(message)`.
+pub fn invalid_input(py: Python<'_>, message: impl Into<String>) -> PyErr {
+    raise(py, "InvalidInputError", message.into())
+}
+
+/// A predictor error as the right exception class.
+pub fn predictor_error(py: Python<'_>, e: PredictorError) -> PyErr {
+    match e {
+        PredictorError::Gp(GpError::NotPositiveDefinite { .. }) | PredictorError::ModelUnavailable => {
+            raise(py, "SolverError", e.to_string())
+        }
+        PredictorError::NoObservations => raise(py, "LeapoError", e.to_string()),
+        _ => invalid_input(py, e.to_string()),
+    }
+}

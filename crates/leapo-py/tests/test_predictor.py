@@ -1,0 +1,80 @@
+"""leapo.ObstaclePredictor from Python."""
+
+import math
+
+import numpy as np
+import pytest
+
+import leapo
+
+
+def circle(k: int) -> list:
+    t, w = 0.1 * k, math.pi / 4
+    return [18.0 + 5.0 / w * math.sin(w * t), -10.0 + 5.0 / w * (1.0 - math.cos(w * t))]
+
+
+def test_predict_shapes_and_growth():
+    pred = leapo.ObstaclePredictor(horizon=8, dt=0.1)
+    for k in range(20):
+        pred.observe(0.1 * k, circle(k))
+    assert pred.n_observations == 20
+    p = pred.predict()
+    assert len(p) == 8
+    for a in (p.mean, p.var, p.half_widths):
+        assert isinstance(a, np.ndarray) and a.shape == (8, 2) and a.dtype == np.float64
+        assert np.all(np.isfinite(a))
+    assert np.all(np.diff(p.var, axis=0) > 0)
+    assert np.allclose(p.times, 1.9 + 0.1 * np.arange(1, 9))
+    # The first predicted centre is near where the obstacle goes next.
+    assert np.linalg.norm(p.mean[0] - np.array(circle(20))) < 0.3
+
+
+def test_numpy_position_and_reset():
+    pred = leapo.ObstaclePredictor(mean="constant", propagation="independent")
+    pred.observe(0.0, np.array([1.0, 2.0]))
+    pred.observe(0.1, np.array([1.5, 2.0]))
+    assert pred.n_observations == 2
+    pred.reset()
+    assert pred.n_observations == 0
+    with pytest.raises(leapo.LeapoError, match="no observation"):
+        pred.predict()
+
+
+@pytest.mark.parametrize(
+    "position, message",
+    [([float("nan"), 0.0], "not finite"), ([0.0, float("inf")], "not finite"), ([1.0], "2 elements")],
+)
+def test_bad_positions(position, message):
+    pred = leapo.ObstaclePredictor()
+    pred.observe(0.0, [0.0, 0.0])
+    with pytest.raises(leapo.InvalidInputError, match=message):
+        pred.observe(0.1, position)
+    assert pred.n_observations == 1
+
+
+def test_non_increasing_time():
+    pred = leapo.ObstaclePredictor()
+    pred.observe(1.0, [0.0, 0.0])
+    with pytest.raises(ValueError, match="must increase"):
+        pred.observe(1.0, [0.1, 0.0])
+
+
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        ({"confidence": 1.5}, "(0, 1)"),
+        ({"window": 0}, "window"),
+        ({"horizon": -1}, "horizon"),
+        ({"mean": "lstm"}, "mean"),
+        ({"propagation": "exact"}, "propagation"),
+    ],
+)
+def test_bad_settings(kwargs, field):
+    with pytest.raises(leapo.InvalidInputError) as info:
+        leapo.ObstaclePredictor(**kwargs)
+    assert field in str(info.value)
+    assert isinstance(info.value, ValueError)
+
+
+def test_repr_names_the_settings():
+    assert "horizon=8" in repr(leapo.ObstaclePredictor())

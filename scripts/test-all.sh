@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Every check and test of leapo: Rust formatting, lints, docs and tests, then the Python package
+# built and installed into its own virtual environment (.venv-test) and tested with pytest.
+# Needs only the Rust toolchain and Python >= 3.9 with venv and pip.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CARGO_TERM_COLOR=never
+jobs="${CARGO_BUILD_JOBS:-2}"
+
+echo "== cargo fmt"
+cargo fmt --all -- --check
+echo "== cargo clippy"
+cargo clippy --workspace --all-targets -j "$jobs" -- -D warnings
+echo "== cargo doc"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -j "$jobs" --quiet
+echo "== cargo test (release: the GRU, GP and solver tests want optimised code)"
+cargo test --release -j "$jobs"
+
+echo "== python: build and install leapo into .venv-test"
+python3 -m venv .venv-test
+py=.venv-test/bin/python
+"$py" -m pip install --quiet --disable-pip-version-check pytest numpy
+CARGO_BUILD_JOBS="$jobs" "$py" -m pip install --quiet --disable-pip-version-check ./crates/leapo-py
+echo "== pytest"
+"$py" -m pytest crates/leapo-py/tests -q
