@@ -23,9 +23,8 @@ pub fn invalid_input(py: Python<'_>, message: impl Into<String>) -> PyErr {
 /// A predictor error as the right exception class.
 pub fn predictor_error(py: Python<'_>, e: PredictorError) -> PyErr {
     match e {
-        PredictorError::Gp(GpError::NotPositiveDefinite { .. }) | PredictorError::ModelUnavailable => {
-            raise(py, "SolverError", e.to_string())
-        }
+        PredictorError::Gp(GpError::NotPositiveDefinite { .. })
+        | PredictorError::ModelUnavailable => raise(py, "SolverError", e.to_string()),
         PredictorError::NoObservations => raise(py, "LeapoError", e.to_string()),
         _ => invalid_input(py, e.to_string()),
     }

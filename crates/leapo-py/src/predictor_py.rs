@@ -2,7 +2,9 @@
 
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{MeanFunction, ObstaclePredictor, Prediction, Predictor, PredictorSettings, Propagation},
+    predictor::{
+        MeanFunction, ObstaclePredictor, Prediction, Predictor, PredictorSettings, Propagation,
+    },
 };
 use nalgebra::Vector2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -89,13 +91,17 @@ impl ObstaclePredictorPy {
         seed: u64,
     ) -> PyResult<Self> {
         let count = |name: &str, v: i64| {
-            usize::try_from(v).map_err(|_| invalid_input(py, format!("{name} must be >= 0, got {v}")))
+            usize::try_from(v)
+                .map_err(|_| invalid_input(py, format!("{name} must be >= 0, got {v}")))
         };
         let mean = match mean {
             "gru" => MeanFunction::Gru,
             "constant" => MeanFunction::Constant,
             other => {
-                return Err(invalid_input(py, format!("mean must be 'gru' or 'constant', got {other:?}")));
+                return Err(invalid_input(
+                    py,
+                    format!("mean must be 'gru' or 'constant', got {other:?}"),
+                ));
             }
         };
         let propagation = match propagation {
@@ -129,7 +135,10 @@ impl ObstaclePredictorPy {
         let [x, y] = position[..] else {
             return Err(invalid_input(
                 py,
-                format!("position must have 2 elements (x, y), got {}", position.len()),
+                format!(
+                    "position must have 2 elements (x, y), got {}",
+                    position.len()
+                ),
             ));
         };
         let inner = &mut self.inner;
@@ -140,7 +149,9 @@ impl ObstaclePredictorPy {
     /// The prediction for steps 1..H after the latest observation.
     fn predict(&self, py: Python<'_>) -> PyResult<PredictionPy> {
         let inner = &self.inner;
-        let prediction = py.detach(|| inner.predict()).map_err(|e| predictor_error(py, e))?;
+        let prediction = py
+            .detach(|| inner.predict())
+            .map_err(|e| predictor_error(py, e))?;
         Ok(PredictionPy { inner: prediction })
     }
 

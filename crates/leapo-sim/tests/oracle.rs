@@ -13,7 +13,9 @@ use nalgebra::Vector2;
 fn noise_free_oracle_predicts_the_motion_exactly() {
     let spec = ObstacleSpec {
         start: [0.0, 0.0],
-        motion: Motion::Constant { velocity: [1.0, -2.0] },
+        motion: Motion::Constant {
+            velocity: [1.0, -2.0],
+        },
         noise_std: 0.0,
         radius: 2.0,
     };

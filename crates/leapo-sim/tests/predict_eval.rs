@@ -33,7 +33,18 @@ fn report_has_the_table_steps_and_is_reproducible() {
     assert_eq!(a.rmse_at, b.rmse_at);
     assert_eq!(a.coverage_by_step, b.coverage_by_step);
     let json = serde_json::to_value(&a).unwrap();
-    for field in ["scenario", "predictor", "propagation", "confidence", "seeds", "rmse_at", "rmse_mean", "coverage", "coverage_by_step", "update_us"] {
+    for field in [
+        "scenario",
+        "predictor",
+        "propagation",
+        "confidence",
+        "seeds",
+        "rmse_at",
+        "rmse_mean",
+        "coverage",
+        "coverage_by_step",
+        "update_us",
+    ] {
         assert!(json.get(field).is_some(), "missing {field}");
     }
     assert!(json["update_us"]["median"].as_f64().unwrap() > 0.0);

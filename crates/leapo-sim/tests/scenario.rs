@@ -1,4 +1,6 @@
-use leapo_sim::scenario::{Scenario, ScenarioError, builtin_names, builtin_toml, obstacle_trajectories};
+use leapo_sim::scenario::{
+    Scenario, ScenarioError, builtin_names, builtin_toml, obstacle_trajectories,
+};
 
 #[test]
 fn builtin_scenarios_are_the_papers() {
@@ -22,11 +24,18 @@ fn builtin_scenarios_are_the_papers() {
 fn unknown_names_and_bad_files_are_explained() {
     let err = Scenario::builtin("spiral").unwrap_err();
     assert!(err.to_string().contains("circle, sine, two"), "{err}");
-    let bad = builtin_toml("circle").unwrap().replace("dt = 0.1", "dt = \"fast\"");
+    let bad = builtin_toml("circle")
+        .unwrap()
+        .replace("dt = 0.1", "dt = \"fast\"");
     let err = Scenario::from_toml(&bad, "bad.toml").unwrap_err();
     assert!(matches!(err, ScenarioError::Parse { .. }));
-    assert!(err.to_string().contains("bad.toml") && err.to_string().contains("line"), "{err}");
-    let negative = builtin_toml("circle").unwrap().replace("noise_std = 1.0", "noise_std = -1.0");
+    assert!(
+        err.to_string().contains("bad.toml") && err.to_string().contains("line"),
+        "{err}"
+    );
+    let negative = builtin_toml("circle")
+        .unwrap()
+        .replace("noise_std = 1.0", "noise_std = -1.0");
     let err = Scenario::from_toml(&negative, "n.toml").unwrap_err();
     assert!(err.to_string().contains("obstacles[0].noise_std"), "{err}");
     let err = Scenario::load("/nonexistent/x.toml").unwrap_err();

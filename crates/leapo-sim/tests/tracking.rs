@@ -28,7 +28,9 @@ fn an_obstacle_that_leaves_range_is_forgotten() {
     assert_eq!(first, 11);
     assert_eq!(seen[39], 29);
     // …and forgotten the moment it leaves (x > 19.97 from step 49 on).
-    let left = (40..60).find(|&k| Vector2::new(x(k), 1.0).norm() > range).unwrap();
+    let left = (40..60)
+        .find(|&k| Vector2::new(x(k), 1.0).norm() > range)
+        .unwrap();
     assert_eq!(seen[left], 0);
     assert!(!tracked.is_tracked());
 }

@@ -428,8 +428,13 @@ impl GruNetwork {
             }
             for (j, &ddj) in dd.iter().enumerate() {
                 g_bd[j] += ddj;
-                axpy(&mut g_wd[j * hs..(j + 1) * hs], ddj, h);
-                axpy(dh, ddj, &w_d[j * hs..(j + 1) * hs]);
+                outer_and_transpose(
+                    &mut g_wd[j * hs..(j + 1) * hs],
+                    h,
+                    dh,
+                    &w_d[j * hs..(j + 1) * hs],
+                    ddj,
+                );
             }
 
             // Blend h = hp + u ⊙ (c − hp), then candidate and gates.
@@ -443,8 +448,13 @@ impl GruNetwork {
             }
             dq.fill(0.0);
             for (i, &dai) in da_c.iter().enumerate() {
-                axpy(&mut g_uc[i * hs..(i + 1) * hs], dai, q);
-                axpy(dq, dai, &u_c[i * hs..(i + 1) * hs]);
+                outer_and_transpose(
+                    &mut g_uc[i * hs..(i + 1) * hs],
+                    q,
+                    dq,
+                    &u_c[i * hs..(i + 1) * hs],
+                    dai,
+                );
             }
             for i in 0..hs {
                 da_r[i] = dq[i] * hp[i] * r[i] * (1.0 - r[i]);
@@ -456,8 +466,13 @@ impl GruNetwork {
                 g_wx[2 * i + 1] += dai * x[1];
             }
             for (i, &dai) in da[..2 * hs].iter().enumerate() {
-                axpy(&mut g_uru[i * hs..(i + 1) * hs], dai, hp);
-                axpy(dhp, dai, &u_ru[i * hs..(i + 1) * hs]);
+                outer_and_transpose(
+                    &mut g_uru[i * hs..(i + 1) * hs],
+                    hp,
+                    dhp,
+                    &u_ru[i * hs..(i + 1) * hs],
+                    dai,
+                );
             }
             std::mem::swap(dh, dhp);
         }
@@ -480,20 +495,29 @@ impl GruNetwork {
         let l = &self.layout;
         let p = &self.params;
         let (w_x, b_x, u_ru, u_c) = (&p[l.w_x()], &p[l.b_x()], &p[l.u_ru()], &p[l.u_c.clone()]);
-        for (i, ai) in a.iter_mut().enumerate() {
-            *ai = b_x[i] + w_x[2 * i] * x[0] + w_x[2 * i + 1] * x[1];
+        for ((ai, b), w) in a.iter_mut().zip(b_x).zip(w_x.chunks_exact(2)) {
+            *ai = b + w[0] * x[0] + w[1] * x[1];
         }
-        for (i, ai) in a[..2 * hs].iter_mut().enumerate() {
-            *ai += dot(&u_ru[i * hs..(i + 1) * hs], hp);
+        let (a_ru, a_c) = a.split_at_mut(2 * hs);
+        for (ai, row) in a_ru.iter_mut().zip(u_ru.chunks_exact(hs)) {
+            *ai += dot(row, hp);
         }
-        for i in 0..hs {
-            r[i] = sigmoid(a[i]);
-            u[i] = sigmoid(a[hs + i]);
-            q[i] = r[i] * hp[i];
+        let (a_r, a_u) = a_ru.split_at(hs);
+        for ((ri, qi), (&ai, &hpi)) in r.iter_mut().zip(q.iter_mut()).zip(a_r.iter().zip(hp)) {
+            *ri = sigmoid(ai);
+            *qi = *ri * hpi;
         }
-        for i in 0..hs {
-            c[i] = (a[2 * hs + i] + dot(&u_c[i * hs..(i + 1) * hs], q)).tanh();
-            h[i] = hp[i] + u[i] * (c[i] - hp[i]);
+        for (ui, &ai) in u.iter_mut().zip(a_u) {
+            *ui = sigmoid(ai);
+        }
+        for (ai, row) in a_c.iter_mut().zip(u_c.chunks_exact(hs)) {
+            *ai += dot(row, q);
+        }
+        for (ci, &ai) in c.iter_mut().zip(a_c.iter()) {
+            *ci = tanh(ai);
+        }
+        for (((hi, &hpi), &ui), &ci) in h.iter_mut().zip(hp).zip(u.iter()).zip(c.iter()) {
+            *hi = hpi + ui * (ci - hpi);
         }
     }
 
@@ -508,8 +532,11 @@ impl GruNetwork {
             &p[l.w_o.clone()],
             &p[l.b_o.clone()],
         );
-        for (j, dj) in d.iter_mut().enumerate() {
-            *dj = (b_d[j] + dot(&w_d[j * hs..(j + 1) * hs], h)).tanh();
+        for ((dj, &b), row) in d.iter_mut().zip(b_d).zip(w_d.chunks_exact(hs)) {
+            *dj = b + dot(row, h);
+        }
+        for dj in d.iter_mut() {
+            *dj = tanh(*dj);
         }
         let skip = if self.residual { x } else { [0.0; 2] };
         [
@@ -574,8 +601,55 @@ fn check_len(what: &'static str, expected: usize, actual: usize) -> Result<(), G
     }
 }
 
+/// σ(a) = 1 / (1 + e^(−a)).
 fn sigmoid(a: f64) -> f64 {
-    1.0 / (1.0 + (-a).exp())
+    1.0 / (1.0 + exp(-a))
+}
+
+/// tanh(a) = 1 − 2 / (e^(2a) + 1); absolute error ~1e-16.
+fn tanh(a: f64) -> f64 {
+    1.0 - 2.0 / (exp(2.0 * a) + 1.0)
+}
+
+/// 1/k! for k = 13 down to 0: the Taylor coefficients of e^r in Horner order.
+const INV_FACTORIALS: [f64; 14] = [
+    1.6059043836821613e-10,
+    2.08767569878681e-09,
+    2.505210838544172e-08,
+    2.755731922398589e-07,
+    2.7557319223985893e-06,
+    2.48015873015873e-05,
+    0.0001984126984126984,
+    0.001388888888888889,
+    0.008333333333333333,
+    0.041666666666666664,
+    0.16666666666666666,
+    0.5,
+    1.0,
+    1.0,
+];
+
+/// e^x to a few ulp, branch-free so that loops over it can vectorise (libm's
+/// `tanh` took ~10 ns a call, 64 calls a step): x = n ln 2 + r with
+/// |r| ≤ ln 2 / 2, e^r by its degree-13 Taylor polynomial (truncation
+/// < 1e-17), 2^n assembled in the exponent bits. Arguments are clamped to
+/// ±708, where e^x is still a normal number; NaN stays NaN.
+fn exp(x: f64) -> f64 {
+    // Adding 1.5·2^52 rounds to an integer held in the low mantissa bits.
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    const LN2_HI: f64 = 0.693_147_180_369_123_8;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    let x = x.clamp(-708.0, 708.0);
+    let v = x * std::f64::consts::LOG2_E + ROUND;
+    let n = v - ROUND;
+    let r = (x - n * LN2_HI) - n * LN2_LO;
+    // Horner's rule; this unrolled loop has no branches.
+    let mut p = 0.0;
+    for c in INV_FACTORIALS {
+        p = p * r + c;
+    }
+    let n_bits = v.to_bits().wrapping_sub(ROUND.to_bits());
+    p * f64::from_bits(n_bits.wrapping_add(1023) << 52)
 }
 
 /// Dot product with four accumulators, so the additions are not one serial
@@ -595,6 +669,16 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// For one matrix row w_i and its output gradient δ_i: the weight gradient
+/// row g_i ← g_i + δ_i v (v the layer input) and the input gradient
+/// e ← e + δ_i w_i, fused into one pass over the row.
+fn outer_and_transpose(g: &mut [f64], v: &[f64], e: &mut [f64], w: &[f64], delta: f64) {
+    for (((gj, &vj), ej), &wj) in g.iter_mut().zip(v).zip(e.iter_mut()).zip(w) {
+        *gj += delta * vj;
+        *ej += delta * wj;
+    }
 }
 
 /// y ← y + α x.

@@ -17,6 +17,10 @@ const SCALE_TRACKING: f64 = 0.05;
 /// with inputs of order 1 it means errors of ~1000 scales.
 const DIVERGENCE_LOSS: f64 = 1e6;
 
+/// Number of latest displacements whose mean sets the heading φ of the
+/// network's frame.
+const HEADING_STEPS: usize = 5;
+
 /// Largest normalised output magnitude returned; a last guard so that even
 /// a badly trained network never yields an infinite or NaN prediction.
 const OUTPUT_LIMIT: f64 = 1e3;
@@ -31,6 +35,13 @@ const OUTPUT_LIMIT: f64 = 1e3;
 /// window slowly (s ← s + 0.05 (s_window − s)); every RMS is floored at
 /// `min_scale` so a standing obstacle gives s > 0. Before the first
 /// update, predictions use the RMS of the displacements they are given.
+///
+/// With `heading_frame` (the default) each call also rotates its
+/// displacements by −φ, φ being the direction of the mean of the last 5 of
+/// them, and rotates predictions back: a turning obstacle then presents the
+/// same picture at every update, so warm-started training accumulates
+/// instead of chasing ever new directions. On the circle test this halved
+/// the rollout error.
 #[derive(Debug, Clone)]
 pub struct OnlineGru {
     settings: GruSettings,
@@ -128,12 +139,13 @@ impl OnlineGru {
             None => window,
         };
         self.scale = Some(s);
+        let frame = self.frame(displacements, s);
         self.inputs.clear();
         self.inputs
-            .extend(displacements[..n - 1].iter().map(|z| z / s));
+            .extend(displacements[..n - 1].iter().map(|z| frame.normalise(z)));
         self.targets.clear();
         self.targets
-            .extend(displacements[1..].iter().map(|z| z / s));
+            .extend(displacements[1..].iter().map(|z| frame.normalise(z)));
 
         for _ in 0..self.settings.epochs_per_update {
             let loss = self.network.loss_and_gradient_in(
@@ -142,7 +154,8 @@ impl OnlineGru {
                 &self.targets,
                 &mut self.grad,
             )?;
-            if !(loss.is_finite() && loss <= DIVERGENCE_LOSS) || !all_finite(&self.grad) {
+            let healthy = loss.is_finite() && loss <= DIVERGENCE_LOSS && all_finite(&self.grad);
+            if !healthy {
                 self.recover();
                 break;
             }
@@ -169,13 +182,13 @@ impl OnlineGru {
         let Some((_, history)) = displacements.split_last() else {
             return Ok(Vec::new());
         };
-        let s = self.scale_for(displacements);
-        let inputs: Vec<_> = history.iter().map(|z| z / s).collect();
+        let frame = self.frame(displacements, self.scale_for(displacements));
+        let inputs: Vec<_> = history.iter().map(|z| frame.normalise(z)).collect();
         Ok(self
             .network
             .forward(&inputs)
             .iter()
-            .map(|y| denormalise(y, s))
+            .map(|y| frame.denormalise(y))
             .collect())
     }
 
@@ -190,13 +203,13 @@ impl OnlineGru {
         steps: usize,
     ) -> Result<Vec<Vector2<f64>>, GruError> {
         check_finite(displacements)?;
-        let s = self.scale_for(displacements);
-        let history: Vec<_> = displacements.iter().map(|z| z / s).collect();
+        let frame = self.frame(displacements, self.scale_for(displacements));
+        let history: Vec<_> = displacements.iter().map(|z| frame.normalise(z)).collect();
         Ok(self
             .network
             .rollout(&history, steps)
             .iter()
-            .map(|y| denormalise(y, s))
+            .map(|y| frame.denormalise(y))
             .collect())
     }
 
@@ -217,6 +230,19 @@ impl OnlineGru {
         self.network.params_mut().copy_from_slice(&self.last_good);
         self.adam.reset();
         self.recoveries += 1;
+    }
+
+    fn frame(&self, displacements: &[Vector2<f64>], scale: f64) -> Frame {
+        let heading = if self.settings.heading_frame {
+            let recent = &displacements[displacements.len().saturating_sub(HEADING_STEPS)..];
+            let mean: Vector2<f64> = recent.iter().sum();
+            // atan2(0, 0) = 0: no motion, no rotation.
+            mean.y.atan2(mean.x)
+        } else {
+            0.0
+        };
+        let (sin, cos) = heading.sin_cos();
+        Frame { scale, cos, sin }
     }
 
     fn scale_for(&self, displacements: &[Vector2<f64>]) -> f64 {
@@ -248,15 +274,34 @@ fn rms(displacements: &[Vector2<f64>]) -> f64 {
         .sqrt()
 }
 
-/// Back to metres per step, with non-finite values mapped to 0 and the rest
-/// clamped to ±[`OUTPUT_LIMIT`].
-fn denormalise(y: &Vector2<f64>, s: f64) -> Vector2<f64> {
-    let guard = |v: f64| {
-        if v.is_finite() {
-            v.clamp(-OUTPUT_LIMIT, OUTPUT_LIMIT) * s
-        } else {
-            0.0
-        }
-    };
-    Vector2::new(guard(y.x), guard(y.y))
+/// The map between metres per step and the network's units: divide by the
+/// scale s and rotate by −φ, where φ is the heading (0 when the heading
+/// frame is off).
+struct Frame {
+    scale: f64,
+    cos: f64,
+    sin: f64,
+}
+
+impl Frame {
+    fn normalise(&self, z: &Vector2<f64>) -> Vector2<f64> {
+        Vector2::new(
+            self.cos * z.x + self.sin * z.y,
+            self.cos * z.y - self.sin * z.x,
+        ) / self.scale
+    }
+
+    /// Back to metres per step, with non-finite values mapped to 0 and the
+    /// rest clamped to ±[`OUTPUT_LIMIT`], so no NaN or infinity escapes.
+    fn denormalise(&self, y: &Vector2<f64>) -> Vector2<f64> {
+        let guard = |v: f64| {
+            if v.is_finite() {
+                v.clamp(-OUTPUT_LIMIT, OUTPUT_LIMIT) * self.scale
+            } else {
+                0.0
+            }
+        };
+        let (x, y) = (guard(y.x), guard(y.y));
+        Vector2::new(self.cos * x - self.sin * y, self.sin * x + self.cos * y)
+    }
 }

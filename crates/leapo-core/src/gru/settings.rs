@@ -14,9 +14,12 @@ pub struct GruSettings {
     pub hidden: usize,
     /// Width D of the tanh dense layer after the cell. Default 16.
     pub dense: usize,
-    /// Adam learning rate (step size in normalised parameter units). Default 0.01.
+    /// Adam learning rate (step size in normalised parameter units). Default
+    /// 0.002: with 5 epochs per update, larger steps fit the noise of the
+    /// overlapping windows and predict worse.
     pub learning_rate: f64,
-    /// Adam steps (full passes over the data window) per call to `update`. Default 5.
+    /// Adam steps (full passes over the data window) per call to `update`.
+    /// Default 5 (10 at half the learning rate is no better).
     pub epochs_per_update: usize,
     /// Largest Euclidean norm of the gradient fed to Adam; longer gradients
     /// are scaled down to this norm. `f64::INFINITY` disables clipping. Default 1.0.
@@ -24,8 +27,18 @@ pub struct GruSettings {
     /// Seed of the ChaCha8 generator used for the initial parameters. Default 0.
     pub seed: u64,
     /// Residual output y_k = x_k + W_o d_k + b_o, so the network learns the
-    /// change of displacement rather than the displacement. Default `true`.
+    /// change of displacement rather than the displacement: untrained, it
+    /// continues the last input. Default `true`: the predictor feeds the GRU
+    /// GP-smoothed displacements, where this predicted better (circle, 20
+    /// seeds: mean table RMSE 0.98 m against 1.08 m without); on raw noisy
+    /// displacements the skip passes the noise through and is worse.
     pub residual: bool,
+    /// Rotate displacements into the frame of the obstacle's heading (the
+    /// direction of the mean of its last 5 displacements) before the network
+    /// sees them, so a turning obstacle looks the same at every update and
+    /// the network need not generalise to directions it has not seen.
+    /// Default `true`.
+    pub heading_frame: bool,
     /// Floor of the normalisation scale s, in metres per step; keeps s > 0
     /// for a standing obstacle. Default 1e-3.
     pub min_scale: f64,
@@ -36,11 +49,12 @@ impl Default for GruSettings {
         Self {
             hidden: 16,
             dense: 16,
-            learning_rate: 0.01,
+            learning_rate: 0.002,
             epochs_per_update: 5,
             gradient_clip: 1.0,
             seed: 0,
             residual: true,
+            heading_frame: true,
             min_scale: 1e-3,
         }
     }

@@ -58,7 +58,10 @@ struct FittedModel {
 pub struct ObstaclePredictor {
     settings: PredictorSettings,
     window: ObservationWindow,
-    fitters: [GpFitter; 2],
+    /// Constant-mean GPs, x and y: the prediction until n0 and the GRU's smoothed input after.
+    constant_fitters: [GpFitter; 2],
+    /// GPs of the residual about the GRU's mean, x and y.
+    residual_fitters: [GpFitter; 2],
     gru: OnlineGru,
     fitted: Option<FittedModel>,
 }
@@ -73,7 +76,8 @@ impl ObstaclePredictor {
         let fitter = GpFitter::new(settings.gp)?;
         Ok(Self {
             window: ObservationWindow::new(settings.dt, settings.window),
-            fitters: [fitter.clone(), fitter],
+            constant_fitters: [fitter.clone(), fitter.clone()],
+            residual_fitters: [fitter.clone(), fitter],
             gru: OnlineGru::new(settings.gru.clone())?,
             fitted: None,
             settings,
@@ -100,57 +104,67 @@ impl ObstaclePredictor {
         let displacements = self.window.displacements();
         let times = self.window.times();
         let n = displacements.len();
+        let axis_targets = |axis: usize, from: usize| -> Vec<f64> {
+            displacements[from..].iter().map(|d| d[axis] / dt).collect()
+        };
+        // The GP with the prescribed (constant) mean: the prediction until n0, and the smoother
+        // whose posterior mean µ(t|D) the GRU reads afterwards (the paper's RNN input).
+        let mut constant = Vec::with_capacity(2);
+        for axis in 0..2 {
+            let targets = axis_targets(axis, 0);
+            constant.push(self.constant_fitters[axis].fit(times, &targets, PriorMean::FittedConstant)?);
+        }
         let use_gru = self.settings.mean == MeanFunction::Gru && n >= self.settings.gru_min_points;
-        let mut gru_loss = None;
-        // With the GRU, the first displacement has no history to be predicted from, so the GP
-        // is fitted to the residuals of the others.
-        let (first, prior, future_prior) = if use_gru {
-            self.gru.update(displacements)?;
-            gru_loss = self.gru.last_loss();
-            let one_step = self.gru.one_step_predictions(displacements)?;
-            let future = self.gru.rollout(displacements, self.settings.horizon)?;
-            (
-                1,
-                Some(one_step),
-                Some(future.iter().map(|d| d / dt).collect()),
-            )
-        } else {
-            (0, None, None)
+        if !use_gru {
+            let [(px, rx), (py, ry)]: [(GpPosterior, GpFitReport); 2] =
+                constant.try_into().map_err(|_| PredictorError::ModelUnavailable)?;
+            let mean_source = if n == 0 { MeanSource::Prior } else { MeanSource::Constant };
+            return Ok(FittedModel {
+                stats: PredictorStats::new(mean_source, n, [&rx, &ry], None),
+                posteriors: [px, py],
+                future_prior: None,
+            });
+        }
+        let smoothed_x = constant[0].0.mean(times);
+        let smoothed_y = constant[1].0.mean(times);
+        let smoothed: Vec<Vector2<f64>> = (0..n)
+            .map(|k| Vector2::new(smoothed_x[k], smoothed_y[k]) * dt)
+            .collect();
+        self.gru.update(&smoothed)?;
+        // One-step predictions of displacements 1..n−1: the GP's prior mean at those times; the
+        // first displacement has no history to be predicted from.
+        let one_step = self.gru.one_step_predictions(&smoothed)?;
+        let future = self.gru.rollout(&smoothed, self.settings.horizon)?;
+        let mut fit_residual = |axis: usize| -> Result<(GpPosterior, GpFitReport), PredictorError> {
+            let prior: Vec<f64> = one_step.iter().map(|d| d[axis] / dt).collect();
+            let targets = axis_targets(axis, 1);
+            Ok(self.residual_fitters[axis].fit(&times[1..], &targets, PriorMean::Given(&prior))?)
         };
-        let train_times = &times[first..];
-        let mut fit_axis = |axis: usize| -> Result<(GpPosterior, GpFitReport), PredictorError> {
-            let targets: Vec<f64> = displacements[first..]
-                .iter()
-                .map(|d| d[axis] / dt)
-                .collect();
-            let prior_values: Option<Vec<f64>> = prior
-                .as_ref()
-                .map(|p: &Vec<Vector2<f64>>| p.iter().map(|d| d[axis] / dt).collect());
-            let prior_mean = match &prior_values {
-                Some(values) => PriorMean::Given(values),
-                None => PriorMean::FittedConstant,
-            };
-            Ok(self.fitters[axis].fit(train_times, &targets, prior_mean)?)
-        };
-        let (px, rx) = fit_axis(0)?;
-        let (py, ry) = fit_axis(1)?;
-        let mean_source = match (use_gru, n) {
-            (true, _) => MeanSource::Gru,
-            (false, 0) => MeanSource::Prior,
-            (false, _) => MeanSource::Constant,
-        };
+        let (px, rx) = fit_residual(0)?;
+        let (py, ry) = fit_residual(1)?;
         Ok(FittedModel {
+            stats: PredictorStats::new(MeanSource::Gru, n - 1, [&rx, &ry], self.gru.last_loss()),
             posteriors: [px, py],
-            future_prior,
-            stats: PredictorStats {
-                mean_source,
-                data_points: train_times.len(),
-                hyperparameters: [rx.hyperparameters, ry.hyperparameters],
-                nll: [rx.nll, ry.nll],
-                gp_iterations: rx.iterations + ry.iterations,
-                gru_loss,
-            },
+            future_prior: Some(future.iter().map(|d| d / dt).collect()),
         })
+    }
+}
+
+impl PredictorStats {
+    fn new(
+        mean_source: MeanSource,
+        data_points: usize,
+        reports: [&GpFitReport; 2],
+        gru_loss: Option<f64>,
+    ) -> Self {
+        Self {
+            mean_source,
+            data_points,
+            hyperparameters: [reports[0].hyperparameters, reports[1].hyperparameters],
+            nll: [reports[0].nll, reports[1].nll],
+            gp_iterations: reports[0].iterations + reports[1].iterations,
+            gru_loss,
+        }
     }
 }
 
@@ -201,7 +215,10 @@ impl Predictor for ObstaclePredictor {
 
     fn reset(&mut self) {
         self.window.clear();
-        self.fitters.iter_mut().for_each(GpFitter::reset);
+        self.constant_fitters
+            .iter_mut()
+            .chain(&mut self.residual_fitters)
+            .for_each(GpFitter::reset);
         self.gru.reset();
         self.fitted = None;
     }
