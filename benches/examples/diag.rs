@@ -1,42 +1,56 @@
-use leapo_core::gp::{GpFitter, GpSettings, PriorMean};
-use leapo_sim::scenario::{Scenario, obstacle_trajectories};
-use nalgebra::Vector2;
+use leapo_core::{chance::ConfidenceSchedule, predictor::Propagation};
+use leapo_sim::{
+    PredictorConfig, PredictorKind, TrackedObstacle,
+    scenario::{Scenario, obstacle_trajectories},
+};
 fn main() {
     for name in ["circle", "sine"] {
-    let s = Scenario::builtin(name).unwrap();
-    let dt = 0.1;
-    let mut by_k = vec![vec![]; 8];
-    for seed in 0..20 {
-        let tr = &obstacle_trajectories(&s, seed, 100)[0];
-        let first = (0..90).find(|&k| (tr[k] - s.reference.at(k as f64 * dt)).norm() <= 20.0).unwrap();
-        let mut fit = [GpFitter::new(GpSettings::default()).unwrap(), GpFitter::new(GpSettings::default()).unwrap()];
-        for k in first + 3..=first + 60 {
-            if (tr[k] - s.reference.at(k as f64 * dt)).norm() > 20.0 { break; }
-            let times: Vec<f64> = (first..k).map(|j| j as f64 * dt).collect();
-            let mut sm = vec![Vector2::zeros(); times.len()];
-            for a in 0..2 {
-                let y: Vec<f64> = (first..k).map(|j| (tr[j + 1][a] - tr[j][a]) / dt).collect();
-                let (post, _) = fit[a].fit(&times, &y, PriorMean::FittedConstant).unwrap();
-                let m = post.mean(&times);
-                for j in 0..times.len() { sm[j][a] = m[j] * dt; }
+        let s = Scenario::builtin(name).unwrap();
+        let mut inside = vec![(0usize, 0usize, 0.0f64); 8];
+        for seed in 0..20 {
+            let tr = &obstacle_trajectories(&s, seed, 90)[0];
+            let cfg = PredictorConfig {
+                kind: PredictorKind::Gru,
+                horizon: 8,
+                dt: 0.1,
+                propagation: Propagation::Joint,
+                confidence: ConfidenceSchedule::Constant(0.95),
+                seed,
+            };
+            let mut t = TrackedObstacle::new(cfg.build(&s.obstacles[0]).unwrap());
+            let mut age = 0;
+            for k in 0..=70 {
+                let Some(p) = t
+                    .update(k as f64 * 0.1, s.reference.at(k as f64 * 0.1), tr[k], 20.0)
+                    .unwrap()
+                else {
+                    continue;
+                };
+                let b = (age / 8).min(7);
+                age += 1;
+                for i in 0..8 {
+                    inside[b].1 += 1;
+                    if p.box_contains(i + 1, &tr[k + 1 + i]) {
+                        inside[b].0 += 1;
+                    }
+                }
+                let se: f64 = (0..8)
+                    .map(|i| (p.mean[i] - tr[k + 1 + i]).norm_squared())
+                    .sum();
+                inside[b].2 += (se / 8.0).sqrt() / 8.0;
             }
-            let n = sm.len();
-            let w = 3.min(n - 1);
-            // turn rate: mean angle change over the last w steps
-            let ang = |v: &Vector2<f64>| v.y.atan2(v.x);
-            let mut turn = 0.0;
-            for j in n - w..n { let mut d = ang(&sm[j]) - ang(&sm[j - 1]); while d > std::f64::consts::PI { d -= 2.0 * std::f64::consts::PI; } while d < -std::f64::consts::PI { d += 2.0 * std::f64::consts::PI; } turn += d / w as f64; }
-            let speed = sm[n - 1].norm();
-            let mut th = ang(&sm[n - 1]);
-            let mut p = tr[k];
-            let mut se = 0.0;
-            let mut se_cv = 0.0;
-            let mut pcv = tr[k];
-            for i in 0..8 { th += turn; p += Vector2::new(th.cos(), th.sin()) * speed; pcv += sm[n-1]; se += (p - tr[k + 1 + i]).norm_squared(); se_cv += (pcv - tr[k + 1 + i]).norm_squared(); }
-            let bucket = ((k - first) / 8).min(7);
-            by_k[bucket].push(((se / 8.0).sqrt(), (se_cv / 8.0).sqrt()));
         }
-    }
-    for (b, v) in by_k.iter().enumerate() { if v.is_empty() {continue;} let m: f64 = v.iter().map(|x| x.0).sum::<f64>() / v.len() as f64; let c: f64 = v.iter().map(|x| x.1).sum::<f64>() / v.len() as f64; println!("{name} steps since detection {}..: CTRV-smoothed {:.3}  CV-smoothed {:.3} (n={})", b * 8 + 3, m, c, v.len()); }
+        for (b, (a, n, r)) in inside.iter().enumerate() {
+            if *n > 0 {
+                println!(
+                    "{name} age {}..{}: coverage {:.3} rmse {:.3} (n={})",
+                    b * 8,
+                    b * 8 + 7,
+                    *a as f64 / *n as f64,
+                    r / (*n as f64 / 8.0) * 8.0,
+                    n / 8
+                );
+            }
+        }
     }
 }

@@ -19,10 +19,12 @@ pub struct GpHyperparameters {
 }
 
 impl Default for GpHyperparameters {
-    /// σ_f² = 1 (m/s)², ℓ = 1 s, σ² = 1 (m/s)²: the start of every first fit and the fallback start.
+    /// σ_f² = 25 (m/s)², ℓ = 1 s, σ² = 1 (m/s)²: the start of every first fit, the fallback
+    /// start, and the prior while there are too few points to fit. σ_f = 5 m/s says "it may be
+    /// moving at a few m/s in any direction", so the first boxes after a detection are wide.
     fn default() -> Self {
         Self {
-            signal_variance: 1.0,
+            signal_variance: 25.0,
             length_scale: 1.0,
             noise_variance: 1.0,
         }

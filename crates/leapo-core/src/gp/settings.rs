@@ -30,7 +30,7 @@ impl Default for GpSettings {
             bounds: GpBounds::default(),
             max_iterations: 30,
             gradient_tolerance: 1e-3,
-            min_points_to_fit: 3,
+            min_points_to_fit: 8,
         }
     }
 }

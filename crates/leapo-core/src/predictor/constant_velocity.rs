@@ -1,11 +1,12 @@
 //! Constant-velocity baseline whose variance is learned from its own past misses.
 
-use std::collections::VecDeque;
-
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::{ObservationWindow, Prediction, Predictor, PredictorError};
+use super::{
+    ObservationWindow, Prediction, Predictor, PredictorError, calibration::MissStatistics,
+    pending_predictions::PendingPredictions,
+};
 use crate::chance::ConfidenceSchedule;
 
 /// Settings of [`ConstantVelocityPredictor`].
@@ -21,7 +22,7 @@ pub struct ConstantVelocitySettings {
     pub velocity_window: usize,
     /// Past misses kept per horizon step for the variance. Default 100.
     pub error_window: usize,
-    /// Until a step has 3 recorded misses its standard deviation per axis is
+    /// Until a step has 5 recorded misses its standard deviation per axis is
     /// `prior_speed_std` · i τ: an unknown speed change of this size. Default 2 m/s.
     pub prior_speed_std: f64,
     /// γ_i for the boxes. Default constant 0.95.
@@ -71,19 +72,15 @@ impl ConstantVelocitySettings {
     }
 }
 
-/// Misses need this many samples before they replace the prior variance.
-const MIN_MISSES: usize = 3;
-
 /// p̄_i = p_t + i v̂, v̂ the mean of the latest displacements; the variance of step i is the mean
 /// squared miss of its own past i-step predictions.
 #[derive(Debug, Clone)]
 pub struct ConstantVelocityPredictor {
     settings: ConstantVelocitySettings,
     window: ObservationWindow,
-    /// Predictions not yet fully scored: (time made, means of steps 1..H).
-    pending: VecDeque<(f64, Vec<Vector2<f64>>)>,
-    /// Squared misses per step and axis, most recent last.
-    misses: Vec<VecDeque<Vector2<f64>>>,
+    /// Predictions not yet fully scored.
+    pending: PendingPredictions,
+    misses: MissStatistics,
 }
 
 impl ConstantVelocityPredictor {
@@ -95,8 +92,8 @@ impl ConstantVelocityPredictor {
         settings.validate()?;
         Ok(Self {
             window: ObservationWindow::new(settings.dt, settings.velocity_window),
-            pending: VecDeque::new(),
-            misses: vec![VecDeque::new(); settings.horizon],
+            pending: PendingPredictions::new(settings.dt, settings.horizon),
+            misses: MissStatistics::new(settings.horizon, settings.error_window),
             settings,
         })
     }
@@ -115,33 +112,16 @@ impl ConstantVelocityPredictor {
                 .collect(),
         )
     }
-
-    fn record_misses(&mut self, time: f64, position: Vector2<f64>) {
-        let (dt, h) = (self.settings.dt, self.settings.horizon);
-        for (made, means) in &self.pending {
-            let steps = (time - made) / dt;
-            let i = steps.round();
-            if (steps - i).abs() < 0.25 && i >= 1.0 && i <= h as f64 {
-                let i = i as usize;
-                let miss = position - means[i - 1];
-                let buffer = &mut self.misses[i - 1];
-                buffer.push_back(miss.component_mul(&miss));
-                if buffer.len() > self.settings.error_window {
-                    buffer.pop_front();
-                }
-            }
-        }
-        let horizon_time = (h as f64 + 0.5) * dt;
-        self.pending.retain(|(made, _)| time - made < horizon_time);
-    }
 }
 
 impl Predictor for ConstantVelocityPredictor {
     fn observe(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
         self.window.push(time, position)?;
-        self.record_misses(time, position);
+        let misses = &mut self.misses;
+        self.pending
+            .realize(time, position, |i, miss| misses.record(i, miss));
         if let Some(mean) = self.mean_now() {
-            self.pending.push_back((time, mean));
+            self.pending.push(time, mean);
         }
         Ok(())
     }
@@ -152,13 +132,10 @@ impl Predictor for ConstantVelocityPredictor {
         let s = &self.settings;
         let variance = (1..=s.horizon)
             .map(|i| {
-                let buffer = &self.misses[i - 1];
-                if buffer.len() >= MIN_MISSES {
-                    buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64
-                } else {
+                self.misses.mean_squared(i).unwrap_or_else(|| {
                     let sd = s.prior_speed_std * i as f64 * s.dt;
                     Vector2::repeat(sd * sd)
-                }
+                })
             })
             .collect();
         let times = (1..=s.horizon).map(|i| t + i as f64 * s.dt).collect();
@@ -168,7 +145,7 @@ impl Predictor for ConstantVelocityPredictor {
     fn reset(&mut self) {
         self.window.clear();
         self.pending.clear();
-        self.misses.iter_mut().for_each(VecDeque::clear);
+        self.misses.clear();
     }
 
     fn n_observations(&self) -> usize {

@@ -4,15 +4,18 @@
 //! the same [`Predictor`] trait (the GP with a constant mean is [`ObstaclePredictor`] with
 //! [`MeanFunction::Constant`]).
 
+mod calibration;
 mod constant_velocity;
 mod error;
 mod observation_window;
 mod obstacle_predictor;
+mod pending_predictions;
 mod prediction;
 mod predictor_trait;
 mod propagation;
 mod settings;
 
+pub use calibration::Calibration;
 pub use constant_velocity::{ConstantVelocityPredictor, ConstantVelocitySettings};
 pub use error::PredictorError;
 pub use observation_window::ObservationWindow;

@@ -4,7 +4,8 @@ use nalgebra::{DVector, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::{
-    MeanFunction, ObservationWindow, Prediction, Predictor, PredictorError, PredictorSettings,
+    Calibration, MeanFunction, ObservationWindow, Prediction, Predictor, PredictorError,
+    PredictorSettings, calibration::MissStatistics, pending_predictions::PendingPredictions,
 };
 use crate::{
     gp::{GpFitReport, GpFitter, GpHyperparameters, GpPosterior, PriorMean},
@@ -64,6 +65,10 @@ pub struct ObstaclePredictor {
     residual_fitters: [GpFitter; 2],
     gru: OnlineGru,
     fitted: Option<FittedModel>,
+    /// The calibrated prediction after the latest observation.
+    current: Option<Prediction>,
+    /// Past predictions and their misses (with calibration on).
+    calibration: Option<(PendingPredictions, MissStatistics)>,
 }
 
 impl ObstaclePredictor {
@@ -80,6 +85,14 @@ impl ObstaclePredictor {
             residual_fitters: [fitter.clone(), fitter],
             gru: OnlineGru::new(settings.gru.clone())?,
             fitted: None,
+            current: None,
+            calibration: match settings.calibration {
+                Calibration::Model => None,
+                Calibration::MissFloor { window } => Some((
+                    PendingPredictions::new(settings.dt, settings.horizon),
+                    MissStatistics::new(settings.horizon, window),
+                )),
+            },
             settings,
         })
     }
@@ -99,6 +112,39 @@ impl ObstaclePredictor {
         self.fitted.as_ref().map(|f| &f.stats)
     }
 
+    /// The model's prediction (before calibration) after observing `p_last` at `t_last`: the
+    /// posterior at the H future step times, propagated into positions (11).
+    fn model_prediction(
+        &self,
+        fitted: &FittedModel,
+        t_last: f64,
+        p_last: Vector2<f64>,
+    ) -> Prediction {
+        let (h, dt) = (self.settings.horizon, self.settings.dt);
+        // Displacement i (i = 1..H) starts at t + (i − 1)τ.
+        let step_times: Vec<f64> = (0..h).map(|i| t_last + i as f64 * dt).collect();
+        let mut mean = vec![p_last; h];
+        let mut variance = vec![Vector2::zeros(); h];
+        for (axis, posterior) in fitted.posteriors.iter().enumerate() {
+            let mut velocity_mean = posterior.mean(&step_times);
+            if let Some(prior) = &fitted.future_prior {
+                velocity_mean += DVector::from_iterator(h, prior.iter().map(|v| v[axis]));
+            }
+            let covariance = posterior.covariance(&step_times);
+            let noise = posterior.hyperparameters().noise_variance;
+            let (m, v) =
+                self.settings
+                    .propagation
+                    .propagate_axis(&velocity_mean, &covariance, noise, dt);
+            for i in 0..h {
+                mean[i][axis] += m[i];
+                variance[i][axis] = v[i];
+            }
+        }
+        let times = (1..=h).map(|i| t_last + i as f64 * dt).collect();
+        Prediction::new(times, mean, variance, &self.settings.confidence)
+    }
+
     fn refit(&mut self) -> Result<FittedModel, PredictorError> {
         let dt = self.settings.dt;
         let displacements = self.window.displacements();
@@ -112,13 +158,22 @@ impl ObstaclePredictor {
         let mut constant = Vec::with_capacity(2);
         for axis in 0..2 {
             let targets = axis_targets(axis, 0);
-            constant.push(self.constant_fitters[axis].fit(times, &targets, PriorMean::FittedConstant)?);
+            constant.push(self.constant_fitters[axis].fit(
+                times,
+                &targets,
+                PriorMean::FittedConstant,
+            )?);
         }
         let use_gru = self.settings.mean == MeanFunction::Gru && n >= self.settings.gru_min_points;
         if !use_gru {
-            let [(px, rx), (py, ry)]: [(GpPosterior, GpFitReport); 2] =
-                constant.try_into().map_err(|_| PredictorError::ModelUnavailable)?;
-            let mean_source = if n == 0 { MeanSource::Prior } else { MeanSource::Constant };
+            let [(px, rx), (py, ry)]: [(GpPosterior, GpFitReport); 2] = constant
+                .try_into()
+                .map_err(|_| PredictorError::ModelUnavailable)?;
+            let mean_source = if n == 0 {
+                MeanSource::Prior
+            } else {
+                MeanSource::Constant
+            };
             return Ok(FittedModel {
                 stats: PredictorStats::new(mean_source, n, [&rx, &ry], None),
                 posteriors: [px, py],
@@ -171,46 +226,32 @@ impl PredictorStats {
 impl Predictor for ObstaclePredictor {
     fn observe(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
         self.window.push(time, position)?;
+        if let Some((pending, misses)) = &mut self.calibration {
+            pending.realize(time, position, |i, miss| misses.record(i, miss));
+        }
         // A failed refit leaves no stale model behind: predict() reports the failure.
         self.fitted = None;
-        self.fitted = Some(self.refit()?);
+        self.current = None;
+        let fitted = self.refit()?;
+        let model = self.model_prediction(&fitted, time, position);
+        let prediction = match &mut self.calibration {
+            None => model,
+            Some((pending, misses)) => {
+                let variance = misses.floor(&model.variance);
+                pending.push(time, model.mean.clone());
+                Prediction::new(model.times, model.mean, variance, &self.settings.confidence)
+            }
+        };
+        self.fitted = Some(fitted);
+        self.current = Some(prediction);
         Ok(())
     }
 
     fn predict(&self) -> Result<Prediction, PredictorError> {
-        let (t_last, p_last) = self.window.last().ok_or(PredictorError::NoObservations)?;
-        let fitted = self
-            .fitted
-            .as_ref()
-            .ok_or(PredictorError::ModelUnavailable)?;
-        let (h, dt) = (self.settings.horizon, self.settings.dt);
-        // Displacement i (i = 1..H) starts at t + (i − 1)τ.
-        let step_times: Vec<f64> = (0..h).map(|i| t_last + i as f64 * dt).collect();
-        let mut mean = vec![p_last; h];
-        let mut variance = vec![Vector2::zeros(); h];
-        for (axis, posterior) in fitted.posteriors.iter().enumerate() {
-            let mut velocity_mean = posterior.mean(&step_times);
-            if let Some(prior) = &fitted.future_prior {
-                velocity_mean += DVector::from_iterator(h, prior.iter().map(|v| v[axis]));
-            }
-            let covariance = posterior.covariance(&step_times);
-            let noise = posterior.hyperparameters().noise_variance;
-            let (m, v) =
-                self.settings
-                    .propagation
-                    .propagate_axis(&velocity_mean, &covariance, noise, dt);
-            for i in 0..h {
-                mean[i][axis] += m[i];
-                variance[i][axis] = v[i];
-            }
+        if self.window.last().is_none() {
+            return Err(PredictorError::NoObservations);
         }
-        let times = (1..=h).map(|i| t_last + i as f64 * dt).collect();
-        Ok(Prediction::new(
-            times,
-            mean,
-            variance,
-            &self.settings.confidence,
-        ))
+        self.current.clone().ok_or(PredictorError::ModelUnavailable)
     }
 
     fn reset(&mut self) {
@@ -221,6 +262,11 @@ impl Predictor for ObstaclePredictor {
             .for_each(GpFitter::reset);
         self.gru.reset();
         self.fitted = None;
+        self.current = None;
+        if let Some((pending, misses)) = &mut self.calibration {
+            pending.clear();
+            misses.clear();
+        }
     }
 
     fn n_observations(&self) -> usize {

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{PredictorError, Propagation};
+use super::{Calibration, PredictorError, Propagation};
 use crate::{chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings};
 
 /// The prior mean of the GP.
@@ -35,6 +35,8 @@ pub struct PredictorSettings {
     pub propagation: Propagation,
     /// γ_i for the boxes. Default constant 0.95.
     pub confidence: ConfidenceSchedule,
+    /// How the boxes are sized from the variance. Default [`Calibration::default`].
+    pub calibration: Calibration,
     /// The hyperparameter fit.
     pub gp: GpSettings,
     /// The GRU and its online training.
@@ -51,6 +53,7 @@ impl Default for PredictorSettings {
             mean: MeanFunction::default(),
             propagation: Propagation::default(),
             confidence: ConfidenceSchedule::default(),
+            calibration: Calibration::default(),
             gp: GpSettings::default(),
             gru: GruSettings::default(),
         }
@@ -104,6 +107,14 @@ impl PredictorSettings {
                     ),
                 ));
             }
+        }
+        if let Calibration::MissFloor { window } = self.calibration
+            && window < 5
+        {
+            return Err(invalid(
+                "calibration.window",
+                format!("must keep at least 5 misses, got {window}"),
+            ));
         }
         self.confidence.validate()?;
         self.gp.validate()?;
