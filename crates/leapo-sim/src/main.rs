@@ -3,7 +3,10 @@
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use leapo_core::{chance::ConfidenceSchedule, predictor::Propagation};
+use leapo_core::{
+    chance::ConfidenceSchedule,
+    predictor::{Calibration, Propagation},
+};
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
@@ -27,6 +30,14 @@ enum PropagationArg {
     Joint,
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum CalibrationArg {
+    /// Boxes from the model variance alone (Prop. 5.1).
+    Model,
+    /// Variance floored by the predictor's own recent misses (the default).
+    MissFloor,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Prediction accuracy and calibration with the robot on its reference (no planner).
@@ -43,6 +54,9 @@ enum Command {
         /// Number of seeds (0..N).
         #[arg(long, default_value_t = 50)]
         seeds: u64,
+        /// Box calibration of the GP-based predictors.
+        #[arg(long, value_enum, default_value = "miss-floor")]
+        calibration: CalibrationArg,
         /// Confidence γ of the boxes, in (0, 1).
         #[arg(long, default_value_t = 0.95)]
         confidence: f64,
@@ -71,6 +85,7 @@ fn run(cli: Cli) -> Result<(), SimError> {
             scenario,
             predictor,
             propagation,
+            calibration,
             seeds,
             confidence,
             horizon,
@@ -92,6 +107,10 @@ fn run(cli: Cli) -> Result<(), SimError> {
                     PropagationArg::Joint => Propagation::Joint,
                 },
                 confidence: ConfidenceSchedule::Constant(confidence),
+                calibration: match calibration {
+                    CalibrationArg::Model => Calibration::Model,
+                    CalibrationArg::MissFloor => Calibration::default(),
+                },
                 seed: 0,
             };
             let report = predict_eval(&scenario, &config, seeds)?;
@@ -114,8 +133,8 @@ fn fmt(v: Option<f64>) -> String {
 
 fn print_table(r: &PredictEvalReport) {
     println!(
-        "predict-eval: scenario {}, predictor {}, propagation {}, confidence {}, {} seeds, H = {}",
-        r.scenario, r.predictor, r.propagation, r.confidence, r.seeds, r.horizon
+        "predict-eval: scenario {}, predictor {}, propagation {}, calibration {}, confidence {}, {} seeds, H = {}",
+        r.scenario, r.predictor, r.propagation, r.calibration, r.confidence, r.seeds, r.horizon
     );
     println!();
     let header: Vec<String> = TABLE_STEPS.iter().map(|k| format!("{k:>7}")).collect();

@@ -3,8 +3,8 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction, ObstaclePredictor,
-        Predictor, PredictorError, PredictorSettings, Propagation,
+        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction,
+        ObstaclePredictor, Predictor, PredictorError, PredictorSettings, Propagation,
     },
 };
 use serde::{Deserialize, Serialize};
@@ -53,6 +53,8 @@ pub struct PredictorConfig {
     pub propagation: Propagation,
     /// γ_i.
     pub confidence: ConfidenceSchedule,
+    /// Box calibration (GP-based kinds).
+    pub calibration: Calibration,
     /// Seed of the GRU's initial weights.
     pub seed: u64,
 }
@@ -70,6 +72,7 @@ impl PredictorConfig {
                 mean,
                 propagation: self.propagation,
                 confidence: self.confidence,
+                calibration: self.calibration,
                 ..PredictorSettings::default()
             };
             s.gru.seed = self.seed;

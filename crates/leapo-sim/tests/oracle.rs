@@ -35,6 +35,7 @@ fn the_oracle_is_calibrated_so_the_coverage_measure_is_right() {
         dt: scenario.dt,
         propagation: Propagation::Joint,
         confidence: ConfidenceSchedule::Constant(0.9),
+        calibration: Default::default(),
         seed: 0,
     };
     let r = predict_eval(&scenario, &config, 20).unwrap();

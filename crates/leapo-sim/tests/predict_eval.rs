@@ -12,6 +12,7 @@ fn config(kind: PredictorKind) -> PredictorConfig {
         dt: 0.1,
         propagation: Propagation::Joint,
         confidence: ConfidenceSchedule::Constant(0.95),
+        calibration: Default::default(),
         seed: 0,
     }
 }

@@ -14,8 +14,8 @@ pub struct GpFitReport {
     pub nll: f64,
     /// Quasi-Newton iterations, over both starts when the fallback ran.
     pub iterations: usize,
-    /// Whether the projected-gradient test was met (false: stopped on the iteration limit or
-    /// because no descent step could be found).
+    /// Whether the projected-gradient test was met or the NLL stopped decreasing (false:
+    /// stopped on the iteration limit or because no descent step could be found).
     pub converged: bool,
     /// Whether the fallback start ([`GpSettings::initial`]) was also tried.
     pub used_fallback: bool,
@@ -26,6 +26,9 @@ pub struct GpFitReport {
 pub struct GpFitter {
     settings: GpSettings,
     last: Option<GpHyperparameters>,
+    /// The quasi-Newton inverse-Hessian estimate at the last fit: the NLL surface moves little
+    /// between measurements, so the next fit starts with its curvature as well as its position.
+    last_inverse_hessian: Option<[[f64; 3]; 3]>,
 }
 
 struct Minimum {
@@ -33,6 +36,7 @@ struct Minimum {
     f: f64,
     iterations: usize,
     converged: bool,
+    inverse_hessian: [[f64; 3]; 3],
 }
 
 impl GpFitter {
@@ -45,6 +49,7 @@ impl GpFitter {
         Ok(Self {
             settings,
             last: None,
+            last_inverse_hessian: None,
         })
     }
 
@@ -61,6 +66,7 @@ impl GpFitter {
     /// Forgets the warm start.
     pub fn reset(&mut self) {
         self.last = None;
+        self.last_inverse_hessian = None;
     }
 
     /// Fits the hyperparameters to `(times, targets)` and returns the conditioned posterior.
@@ -93,13 +99,18 @@ impl GpFitter {
         let objective = |x: &[f64; 3]| {
             negative_log_marginal_likelihood(times, targets, prior, &GpHyperparameters::from_log(x))
         };
-        let mut best = self.minimize(&objective, self.settings.bounds.clamp(start).to_log())?;
+        let warm_curvature = self.last_inverse_hessian.unwrap_or_else(identity);
+        let mut best = self.minimize(
+            &objective,
+            self.settings.bounds.clamp(start).to_log(),
+            warm_curvature,
+        )?;
         let mut used_fallback = false;
         if self.last.is_some() {
             let fallback = self.settings.bounds.clamp(self.settings.initial).to_log();
             if !best.converged || objective(&fallback)?.nll < best.f {
                 used_fallback = true;
-                let other = self.minimize(&objective, fallback)?;
+                let other = self.minimize(&objective, fallback, identity())?;
                 let iterations = best.iterations + other.iterations;
                 if other.f < best.f {
                     best = other;
@@ -109,6 +120,7 @@ impl GpFitter {
         }
         let hyperparameters = GpHyperparameters::from_log(&best.x);
         self.last = Some(hyperparameters);
+        self.last_inverse_hessian = Some(best.inverse_hessian);
         let posterior = GpPosterior::new(times, targets, prior, hyperparameters)?;
         let report = GpFitReport {
             hyperparameters,
@@ -125,6 +137,7 @@ impl GpFitter {
         &self,
         objective: &impl Fn(&[f64; 3]) -> Result<super::NllEvaluation, GpError>,
         x0: [f64; 3],
+        inverse_hessian: [[f64; 3]; 3],
     ) -> Result<Minimum, GpError> {
         // Largest step per coordinate in log space: a factor e² per iteration.
         const MAX_STEP: f64 = 2.0;
@@ -134,7 +147,7 @@ impl GpFitter {
         let mut x = project(x0);
         let first = objective(&x)?;
         let (mut f, mut g) = (first.nll, first.gradient);
-        let mut inv_hessian = identity();
+        let mut inv_hessian = inverse_hessian;
         for iteration in 0..self.settings.max_iterations {
             // A coordinate at a bound whose gradient pushes outwards is held there.
             let free: [bool; 3] = std::array::from_fn(|i| {
@@ -150,6 +163,7 @@ impl GpFitter {
                     f,
                     iterations: iteration,
                     converged: true,
+                    inverse_hessian: inv_hessian,
                 });
             }
             let mut d = descent_direction(&inv_hessian, &g, &free);
@@ -181,23 +195,40 @@ impl GpFitter {
                     f,
                     iterations: iteration,
                     converged: false,
+                    inverse_hessian: identity(),
                 });
             };
             let s: [f64; 3] = std::array::from_fn(|i| x_new[i] - x[i]);
             let y: [f64; 3] = std::array::from_fn(|i| e.gradient[i] - g[i]);
             bfgs_update(&mut inv_hessian, &s, &y);
+            let decrease = f - e.nll;
             x = x_new;
             f = e.nll;
             g = e.gradient;
+            // A flat direction (ℓ once σ_f² sits at its lower bound, say) keeps the gradient test
+            // from ever firing while the NLL no longer moves: that is converged too.
+            if decrease <= FUNCTION_TOLERANCE * f.abs().max(1.0) {
+                return Ok(Minimum {
+                    x,
+                    f,
+                    iterations: iteration + 1,
+                    converged: true,
+                    inverse_hessian: inv_hessian,
+                });
+            }
         }
         Ok(Minimum {
             x,
             f,
             iterations: self.settings.max_iterations,
             converged: false,
+            inverse_hessian: inv_hessian,
         })
     }
 }
+
+/// Relative NLL decrease per iteration below which the fit counts as converged.
+const FUNCTION_TOLERANCE: f64 = 1e-7;
 
 fn identity() -> [[f64; 3]; 3] {
     [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]

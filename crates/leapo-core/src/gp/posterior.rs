@@ -101,7 +101,24 @@ fn factorize(a: DMatrix<f64>) -> Result<(Cholesky<f64, Dyn>, f64), GpError> {
     })
 }
 
+/// L⁻¹ for a lower-triangular `l` with a positive diagonal (only its lower triangle is read).
+fn lower_triangular_inverse(l: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = l.nrows();
+    let mut inv = DMatrix::zeros(n, n);
+    for j in 0..n {
+        inv[(j, j)] = 1.0 / l[(j, j)];
+        for i in j + 1..n {
+            let s: f64 = (j..i).map(|k| l[(i, k)] * inv[(k, j)]).sum();
+            inv[(i, j)] = -s / l[(i, i)];
+        }
+    }
+    inv
+}
+
 /// The kernel matrix K_tt and, when asked for, ∂K_tt/∂log ℓ.
+///
+/// On a uniform time grid (the usual case: one observation per period) K_tt is Toeplitz, so each
+/// lag's value is computed once instead of once per pair.
 fn kernel_matrices(
     times: &[f64],
     h: &GpHyperparameters,
@@ -111,9 +128,24 @@ fn kernel_matrices(
     let kernel = h.kernel();
     let mut k = DMatrix::zeros(n, n);
     let mut dk = DMatrix::zeros(if with_length_derivative { n } else { 0 }, n);
+    let step = if n > 1 { times[1] - times[0] } else { 0.0 };
+    let uniform = times
+        .windows(2)
+        .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step.abs());
+    let lags: Vec<(f64, f64)> = if uniform {
+        (0..n)
+            .map(|lag| kernel.eval_with_log_length_derivative(lag as f64 * step, 0.0))
+            .collect()
+    } else {
+        Vec::new()
+    };
     for j in 0..n {
         for i in j..n {
-            let (kij, dl) = kernel.eval_with_log_length_derivative(times[i], times[j]);
+            let (kij, dl) = if uniform {
+                lags[i - j]
+            } else {
+                kernel.eval_with_log_length_derivative(times[i], times[j])
+            };
             k[(i, j)] = kij;
             k[(j, i)] = kij;
             if with_length_derivative {
@@ -181,13 +213,24 @@ pub fn negative_log_marginal_likelihood(
     let (kse, dkl) = kernel_matrices(times, hyperparameters, true);
     let c = condition(&kse, targets, prior, hyperparameters.noise_variance)?;
     let nll = nll_of(&c);
-    // ∂NLL/∂θ = ½ tr((K⁻¹ − ααᵀ) ∂K/∂θ).
-    let w = c.factor.inverse() - &c.alpha * c.alpha.transpose();
-    let gradient = [
-        0.5 * w.dot(&kse),
-        0.5 * w.dot(&dkl),
-        0.5 * hyperparameters.noise_variance * w.trace(),
-    ];
+    // ∂NLL/∂θ = ½ tr((K⁻¹ − ααᵀ) ∂K/∂θ), summed over the lower triangle (everything is
+    // symmetric) with K⁻¹ = L⁻ᵀL⁻¹ formed from L⁻¹: a third of the work of a general inverse.
+    let n = targets.len();
+    let l_inv = lower_triangular_inverse(c.factor.l_dirty());
+    let alpha = &c.alpha;
+    let mut gradient = [0.0; 3];
+    for j in 0..n {
+        for i in j..n {
+            let k_inv_ij: f64 = (i..n).map(|k| l_inv[(k, i)] * l_inv[(k, j)]).sum();
+            let w = k_inv_ij - alpha[i] * alpha[j];
+            let weight = if i == j { 0.5 } else { 1.0 };
+            gradient[0] += weight * w * kse[(i, j)];
+            gradient[1] += weight * w * dkl[(i, j)];
+            if i == j {
+                gradient[2] += 0.5 * hyperparameters.noise_variance * w;
+            }
+        }
+    }
     Ok(NllEvaluation { nll, gradient })
 }
 

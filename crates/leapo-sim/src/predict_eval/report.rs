@@ -44,6 +44,8 @@ pub struct PredictEvalReport {
     pub predictor: String,
     /// `independent` or `joint`.
     pub propagation: String,
+    /// `model` or `miss_floor`.
+    pub calibration: String,
     /// γ.
     pub confidence: f64,
     /// Seeds run (0..seeds).
@@ -101,6 +103,11 @@ impl PredictEvalReport {
             propagation: match config.propagation {
                 leapo_core::predictor::Propagation::Independent => "independent",
                 leapo_core::predictor::Propagation::Joint => "joint",
+            }
+            .to_string(),
+            calibration: match config.calibration {
+                leapo_core::predictor::Calibration::Model => "model",
+                leapo_core::predictor::Calibration::MissFloor { .. } => "miss_floor",
             }
             .to_string(),
             confidence: config.confidence.at(1, config.horizon),

@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Runs `leapo-sim predict-eval --json` over scenarios, predictors, propagations and calibrations
+and prints the README's prediction tables (markdown). Usage:
+
+    cargo build --release -p leapo-sim && python3 scripts/prediction-table.py --seeds 50
+"""
+import argparse
+import json
+import subprocess
+
+BIN = "target/release/leapo-sim"
+
+
+def run(scenario, predictor, propagation, calibration, seeds):
+    out = subprocess.run(
+        [BIN, "predict-eval", "--scenario", scenario, "--predictor", predictor,
+         "--propagation", propagation, "--calibration", calibration, "--seeds", str(seeds), "--json"],
+        check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def fmt(v, digits=2):
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seeds", type=int, default=50)
+    args = ap.parse_args()
+    print(f"Table I, scenario circle, {args.seeds} seeds (RMSE [m] at step k, mean over seeds):\n")
+    print("| predictor | 10 | 20 | 30 | 40 | 50 | mean of the five | mean over all steps |")
+    print("|---|---|---|---|---|---|---|---|")
+    print("| paper: GP (one run) | 0.74 | 1.66 | 1.06 | 2.1 | 0.53 | 1.22 | |")
+    print("| paper: GP+RNN (one run) | 0.74 | 0.41 | 0.46 | 0.27 | 0.24 | 0.42 | |")
+    for p in ["gru", "gp", "cv", "oracle"]:
+        r = run("circle", p, "joint", "miss-floor", args.seeds)
+        cells = " | ".join(fmt(r["rmse_at"][k]) for k in ["10", "20", "30", "40", "50"])
+        print(f"| {p} | {cells} | {fmt(r['rmse_at_mean'])} | {fmt(r['rmse_mean'])} |")
+    print(f"\nCoverage of the 95% boxes ({args.seeds} seeds); update = observe + predict, median / p99 [µs]:\n")
+    print("| scenario | predictor | propagation | calibration | coverage | step 1 | step 8 | RMSE mean | update µs |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for s in ["circle", "sine", "two"]:
+        for p in ["gru", "gp", "cv", "oracle"]:
+            combos = [("joint", "miss-floor"), ("independent", "miss-floor"), ("joint", "model"), ("independent", "model")]
+            if p in ("cv", "oracle"):
+                combos = [("joint", "miss-floor")]
+            for prop, cal in combos:
+                r = run(s, p, prop, cal, args.seeds)
+                shown_prop = prop if p in ("gru", "gp") else "-"
+                shown_cal = cal if p in ("gru", "gp") else ("own misses" if p == "cv" else "exact")
+                u = r["update_us"]
+                print(f"| {s} | {p} | {shown_prop} | {shown_cal} | {fmt(r['coverage'], 3)} | "
+                      f"{fmt(r['coverage_by_step'][0], 3)} | {fmt(r['coverage_by_step'][-1], 3)} | "
+                      f"{fmt(r['rmse_mean'])} | {u['median']:.0f} / {u['p99']:.0f} |")
+
+
+if __name__ == "__main__":
+    main()
