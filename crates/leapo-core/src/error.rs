@@ -1,6 +1,9 @@
 //! The crate's error type, composed of the module errors.
 
-use crate::{chance::ChanceError, gp::GpError, gru::GruError, predictor::PredictorError};
+use crate::{
+    chance::ChanceError, gp::GpError, gru::GruError, planner::PlannerError,
+    predictor::PredictorError, robot::RobotError,
+};
 
 /// Any error of leapo-core.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -17,4 +20,10 @@ pub enum Error {
     /// From the predictor module.
     #[error(transparent)]
     Predictor(#[from] PredictorError),
+    /// From the robot model.
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    /// From the planner.
+    #[error(transparent)]
+    Planner(#[from] PlannerError),
 }

@@ -3,13 +3,16 @@
 //! The LEAP-O method: online-learned, uncertainty-aware prediction of moving obstacles
 //! (Gaussian processes whose mean is a GRU) and chance-constrained trajectory planning.
 //!
-//! Data flows one way: observations → [`predictor`] → inflated obstacles → planner → plan.
+//! Data flows one way: observations → [`predictor`] → [`chance::InflatedObstacle`]s →
+//! [`planner`] → plan.
 //! This crate does no I/O, prints nothing and holds no global state.
 
 pub mod chance;
 mod error;
 pub mod gp;
 pub mod gru;
+pub mod planner;
 pub mod predictor;
+pub mod robot;
 
 pub use error::Error;

@@ -3,4 +3,6 @@
 mod chance;
 mod gp;
 mod gru;
+mod planner;
 mod predictor;
+mod robot;

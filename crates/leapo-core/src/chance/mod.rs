@@ -6,8 +6,10 @@
 
 mod confidence_schedule;
 mod error;
+mod inflated_obstacle;
 mod inflation;
 
 pub use confidence_schedule::ConfidenceSchedule;
 pub use error::ChanceError;
+pub use inflated_obstacle::InflatedObstacle;
 pub use inflation::{box_half_width, box_quantile, standard_normal_quantile};

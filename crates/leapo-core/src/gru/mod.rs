@@ -10,10 +10,12 @@ mod adam;
 mod error;
 mod network;
 mod online_gru;
+mod representation;
 mod settings;
 
 pub use adam::Adam;
 pub use error::GruError;
 pub use network::{BpttWorkspace, GruNetwork, ParamLayout};
 pub use online_gru::OnlineGru;
+pub use representation::Representation;
 pub use settings::{GruSettings, MAX_WIDTH};

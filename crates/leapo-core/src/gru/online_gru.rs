@@ -6,6 +6,7 @@ use nalgebra::Vector2;
 use super::adam::Adam;
 use super::error::GruError;
 use super::network::{BpttWorkspace, GruNetwork};
+use super::representation::Encoding;
 use super::settings::GruSettings;
 
 /// Weight α of the current window in the scale update s ← s + α (s_window − s):
@@ -16,14 +17,6 @@ const SCALE_TRACKING: f64 = 0.05;
 /// A training loss (normalised units) above this counts as divergence:
 /// with inputs of order 1 it means errors of ~1000 scales.
 const DIVERGENCE_LOSS: f64 = 1e6;
-
-/// Number of latest displacements whose mean sets the heading φ of the
-/// network's frame.
-const HEADING_STEPS: usize = 5;
-
-/// Largest normalised output magnitude returned; a last guard so that even
-/// a badly trained network never yields an infinite or NaN prediction.
-const OUTPUT_LIMIT: f64 = 1e3;
 
 /// A GRU mean function for obstacle motion, trained online.
 ///
@@ -36,12 +29,8 @@ const OUTPUT_LIMIT: f64 = 1e3;
 /// `min_scale` so a standing obstacle gives s > 0. Before the first
 /// update, predictions use the RMS of the displacements they are given.
 ///
-/// With `heading_frame` (the default) each call also rotates its
-/// displacements by −φ, φ being the direction of the mean of the last 5 of
-/// them, and rotates predictions back: a turning obstacle then presents the
-/// same picture at every update, so warm-started training accumulates
-/// instead of chasing ever new directions. On the circle test this halved
-/// the rollout error.
+/// The network sees the displacements in a [`Representation`] chosen in the
+/// settings (see there for what each does and what it measured).
 #[derive(Debug, Clone)]
 pub struct OnlineGru {
     settings: GruSettings,
@@ -139,13 +128,11 @@ impl OnlineGru {
             None => window,
         };
         self.scale = Some(s);
-        let frame = self.frame(displacements, s);
+        let encoded = self.encoding(displacements, s).encode(displacements);
         self.inputs.clear();
-        self.inputs
-            .extend(displacements[..n - 1].iter().map(|z| frame.normalise(z)));
+        self.inputs.extend_from_slice(&encoded[..n - 1]);
         self.targets.clear();
-        self.targets
-            .extend(displacements[1..].iter().map(|z| frame.normalise(z)));
+        self.targets.extend_from_slice(&encoded[1..]);
 
         for _ in 0..self.settings.epochs_per_update {
             let loss = self.network.loss_and_gradient_in(
@@ -182,13 +169,14 @@ impl OnlineGru {
         let Some((_, history)) = displacements.split_last() else {
             return Ok(Vec::new());
         };
-        let frame = self.frame(displacements, self.scale_for(displacements));
-        let inputs: Vec<_> = history.iter().map(|z| frame.normalise(z)).collect();
+        let encoding = self.encoding(displacements, self.scale_for(displacements));
+        let inputs = encoding.encode(history);
         Ok(self
             .network
             .forward(&inputs)
             .iter()
-            .map(|y| frame.denormalise(y))
+            .zip(history)
+            .map(|(y, previous)| encoding.decode_next(previous, y))
             .collect())
     }
 
@@ -203,13 +191,20 @@ impl OnlineGru {
         steps: usize,
     ) -> Result<Vec<Vector2<f64>>, GruError> {
         check_finite(displacements)?;
-        let frame = self.frame(displacements, self.scale_for(displacements));
-        let history: Vec<_> = displacements.iter().map(|z| frame.normalise(z)).collect();
+        let Some(&last) = displacements.last() else {
+            return Ok(Vec::new());
+        };
+        let encoding = self.encoding(displacements, self.scale_for(displacements));
+        let history = encoding.encode(displacements);
+        let mut previous = last;
         Ok(self
             .network
             .rollout(&history, steps)
             .iter()
-            .map(|y| frame.denormalise(y))
+            .map(|y| {
+                previous = encoding.decode_next(&previous, y);
+                previous
+            })
             .collect())
     }
 
@@ -232,17 +227,8 @@ impl OnlineGru {
         self.recoveries += 1;
     }
 
-    fn frame(&self, displacements: &[Vector2<f64>], scale: f64) -> Frame {
-        let heading = if self.settings.heading_frame {
-            let recent = &displacements[displacements.len().saturating_sub(HEADING_STEPS)..];
-            let mean: Vector2<f64> = recent.iter().sum();
-            // atan2(0, 0) = 0: no motion, no rotation.
-            mean.y.atan2(mean.x)
-        } else {
-            0.0
-        };
-        let (sin, cos) = heading.sin_cos();
-        Frame { scale, cos, sin }
+    fn encoding(&self, displacements: &[Vector2<f64>], scale: f64) -> Encoding {
+        Encoding::new(self.settings.representation, displacements, scale)
     }
 
     fn scale_for(&self, displacements: &[Vector2<f64>]) -> f64 {
@@ -272,36 +258,4 @@ fn rms(displacements: &[Vector2<f64>]) -> f64 {
     }
     (displacements.iter().map(|z| z.norm_squared()).sum::<f64>() / displacements.len() as f64)
         .sqrt()
-}
-
-/// The map between metres per step and the network's units: divide by the
-/// scale s and rotate by −φ, where φ is the heading (0 when the heading
-/// frame is off).
-struct Frame {
-    scale: f64,
-    cos: f64,
-    sin: f64,
-}
-
-impl Frame {
-    fn normalise(&self, z: &Vector2<f64>) -> Vector2<f64> {
-        Vector2::new(
-            self.cos * z.x + self.sin * z.y,
-            self.cos * z.y - self.sin * z.x,
-        ) / self.scale
-    }
-
-    /// Back to metres per step, with non-finite values mapped to 0 and the
-    /// rest clamped to ±[`OUTPUT_LIMIT`], so no NaN or infinity escapes.
-    fn denormalise(&self, y: &Vector2<f64>) -> Vector2<f64> {
-        let guard = |v: f64| {
-            if v.is_finite() {
-                v.clamp(-OUTPUT_LIMIT, OUTPUT_LIMIT) * self.scale
-            } else {
-                0.0
-            }
-        };
-        let (x, y) = (guard(y.x), guard(y.y));
-        Vector2::new(self.cos * x - self.sin * y, self.sin * x + self.cos * y)
-    }
 }

@@ -1,6 +1,7 @@
 //! Settings of the online GRU trainer.
 
 use super::error::GruError;
+use super::representation::Representation;
 
 /// Largest accepted `hidden` or `dense` width; guards against absurd
 /// allocations from a mistyped configuration.
@@ -33,12 +34,9 @@ pub struct GruSettings {
     /// seeds: mean table RMSE 0.98 m against 1.08 m without); on raw noisy
     /// displacements the skip passes the noise through and is worse.
     pub residual: bool,
-    /// Rotate displacements into the frame of the obstacle's heading (the
-    /// direction of the mean of its last 5 displacements) before the network
-    /// sees them, so a turning obstacle looks the same at every update and
-    /// the network need not generalise to directions it has not seen.
-    /// Default `true`.
-    pub heading_frame: bool,
+    /// The coordinates the network reads and predicts in. Default
+    /// [`Representation::HeadingFrame`].
+    pub representation: Representation,
     /// Floor of the normalisation scale s, in metres per step; keeps s > 0
     /// for a standing obstacle. Default 1e-3.
     pub min_scale: f64,
@@ -54,7 +52,7 @@ impl Default for GruSettings {
             gradient_clip: 1.0,
             seed: 0,
             residual: true,
-            heading_frame: true,
+            representation: Representation::SpeedTurn,
             min_scale: 1e-3,
         }
     }

@@ -3,7 +3,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::chance::{ConfidenceSchedule, box_half_width};
+use crate::chance::{ConfidenceSchedule, InflatedObstacle, box_half_width};
 
 /// An obstacle-centre prediction over the horizon: step i = 1..H is at index i − 1.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,6 +51,15 @@ impl Prediction {
     /// Whether the horizon is empty.
     pub fn is_empty(&self) -> bool {
         self.mean.is_empty()
+    }
+
+    /// The obstacle the planner must avoid: these boxes grown by the disc `radius` c_r.
+    pub fn inflate(&self, radius: f64) -> InflatedObstacle {
+        InflatedObstacle {
+            centers: self.mean.clone(),
+            half_widths: self.half_widths.clone(),
+            radius,
+        }
     }
 
     /// Whether `position` lies in the box of step `i` (1-based).

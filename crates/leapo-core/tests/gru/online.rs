@@ -1,6 +1,6 @@
 //! The online trainer's contract.
 
-use leapo_core::gru::{GruError, GruNetwork, GruSettings, OnlineGru};
+use leapo_core::gru::{GruError, GruNetwork, GruSettings, OnlineGru, Representation};
 use nalgebra::Vector2;
 
 fn arc(len: usize) -> Vec<Vector2<f64>> {
@@ -114,7 +114,7 @@ fn rollout_starts_with_the_next_one_step_prediction() {
     // Without the heading frame (which depends on the latest displacements)
     // the frame is the same for a window and its extension.
     let settings = GruSettings {
-        heading_frame: false,
+        representation: Representation::Cartesian,
         ..GruSettings::default()
     };
     let mut gru = OnlineGru::new(settings).expect("valid settings");
@@ -127,26 +127,46 @@ fn rollout_starts_with_the_next_one_step_prediction() {
 }
 
 #[test]
-fn heading_frame_makes_predictions_rotation_equivariant() {
+fn heading_frame_and_speed_turn_make_predictions_rotation_equivariant() {
     let (sin, cos) = 1.3_f64.sin_cos();
     let rotate = |z: &Vector2<f64>| Vector2::new(cos * z.x - sin * z.y, sin * z.x + cos * z.y);
     let data = arc(30);
     let rotated: Vec<_> = data.iter().map(rotate).collect();
-    let (mut a, mut b) = (trainer(), trainer());
-    for n in 9..=data.len() {
-        a.update(&data[..n]).expect("finite data");
-        b.update(&rotated[..n]).expect("finite data");
-    }
-    let (ra, rb) = (
-        a.rollout(&data, 8).expect("finite"),
-        b.rollout(&rotated, 8).expect("finite"),
-    );
-    for (x, y) in ra.iter().zip(&rb) {
-        assert!((rotate(x) - y).norm() < 1e-9, "{x} rotated vs {y}");
+    for representation in [Representation::HeadingFrame, Representation::SpeedTurn] {
+        let settings = GruSettings {
+            representation,
+            ..GruSettings::default()
+        };
+        let (mut a, mut b) = (
+            OnlineGru::new(settings.clone()).expect("valid"),
+            OnlineGru::new(settings).expect("valid"),
+        );
+        for n in 9..=data.len() {
+            a.update(&data[..n]).expect("finite data");
+            b.update(&rotated[..n]).expect("finite data");
+        }
+        let (ra, rb) = (
+            a.rollout(&data, 8).expect("finite"),
+            b.rollout(&rotated, 8).expect("finite"),
+        );
+        for (x, y) in ra.iter().zip(&rb) {
+            // Speed-turn features go through atan2, whose last-bit rounding differs with the
+            // rotation and is amplified by training (seen: 3e-6 to 1.2e-5 m, build to build);
+            // a representation that is not equivariant is off by tenths of a metre.
+            let tolerance = match representation {
+                Representation::SpeedTurn => 1e-3,
+                _ => 1e-9,
+            };
+            let error = (rotate(x) - y).norm();
+            assert!(
+                error < tolerance,
+                "{representation:?}: rotated prediction off by {error:e}"
+            );
+        }
     }
     // Without the frame the network sees different numbers and disagrees.
     let off = GruSettings {
-        heading_frame: false,
+        representation: Representation::Cartesian,
         ..GruSettings::default()
     };
     let (mut a, mut b) = (

@@ -1,0 +1,339 @@
+use serde::{Deserialize, Serialize};
+
+use super::PlannerError;
+use crate::robot::{BicycleModel, RobotShape};
+
+/// The risk cost ℓ(α) of (19a) on each margin α_ij (the clearance the plan keeps to obstacle j
+/// at step i, beyond its inflated box and radius), and the range α may take.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum RiskCost {
+    /// ℓ(α) = −w α with α ∈ [α_min, α_max] (the reference code: w = 10, α ∈ [2, 10]). It pays
+    /// the robot for every metre of clearance up to α_max, so it trades tracking for distance
+    /// even when the obstacle is no threat.
+    Linear {
+        /// Reward w per metre of margin, >= 0.
+        weight: f64,
+        /// Required margin α_min \[m\] (a hard bound, softened only by the L1 slack).
+        alpha_min: f64,
+        /// Margin above which there is no further reward \[m\], > α_min.
+        alpha_max: f64,
+    },
+    /// ℓ(α) = w max(0, α_d − α)², with α ∈ [α_min, α_d]: a quadratic penalty on the margin falling
+    /// short of a desired clearance α_d, and nothing for clearance beyond it.
+    Hinge {
+        /// Weight w, >= 0.
+        weight: f64,
+        /// Desired clearance α_d \[m\], > α_min.
+        desired: f64,
+        /// Required margin α_min \[m\] (a hard bound, softened only by the L1 slack).
+        alpha_min: f64,
+    },
+}
+
+impl RiskCost {
+    /// The range [lower, upper] of α.
+    pub fn bounds(&self) -> (f64, f64) {
+        match *self {
+            Self::Linear {
+                alpha_min,
+                alpha_max,
+                ..
+            } => (alpha_min, alpha_max),
+            Self::Hinge {
+                desired, alpha_min, ..
+            } => (alpha_min, desired),
+        }
+    }
+
+    /// ℓ(α).
+    pub fn value(&self, alpha: f64) -> f64 {
+        match *self {
+            Self::Linear { weight, .. } => -weight * alpha,
+            Self::Hinge {
+                weight, desired, ..
+            } => weight * (desired - alpha).max(0.0).powi(2),
+        }
+    }
+
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// [`PlannerError::InvalidConfig`] naming the bad field.
+    pub fn validate(&self) -> Result<(), PlannerError> {
+        let (weight, lo, hi, hi_name) = match *self {
+            Self::Linear {
+                weight,
+                alpha_min,
+                alpha_max,
+            } => (weight, alpha_min, alpha_max, "risk.alpha_max"),
+            Self::Hinge {
+                weight,
+                desired,
+                alpha_min,
+            } => (weight, alpha_min, desired, "risk.desired"),
+        };
+        finite_nonneg("risk.weight", weight)?;
+        if !lo.is_finite() {
+            return Err(bad("risk.alpha_min", lo, "must be finite"));
+        }
+        if !(hi.is_finite() && hi > lo) {
+            return Err(bad(hi_name, hi, "must be finite and > risk.alpha_min"));
+        }
+        Ok(())
+    }
+}
+
+/// Settings of the sequential convex program.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ScpSettings {
+    /// Most convex subproblems per plan (default 15).
+    pub max_iterations: usize,
+    /// Trust radius of the very first plan (default 1). The radius is dimensionless: a variable
+    /// may move by radius x its scale per iteration (x, y: 1 m; θ: 0.2 rad; v: 1 m/s;
+    /// β: 0.2 rad; e: 1 m/s²). Later plans start from the previous plan's final radius.
+    pub trust_init: f64,
+    /// Smallest trust radius; below it the SCP stops as stalled (default 1e-3).
+    pub trust_min: f64,
+    /// Largest trust radius (default 8).
+    pub trust_max: f64,
+    /// Weight ρ of the L1 penalty on the collision-row slacks, per metre (default 1e3). It must
+    /// exceed the collision rows' multipliers for the penalty to be exact.
+    pub slack_penalty: f64,
+    /// Smallest ratio of actual to predicted merit decrease for a step to be accepted (default 0.1).
+    pub accept_ratio: f64,
+    /// Stop when the predicted decrease is below tol_decrease x (1 + |merit|) (default 1e-3;
+    /// measured: 1e-4 costs 50% more iterations for under 1 cm of tracking).
+    pub tol_decrease: f64,
+    /// Stop after an accepted step whose scaled size is below this (default 1e-2: 2 mrad of
+    /// steering, 1 cm/s² of acceleration).
+    pub tol_step: f64,
+    /// A margin shortfall up to this counts as feasible \[m\] (default 1e-4).
+    pub tol_violation: f64,
+    /// Wall-time budget per plan \[ms\] (default 50); checked before each subproblem.
+    pub time_budget_ms: f64,
+    /// Add the dynamics' curvature, weighted by the subproblem's multipliers of the dynamics rows
+    /// and projected to positive semidefinite, to the subproblem's quadratic cost (default true).
+    pub second_order: bool,
+    /// Clarabel's interior-point iteration cap per subproblem (default 50). Setting it to 1
+    /// makes every subproblem fail, which exercises the fallback.
+    pub solver_max_iter: u32,
+    /// Clarabel's gap and feasibility tolerances (default 1e-6).
+    pub solver_tolerance: f64,
+}
+
+impl Default for ScpSettings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 15,
+            trust_init: 1.0,
+            trust_min: 1e-3,
+            trust_max: 8.0,
+            slack_penalty: 1e3,
+            accept_ratio: 0.1,
+            tol_decrease: 1e-3,
+            tol_step: 1e-2,
+            tol_violation: 1e-4,
+            time_budget_ms: 50.0,
+            second_order: true,
+            solver_max_iter: 50,
+            solver_tolerance: 1e-6,
+        }
+    }
+}
+
+impl ScpSettings {
+    /// Checks the settings.
+    ///
+    /// # Errors
+    /// [`PlannerError::InvalidConfig`] naming the bad field.
+    pub fn validate(&self) -> Result<(), PlannerError> {
+        if self.max_iterations == 0 {
+            return Err(bad("scp.max_iterations", 0.0, "must be >= 1"));
+        }
+        finite_pos("scp.trust_min", self.trust_min)?;
+        if !(self.trust_max.is_finite() && self.trust_max >= self.trust_min) {
+            return Err(bad(
+                "scp.trust_max",
+                self.trust_max,
+                "must be finite and >= scp.trust_min",
+            ));
+        }
+        if !(self.trust_init >= self.trust_min && self.trust_init <= self.trust_max) {
+            return Err(bad(
+                "scp.trust_init",
+                self.trust_init,
+                "must be in [scp.trust_min, scp.trust_max]",
+            ));
+        }
+        finite_pos("scp.slack_penalty", self.slack_penalty)?;
+        if !(self.accept_ratio > 0.0 && self.accept_ratio < 1.0) {
+            return Err(bad(
+                "scp.accept_ratio",
+                self.accept_ratio,
+                "must be in (0, 1)",
+            ));
+        }
+        finite_nonneg("scp.tol_decrease", self.tol_decrease)?;
+        finite_nonneg("scp.tol_step", self.tol_step)?;
+        finite_nonneg("scp.tol_violation", self.tol_violation)?;
+        if self.time_budget_ms.is_nan() || self.time_budget_ms <= 0.0 {
+            return Err(bad(
+                "scp.time_budget_ms",
+                self.time_budget_ms,
+                "must be > 0",
+            ));
+        }
+        if self.solver_max_iter == 0 {
+            return Err(bad("scp.solver_max_iter", 0.0, "must be >= 1"));
+        }
+        if !(self.solver_tolerance.is_finite()
+            && self.solver_tolerance > 0.0
+            && self.solver_tolerance < 1.0)
+        {
+            return Err(bad(
+                "scp.solver_tolerance",
+                self.solver_tolerance,
+                "must be in (0, 1)",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Planner configuration: horizon, robot, cost weights, risk cost and SCP settings.
+///
+/// The cost of (19a) is Σ_i (p_i − r_i)ᵀ Q (p_i − r_i) + Σ_i u_iᵀ R u_i
+/// + Σ_i (u_{i+1} − u_i)ᵀ R_d (u_{i+1} − u_i) + Σ_ij ℓ(α_ij), with diagonal Q, R, R_d.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PlannerConfig {
+    /// Horizon H, steps (default 8).
+    pub horizon: usize,
+    /// Step τ \[s\] (default 0.1).
+    pub dt: f64,
+    /// Robot dynamics and bounds (default: the paper's robot).
+    pub model: BicycleModel,
+    /// Robot footprint (default: the paper's 5 m x 2 m rectangle).
+    pub shape: RobotShape,
+    /// Diagonal of Q, (x, y) (default (1, 1)).
+    pub tracking_weight: [f64; 2],
+    /// Diagonal of R, (steer, accel) (default (0.1, 0.01)): keeps the last inputs, which no
+    /// tracked position depends on, determined.
+    pub input_weight: [f64; 2],
+    /// Diagonal of R_d, (steer, accel) (default (1, 0.1)).
+    pub input_rate_weight: [f64; 2],
+    /// R_d used instead of `input_rate_weight` when there is no obstacle (default `None`: the
+    /// same). The reference NLP smooths steering only when it has no obstacle.
+    pub input_rate_weight_no_obstacle: Option<[f64; 2]>,
+    /// Risk cost ℓ(α) and the range of α (default: hinge, w = 10, α_d = 2 m, α_min = 0.5 m).
+    pub risk: RiskCost,
+    /// SCP settings.
+    pub scp: ScpSettings,
+}
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        Self {
+            horizon: 8,
+            dt: 0.1,
+            model: BicycleModel::default(),
+            shape: RobotShape::default(),
+            tracking_weight: [1.0, 1.0],
+            input_weight: [0.1, 0.01],
+            input_rate_weight: [1.0, 0.1],
+            input_rate_weight_no_obstacle: None,
+            risk: RiskCost::Hinge {
+                weight: 10.0,
+                desired: 2.0,
+                alpha_min: 0.5,
+            },
+            scp: ScpSettings::default(),
+        }
+    }
+}
+
+impl PlannerConfig {
+    /// Exactly the reference code's NLP (as in the Python peer): cost Σ ||p_i − r_i||² − 10 Σ α
+    /// with α ∈ [2, 10] and no input cost when there are obstacles; with none, the tracking NLP
+    /// Σ ||p_i − r_i||² + 20 Σ (β_{i+1} − β_i)².
+    ///
+    /// One difference in parametrisation: the peer's steering input is t = tan β with
+    /// |t| <= tan 0.6 and smooths t; here the input is β itself with |β| <= 0.6, and β is smoothed.
+    pub fn reference() -> Self {
+        Self {
+            tracking_weight: [1.0, 1.0],
+            input_weight: [0.0, 0.0],
+            input_rate_weight: [0.0, 0.0],
+            input_rate_weight_no_obstacle: Some([20.0, 0.0]),
+            risk: RiskCost::Linear {
+                weight: 10.0,
+                alpha_min: 2.0,
+                alpha_max: 10.0,
+            },
+            ..Self::default()
+        }
+    }
+
+    /// R_d for a problem with `n_obstacles` obstacles.
+    pub fn rate_weight(&self, n_obstacles: usize) -> [f64; 2] {
+        match (n_obstacles, self.input_rate_weight_no_obstacle) {
+            (0, Some(w)) => w,
+            _ => self.input_rate_weight,
+        }
+    }
+
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`PlannerError::InvalidConfig`] naming the first bad field, or [`PlannerError::Robot`].
+    pub fn validate(&self) -> Result<(), PlannerError> {
+        if self.horizon == 0 {
+            return Err(bad("horizon", 0.0, "must be >= 1"));
+        }
+        finite_pos("dt", self.dt)?;
+        self.model.validate()?;
+        self.shape.validate()?;
+        let weights = [
+            ("tracking_weight", self.tracking_weight),
+            ("input_weight", self.input_weight),
+            ("input_rate_weight", self.input_rate_weight),
+            (
+                "input_rate_weight_no_obstacle",
+                self.input_rate_weight_no_obstacle.unwrap_or([0.0; 2]),
+            ),
+        ];
+        for (field, w) in weights {
+            for x in w {
+                finite_nonneg(field, x)?;
+            }
+        }
+        self.risk.validate()?;
+        self.scp.validate()
+    }
+}
+
+fn bad(field: &'static str, value: f64, reason: &'static str) -> PlannerError {
+    PlannerError::InvalidConfig {
+        field,
+        value,
+        reason,
+    }
+}
+
+fn finite_pos(field: &'static str, x: f64) -> Result<(), PlannerError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(bad(field, x, "must be finite and > 0"))
+    }
+}
+
+fn finite_nonneg(field: &'static str, x: f64) -> Result<(), PlannerError> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(())
+    } else {
+        Err(bad(field, x, "must be finite and >= 0"))
+    }
+}

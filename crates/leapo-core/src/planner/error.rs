@@ -1,0 +1,66 @@
+use thiserror::Error;
+
+use crate::robot::{RobotError, RobotState};
+
+/// Bad configuration or bad input to the planner. Solver trouble is never an error: it is a
+/// [`ScpStatus`](super::ScpStatus) on the returned plan.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlannerError {
+    /// A configuration field is out of its valid range.
+    #[error("invalid planner setting `{field}` = {value}: {reason}")]
+    InvalidConfig {
+        /// Path of the offending field, e.g. `scp.trust_min`.
+        field: &'static str,
+        /// Its value (as f64; counts are converted).
+        value: f64,
+        /// What the valid range is.
+        reason: &'static str,
+    },
+    /// The robot model or shape in the configuration is invalid.
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    /// The current state has a NaN or infinite component.
+    #[error("robot state is not finite: {state:?}")]
+    NonFiniteState {
+        /// The state as given.
+        state: RobotState,
+    },
+    /// The reference does not have one point per horizon step.
+    #[error("reference has {got} points, the horizon needs {expected}")]
+    ReferenceLength {
+        /// The planner's horizon H.
+        expected: usize,
+        /// The number of points given.
+        got: usize,
+    },
+    /// A reference point is NaN or infinite.
+    #[error("reference point r_{step} is not finite")]
+    NonFiniteReference {
+        /// Horizon step i (1-based) of the bad point.
+        step: usize,
+    },
+    /// An obstacle's centres or half widths do not have one entry per horizon step.
+    #[error(
+        "obstacle {obstacle} has {centers} centres and {half_widths} half widths, the horizon needs {expected}"
+    )]
+    ObstacleHorizon {
+        /// Index of the obstacle in the slice given.
+        obstacle: usize,
+        /// The planner's horizon H.
+        expected: usize,
+        /// Number of centres given.
+        centers: usize,
+        /// Number of half widths given.
+        half_widths: usize,
+    },
+    /// An obstacle has non-finite or negative data.
+    #[error("obstacle {obstacle}, step {step}: {reason}")]
+    InvalidObstacle {
+        /// Index of the obstacle in the slice given.
+        obstacle: usize,
+        /// Horizon step i (1-based), or 0 for the radius.
+        step: usize,
+        /// What is wrong.
+        reason: &'static str,
+    },
+}

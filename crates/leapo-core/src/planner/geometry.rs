@@ -1,0 +1,123 @@
+//! Exact distance between the robot rectangle and an axis-aligned obstacle box.
+
+use nalgebra::Vector2;
+
+use crate::robot::{RobotShape, RobotState};
+
+/// The signed distance between the robot rectangle and an (unrounded) obstacle box, and the unit
+/// direction w that realises it, pointing from the box towards the robot.
+///
+/// Along w, min over the robot of w·z − max over the box of w·z equals `distance`: this is the
+/// value of the dual bound of Prop. 5.2 with μ = E-split of w and λ = A-split of −R(θ)ᵀw, so
+/// these duals are optimal for the current geometry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Separation {
+    /// Distance when apart; minus the penetration depth when overlapping \[m\].
+    pub distance: f64,
+    /// Unit separating direction, from the box to the robot.
+    pub normal: Vector2<f64>,
+}
+
+fn closest_on_segment(p: Vector2<f64>, a: Vector2<f64>, b: Vector2<f64>) -> Vector2<f64> {
+    let ab = b - a;
+    let len2 = ab.norm_squared();
+    if len2 <= f64::MIN_POSITIVE {
+        return a;
+    }
+    let t = ((p - a).dot(&ab) / len2).clamp(0.0, 1.0);
+    a + ab * t
+}
+
+/// Separation of the robot at `state` from the box [center − half, center + half].
+pub(crate) fn separation(
+    shape: &RobotShape,
+    state: &RobotState,
+    center: &Vector2<f64>,
+    half: &Vector2<f64>,
+) -> Separation {
+    let robot = shape.corners(state);
+    let boxc = [
+        Vector2::new(center.x - half.x, center.y - half.y),
+        Vector2::new(center.x + half.x, center.y - half.y),
+        Vector2::new(center.x + half.x, center.y + half.y),
+        Vector2::new(center.x - half.x, center.y + half.y),
+    ];
+    let (sin, cos) = state.theta.sin_cos();
+    // Face normals of both polygons are the only candidate axes for the penetration depth of two
+    // convex polygons (their Minkowski difference has no other face normals).
+    let axes = [
+        Vector2::new(cos, sin),
+        Vector2::new(-sin, cos),
+        Vector2::new(1.0, 0.0),
+        Vector2::new(0.0, 1.0),
+    ];
+    let mut best = Separation {
+        distance: f64::NEG_INFINITY,
+        normal: Vector2::new(1.0, 0.0),
+    };
+    for axis in axes {
+        for n in [axis, -axis] {
+            let rmin = robot.iter().map(|z| n.dot(z)).fold(f64::INFINITY, f64::min);
+            let bmax = boxc
+                .iter()
+                .map(|z| n.dot(z))
+                .fold(f64::NEG_INFINITY, f64::max);
+            let gap = rmin - bmax;
+            if gap > best.distance {
+                best = Separation {
+                    distance: gap,
+                    normal: n,
+                };
+            }
+        }
+    }
+    if best.distance <= 0.0 {
+        return best;
+    }
+    // Apart: the closest pair is a vertex of one polygon and a point on an edge of the other.
+    let mut dist2 = f64::INFINITY;
+    let mut dir = best.normal;
+    for k in 0..4 {
+        let (b0, b1) = (boxc[k], boxc[(k + 1) % 4]);
+        let (r0, r1) = (robot[k], robot[(k + 1) % 4]);
+        for z in robot {
+            let d = z - closest_on_segment(z, b0, b1);
+            if d.norm_squared() < dist2 {
+                dist2 = d.norm_squared();
+                dir = d;
+            }
+        }
+        for z in boxc {
+            let d = closest_on_segment(z, r0, r1) - z;
+            if d.norm_squared() < dist2 {
+                dist2 = d.norm_squared();
+                dir = d;
+            }
+        }
+    }
+    let distance = dist2.sqrt();
+    if distance > 0.0 {
+        Separation {
+            distance,
+            normal: dir / distance,
+        }
+    } else {
+        best
+    }
+}
+
+/// Exact signed distance between the robot rectangle at `state` and the obstacle box
+/// [center − half_width, center + half_width] grown by `radius` (a rounded box) \[m\].
+///
+/// Positive when apart, negative (minus the penetration depth) when overlapping. Growing a convex
+/// set by a disc adds its radius to every support value, so the result is the box's signed distance
+/// minus the radius, also when overlapping.
+pub fn box_clearance(
+    shape: &RobotShape,
+    state: &RobotState,
+    center: &Vector2<f64>,
+    half_width: &Vector2<f64>,
+    radius: f64,
+) -> f64 {
+    separation(shape, state, center, half_width).distance - radius
+}

@@ -1,0 +1,103 @@
+//! Where each variable and each constraint row of a subproblem lives.
+//!
+//! Variables: states s_1..s_H (4 each), inputs u_0..u_{H−1} (2 each), then per obstacle j and
+//! step i the block (λ_ij ∈ R⁴, μ_ij ∈ R⁴, α_ij, σ_ij) where σ_ij is the collision row's slack.
+//! Rows, in cone order: zero cone (dynamics, then the (17) equalities), nonnegative cone (box
+//! rows of every state and input, then per pair λ >= 0, μ >= 0, σ >= 0, the two α bounds and the
+//! collision row), then one 3-row second-order cone ||Eᵀμ|| <= 1 per pair.
+
+/// Variables per (obstacle, step) pair: λ (4), μ (4), α, σ.
+const PAIR_VARS: usize = 10;
+/// Nonnegative rows per pair: λ (4), μ (4), σ, α upper, α lower, collision.
+const PAIR_NONNEG: usize = 12;
+
+/// Index arithmetic for horizon `h` and `n_obs` obstacles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Layout {
+    pub h: usize,
+    pub n_obs: usize,
+}
+
+impl Layout {
+    pub fn n_pairs(&self) -> usize {
+        self.h * self.n_obs
+    }
+    /// Number of state and input variables.
+    pub fn n_primal(&self) -> usize {
+        6 * self.h
+    }
+    pub fn n_vars(&self) -> usize {
+        self.n_primal() + PAIR_VARS * self.n_pairs()
+    }
+    /// Component k of s_i, i in 1..=H.
+    pub fn s(&self, i: usize, k: usize) -> usize {
+        4 * (i - 1) + k
+    }
+    /// Component k of u_i, i in 0..H.
+    pub fn u(&self, i: usize, k: usize) -> usize {
+        4 * self.h + 2 * i + k
+    }
+    /// Pair index of obstacle j at step i in 1..=H.
+    pub fn pair(&self, j: usize, i: usize) -> usize {
+        j * self.h + (i - 1)
+    }
+    fn pair_base(&self, p: usize) -> usize {
+        self.n_primal() + PAIR_VARS * p
+    }
+    pub fn lam(&self, p: usize, k: usize) -> usize {
+        self.pair_base(p) + k
+    }
+    pub fn mu(&self, p: usize, k: usize) -> usize {
+        self.pair_base(p) + 4 + k
+    }
+    pub fn alpha(&self, p: usize) -> usize {
+        self.pair_base(p) + 8
+    }
+    pub fn sigma(&self, p: usize) -> usize {
+        self.pair_base(p) + 9
+    }
+
+    pub fn n_zero(&self) -> usize {
+        4 * self.h + 2 * self.n_pairs()
+    }
+    pub fn n_nonneg(&self) -> usize {
+        2 * self.n_primal() + PAIR_NONNEG * self.n_pairs()
+    }
+    pub fn n_rows(&self) -> usize {
+        self.n_zero() + self.n_nonneg() + 3 * self.n_pairs()
+    }
+    /// Dynamics row k of step i in 0..H (s_{i+1} = f(s_i, u_i)).
+    pub fn dyn_row(&self, i: usize, k: usize) -> usize {
+        4 * i + k
+    }
+    /// Row k of the (17) equality of pair p.
+    pub fn eq_row(&self, p: usize, k: usize) -> usize {
+        4 * self.h + 2 * p + k
+    }
+    /// Upper box row of primal variable v (a state or input index).
+    pub fn box_upper_row(&self, v: usize) -> usize {
+        self.n_zero() + 2 * v
+    }
+    /// Lower box row of primal variable v.
+    pub fn box_lower_row(&self, v: usize) -> usize {
+        self.n_zero() + 2 * v + 1
+    }
+    /// Nonnegative row k (0..12) of pair p.
+    pub fn pair_row(&self, p: usize, k: usize) -> usize {
+        self.n_zero() + 2 * self.n_primal() + PAIR_NONNEG * p + k
+    }
+    /// Row k (0..3) of pair p's second-order cone.
+    pub fn soc_row(&self, p: usize, k: usize) -> usize {
+        self.n_zero() + self.n_nonneg() + 3 * p + k
+    }
+}
+
+/// Offsets of a pair's nonnegative rows, for [`Layout::pair_row`].
+pub(crate) mod pair_rows {
+    pub const LAMBDA: usize = 0;
+    pub const MU: usize = 4;
+    pub const SIGMA: usize = 8;
+    pub const ALPHA_UPPER: usize = 9;
+    pub const ALPHA_LOWER: usize = 10;
+    pub const COLLISION: usize = 11;
+}

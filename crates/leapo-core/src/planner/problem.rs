@@ -1,0 +1,242 @@
+//! One planning call's data, and iterates: input sequences rolled out with the true Euler
+//! dynamics and completed with the duals and margins the geometry allows.
+
+use nalgebra::{Rotation2, Vector2, Vector4};
+
+use super::PlannerConfig;
+use super::geometry::separation;
+use super::layout::Layout;
+use crate::chance::InflatedObstacle;
+use crate::robot::{RobotInput, RobotState};
+
+/// The data of one planning call.
+pub(crate) struct Problem<'a> {
+    pub cfg: &'a PlannerConfig,
+    pub layout: Layout,
+    pub state0: RobotState,
+    pub reference: &'a [Vector2<f64>],
+    pub obstacles: &'a [InflatedObstacle],
+    /// Speed bounds of s_1..s_H. They are the model's, widened only when the current speed is
+    /// outside them, to what full braking (or full acceleration) reaches by each step, so that
+    /// every subproblem stays feasible.
+    pub v_bounds: Vec<(f64, f64)>,
+}
+
+/// Duals and margin of one (obstacle, step) pair at an iterate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PairState {
+    pub lam: [f64; 4],
+    pub mu: [f64; 4],
+    pub alpha: f64,
+    /// Margin shortfall below α's lower bound (the slack σ the iterate needs) \[m\].
+    pub violation: f64,
+    /// Exact signed distance to the rounded box \[m\].
+    pub clearance: f64,
+    /// Separating direction w = Eᵀμ.
+    pub normal: Vector2<f64>,
+}
+
+/// An iterate: inputs, their Euler roll-out, and its pair states.
+#[derive(Debug, Clone)]
+pub(crate) struct Iterate {
+    pub states: Vec<RobotState>,
+    pub inputs: Vec<RobotInput>,
+    pub pairs: Vec<PairState>,
+    /// NLP objective without the slack penalty.
+    pub cost: f64,
+    pub max_violation: f64,
+    /// cost + ρ Σ violation: the true merit used to accept steps.
+    pub merit: f64,
+}
+
+fn split(w: Vector2<f64>) -> [f64; 4] {
+    [w.x.max(0.0), (-w.x).max(0.0), w.y.max(0.0), (-w.y).max(0.0)]
+}
+
+impl<'a> Problem<'a> {
+    pub fn new(
+        cfg: &'a PlannerConfig,
+        state0: RobotState,
+        reference: &'a [Vector2<f64>],
+        obstacles: &'a [InflatedObstacle],
+    ) -> Self {
+        let m = &cfg.model;
+        let v_bounds = (1..=cfg.horizon)
+            .map(|i| {
+                let t = i as f64 * cfg.dt;
+                (
+                    m.v_min.min(state0.v + t * m.accel_max),
+                    m.v_max.max(state0.v + t * m.accel_min),
+                )
+            })
+            .collect();
+        Self {
+            cfg,
+            layout: Layout {
+                h: cfg.horizon,
+                n_obs: obstacles.len(),
+            },
+            state0,
+            reference,
+            obstacles,
+            v_bounds,
+        }
+    }
+
+    /// Clamps the inputs to their bounds, and the accelerations so that the speed stays within
+    /// `v_bounds` (always possible because the bounds widen at the braking rate).
+    pub fn project_inputs(&self, inputs: &mut [RobotInput]) {
+        let m = &self.cfg.model;
+        let dt = self.cfg.dt;
+        let mut v = self.state0.v;
+        for (u, &(lo, hi)) in inputs.iter_mut().zip(&self.v_bounds) {
+            *u = m.clamp_input(u);
+            let a_lo = m.accel_min.max((lo - v) / dt);
+            let a_hi = m.accel_max.min((hi - v) / dt);
+            u.accel = u.accel.max(a_lo).min(a_hi.max(a_lo));
+            v += dt * u.accel;
+        }
+    }
+
+    /// Euler roll-out of `inputs` from the current state.
+    pub fn rollout_states(&self, inputs: &[RobotInput]) -> Vec<RobotState> {
+        let mut s = self.state0;
+        inputs
+            .iter()
+            .map(|u| {
+                s = self.cfg.model.step_euler(&s, u, self.cfg.dt);
+                s
+            })
+            .collect()
+    }
+
+    /// The iterate of `inputs` (projected first): roll-out, then for every pair the exact
+    /// separating direction as μ, λ in closed form from μ and θ, and α as large as the geometry
+    /// allows within its bounds. Only the collision inequality can then be violated.
+    pub fn iterate(&self, mut inputs: Vec<RobotInput>) -> Iterate {
+        self.project_inputs(&mut inputs);
+        let states = self.rollout_states(&inputs);
+        let (lo, hi) = self.cfg.risk.bounds();
+        let mut pairs = Vec::with_capacity(self.layout.n_pairs());
+        for obs in self.obstacles {
+            for (k, s) in states.iter().enumerate() {
+                let sep = separation(&self.cfg.shape, s, &obs.centers[k], &obs.half_widths[k]);
+                let g = sep.distance - obs.radius;
+                let m = -(Rotation2::new(s.theta).inverse() * sep.normal);
+                pairs.push(PairState {
+                    lam: split(m),
+                    mu: split(sep.normal),
+                    alpha: g.clamp(lo, hi),
+                    violation: (lo - g).max(0.0),
+                    clearance: g,
+                    normal: sep.normal,
+                });
+            }
+        }
+        let cost = self.cost(&states, &inputs, &pairs);
+        let max_violation = pairs.iter().fold(0.0_f64, |a, p| a.max(p.violation));
+        let total: f64 = pairs.iter().map(|p| p.violation).sum();
+        Iterate {
+            merit: cost + self.cfg.scp.slack_penalty * total,
+            states,
+            inputs,
+            pairs,
+            cost,
+            max_violation,
+        }
+    }
+
+    /// The NLP objective (19a) without the slack penalty.
+    pub fn cost(&self, states: &[RobotState], inputs: &[RobotInput], pairs: &[PairState]) -> f64 {
+        let cfg = self.cfg;
+        let q = cfg.tracking_weight;
+        let r = cfg.input_weight;
+        let rd = cfg.rate_weight(self.obstacles.len());
+        let mut c = 0.0;
+        for (s, p) in states.iter().zip(self.reference) {
+            c += q[0] * (s.x - p.x).powi(2) + q[1] * (s.y - p.y).powi(2);
+        }
+        for u in inputs {
+            c += r[0] * u.steer.powi(2) + r[1] * u.accel.powi(2);
+        }
+        for w in inputs.windows(2) {
+            c += rd[0] * (w[1].steer - w[0].steer).powi(2)
+                + rd[1] * (w[1].accel - w[0].accel).powi(2);
+        }
+        c + pairs.iter().map(|p| cfg.risk.value(p.alpha)).sum::<f64>()
+    }
+
+    /// The iterate as a subproblem vector, with σ = its violation (so it is feasible there).
+    pub fn to_vector(&self, it: &Iterate) -> Vec<f64> {
+        let l = self.layout;
+        let mut x = vec![0.0; l.n_vars()];
+        for (k, s) in it.states.iter().enumerate() {
+            for (c, v) in s.to_vector().iter().enumerate() {
+                x[l.s(k + 1, c)] = *v;
+            }
+        }
+        for (k, u) in it.inputs.iter().enumerate() {
+            x[l.u(k, 0)] = u.steer;
+            x[l.u(k, 1)] = u.accel;
+        }
+        for (p, ps) in it.pairs.iter().enumerate() {
+            for c in 0..4 {
+                x[l.lam(p, c)] = ps.lam[c];
+                x[l.mu(p, c)] = ps.mu[c];
+            }
+            x[l.alpha(p)] = ps.alpha;
+            x[l.sigma(p)] = ps.violation;
+        }
+        x
+    }
+
+    /// Inputs of a subproblem solution vector.
+    pub fn inputs_of(&self, x: &[f64]) -> Vec<RobotInput> {
+        let l = self.layout;
+        (0..l.h)
+            .map(|i| RobotInput::new(x[l.u(i, 0)], x[l.u(i, 1)]))
+            .collect()
+    }
+
+    /// The braking plan: steering 0, the largest deceleration towards standstill.
+    pub fn braking_inputs(&self) -> Vec<RobotInput> {
+        let m = &self.cfg.model;
+        let mut v = self.state0.v;
+        (0..self.layout.h)
+            .map(|_| {
+                let a = (-v / self.cfg.dt).clamp(m.accel_min, m.accel_max);
+                v += self.cfg.dt * a;
+                RobotInput::new(0.0, a)
+            })
+            .collect()
+    }
+
+    /// A hard swerve to the left (`side` = 1) or right (−1) while braking: a restart point.
+    pub fn swerve_inputs(&self, side: f64) -> Vec<RobotInput> {
+        let m = &self.cfg.model;
+        let mut inputs = vec![RobotInput::new(side * m.steer_max, m.accel_min); self.layout.h];
+        self.project_inputs(&mut inputs);
+        inputs
+    }
+
+    /// Clearances per obstacle, per step.
+    pub fn clearances(&self, it: &Iterate) -> Vec<Vec<f64>> {
+        it.pairs
+            .chunks(self.layout.h.max(1))
+            .map(|c| c.iter().map(|p| p.clearance).collect())
+            .take(self.obstacles.len())
+            .collect()
+    }
+}
+
+/// Shifts per-step values by one step, repeating the last.
+pub(crate) fn shift<T: Copy>(v: &[T]) -> Vec<T> {
+    let mut out: Vec<T> = v.iter().skip(1).copied().collect();
+    if let Some(&last) = v.last() {
+        out.push(last);
+    }
+    out
+}
+
+/// Multipliers of the dynamics rows, per step.
+pub(crate) type DynDuals = Vec<Vector4<f64>>;

@@ -1,0 +1,77 @@
+use nalgebra::{Matrix4x2, Rotation2, Vector2, Vector4};
+use serde::{Deserialize, Serialize};
+
+use super::{RobotError, RobotState};
+
+/// The robot's footprint, the polytope P = {z : A z <= b} of (2) in the body frame with
+/// A = [1 0; −1 0; 0 1; 0 −1] and b = (half_length, half_length, half_width, half_width),
+/// placed in the world as M(s) = R(θ) P + p (3).
+///
+/// `Default` is the paper's 5 m x 2 m rectangle, b = (2.5, 2.5, 1, 1), centred on p.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RobotShape {
+    /// Half of the length along the body x axis \[m\], > 0.
+    pub half_length: f64,
+    /// Half of the width along the body y axis \[m\], > 0.
+    pub half_width: f64,
+}
+
+impl Default for RobotShape {
+    fn default() -> Self {
+        Self {
+            half_length: 2.5,
+            half_width: 1.0,
+        }
+    }
+}
+
+impl RobotShape {
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// [`RobotError::InvalidParameter`] naming the first bad field.
+    pub fn validate(&self) -> Result<(), RobotError> {
+        for (field, value) in [
+            ("half_length", self.half_length),
+            ("half_width", self.half_width),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(RobotError::InvalidParameter {
+                    field,
+                    value,
+                    reason: "must be finite and > 0",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The facet normals A of (2) (also the obstacle box's E).
+    pub fn facet_normals() -> Matrix4x2<f64> {
+        Matrix4x2::new(1.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, -1.0)
+    }
+
+    /// The facet offsets b of (2).
+    pub fn facet_offsets(&self) -> Vector4<f64> {
+        Vector4::new(
+            self.half_length,
+            self.half_length,
+            self.half_width,
+            self.half_width,
+        )
+    }
+
+    /// The footprint's corners in the world at `state`, counter-clockwise starting rear-right.
+    pub fn corners(&self, state: &RobotState) -> [Vector2<f64>; 4] {
+        let r = Rotation2::new(state.theta);
+        let p = state.position();
+        let (l, w) = (self.half_length, self.half_width);
+        [
+            p + r * Vector2::new(-l, -w),
+            p + r * Vector2::new(l, -w),
+            p + r * Vector2::new(l, w),
+            p + r * Vector2::new(-l, w),
+        ]
+    }
+}

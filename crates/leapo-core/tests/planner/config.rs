@@ -1,0 +1,61 @@
+use leapo_core::{
+    planner::{Planner, PlannerConfig, PlannerError, RiskCost},
+    robot::RobotError,
+};
+
+fn field_of(cfg: PlannerConfig) -> Option<&'static str> {
+    match Planner::new(cfg) {
+        Err(PlannerError::InvalidConfig { field, .. }) => Some(field),
+        Err(PlannerError::Robot(RobotError::InvalidParameter { field, .. })) => Some(field),
+        _ => None,
+    }
+}
+
+#[test]
+fn defaults_validate() {
+    assert!(PlannerConfig::default().validate().is_ok());
+    assert!(PlannerConfig::reference().validate().is_ok());
+}
+
+#[test]
+fn validate_names_the_bad_field() {
+    let d = PlannerConfig::default();
+    assert_eq!(field_of(PlannerConfig { horizon: 0, ..d }), Some("horizon"));
+    assert_eq!(field_of(PlannerConfig { dt: -0.1, ..d }), Some("dt"));
+    assert_eq!(
+        field_of(PlannerConfig {
+            tracking_weight: [1.0, f64::NAN],
+            ..d
+        }),
+        Some("tracking_weight")
+    );
+    let mut c = d;
+    c.scp.trust_min = 0.0;
+    assert_eq!(field_of(c), Some("scp.trust_min"));
+    let mut c = d;
+    c.scp.trust_init = 100.0;
+    assert_eq!(field_of(c), Some("scp.trust_init"));
+    let mut c = d;
+    c.model.wheelbase = 0.0;
+    assert_eq!(field_of(c), Some("wheelbase"));
+    let c = PlannerConfig {
+        risk: RiskCost::Linear {
+            weight: 10.0,
+            alpha_min: 3.0,
+            alpha_max: 2.0,
+        },
+        ..d
+    };
+    assert_eq!(field_of(c), Some("risk.alpha_max"));
+}
+
+#[test]
+fn reference_config_is_the_peer_nlp() {
+    let r = PlannerConfig::reference();
+    assert_eq!(r.tracking_weight, [1.0, 1.0]);
+    assert_eq!(r.input_weight, [0.0, 0.0]);
+    assert_eq!(r.rate_weight(1), [0.0, 0.0]);
+    assert_eq!(r.rate_weight(0), [20.0, 0.0]);
+    assert_eq!(r.risk.bounds(), (2.0, 10.0));
+    assert_eq!(r.risk.value(3.0), -30.0);
+}

@@ -1,0 +1,68 @@
+use leapo_core::{
+    planner::box_clearance,
+    robot::{RobotShape, RobotState},
+};
+
+use nalgebra::Vector2;
+use proptest::prelude::*;
+
+/// Brute-force distance between the sampled boundaries of the rectangle and the box (an upper
+/// bound on the true distance that converges to it).
+fn sampled_distance(shape: &RobotShape, s: &RobotState, c: Vector2<f64>, d: Vector2<f64>) -> f64 {
+    let rc = shape.corners(s);
+    let bc = [
+        Vector2::new(c.x - d.x, c.y - d.y),
+        Vector2::new(c.x + d.x, c.y - d.y),
+        Vector2::new(c.x + d.x, c.y + d.y),
+        Vector2::new(c.x - d.x, c.y + d.y),
+    ];
+    let n = 400;
+    let pts = |poly: &[Vector2<f64>; 4]| -> Vec<Vector2<f64>> {
+        (0..4)
+            .flat_map(|k| {
+                let (a, b) = (poly[k], poly[(k + 1) % 4]);
+                (0..n).map(move |t| a + (b - a) * (t as f64 / n as f64))
+            })
+            .collect()
+    };
+    let (pr, pb) = (pts(&rc), pts(&bc));
+    pr.iter()
+        .flat_map(|a| pb.iter().map(move |b| (a - b).norm()))
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn overlap_gives_minus_penetration_minus_radius() {
+    let shape = RobotShape::default();
+    let s = RobotState::new(0.0, 0.0, 0.0, 0.0);
+    // Box edge 0.3 m inside the robot's front face: depth 0.3 along x.
+    let c = box_clearance(
+        &shape,
+        &s,
+        &Vector2::new(2.7, 0.0),
+        &Vector2::new(0.5, 0.5),
+        2.0,
+    );
+    assert!((c - (-0.3 - 2.0)).abs() < 1e-12, "{c}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #[test]
+    fn separated_distance_matches_sampling(
+        theta in -3.2f64..3.2,
+        cx in -12.0f64..12.0,
+        cy in -12.0f64..12.0,
+        dx in 0.0f64..1.5,
+        dy in 0.0f64..1.5,
+    ) {
+        let shape = RobotShape::default();
+        let s = RobotState::new(0.0, 0.0, theta, 0.0);
+        let (c, d) = (Vector2::new(cx, cy), Vector2::new(dx, dy));
+        let exact = box_clearance(&shape, &s, &c, &d, 0.0);
+        prop_assume!(exact > 0.05);
+        let sampled = sampled_distance(&shape, &s, c, d);
+        prop_assert!(exact <= sampled + 1e-9);
+        prop_assert!(sampled - exact < 0.02, "exact {} sampled {}", exact, sampled);
+    }
+}

@@ -1,0 +1,2 @@
+mod bicycle;
+mod shape;
