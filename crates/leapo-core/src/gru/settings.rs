@@ -52,7 +52,7 @@ impl Default for GruSettings {
             gradient_clip: 1.0,
             seed: 0,
             residual: true,
-            representation: Representation::SpeedTurn,
+            representation: Representation::HeadingFrame,
             min_scale: 1e-3,
         }
     }

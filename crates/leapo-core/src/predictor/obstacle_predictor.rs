@@ -127,7 +127,6 @@ impl ObstaclePredictor {
         let mut variance = vec![Vector2::zeros(); h];
         for (axis, posterior) in fitted.posteriors.iter().enumerate() {
             let mut velocity_mean = posterior.mean(&step_times);
-            if fitted.future_prior.is_some() && std::env::var("NORES").is_ok() {
                 velocity_mean.fill(0.0);
             }
             if let Some(prior) = &fitted.future_prior {
