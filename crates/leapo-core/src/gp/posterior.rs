@@ -12,6 +12,10 @@ pub enum PriorMean<'a> {
     /// A constant, fitted to the data by generalised least squares and profiled out of the
     /// likelihood; it is also the prior mean at test times.
     FittedConstant,
+    /// A straight line a + b (t − t_last), fitted and profiled out the same way (a constant with
+    /// fewer than 2 points): follows a trend, so the posterior does not lag behind it at the
+    /// latest data.
+    FittedLinear,
     /// Given values at the training times (for example the GRU's one-step predictions); the caller
     /// adds its own prior mean at test times to [`GpPosterior::mean`].
     Given(&'a [f64]),
@@ -33,9 +37,23 @@ pub struct GpPosterior {
     times: Vec<f64>,
     factor: Cholesky<f64, Dyn>,
     alpha: DVector<f64>,
-    constant_mean: f64,
+    fitted_mean: FittedMean,
     nll: f64,
     jitter: f64,
+}
+
+/// The fitted part of the prior mean: intercept + slope (t − origin).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct FittedMean {
+    origin: f64,
+    intercept: f64,
+    slope: f64,
+}
+
+impl FittedMean {
+    fn at(&self, t: f64) -> f64 {
+        self.intercept + self.slope * (t - self.origin)
+    }
 }
 
 struct Conditioned {
@@ -43,7 +61,7 @@ struct Conditioned {
     jitter: f64,
     residual: DVector<f64>,
     alpha: DVector<f64>,
-    constant_mean: f64,
+    fitted_mean: FittedMean,
 }
 
 fn check_data(times: &[f64], targets: &[f64], prior: PriorMean<'_>) -> Result<(), GpError> {
@@ -65,7 +83,7 @@ fn check_data(times: &[f64], targets: &[f64], prior: PriorMean<'_>) -> Result<()
     }
     let given = match prior {
         PriorMean::Given(m) => m,
-        PriorMean::FittedConstant => &[],
+        PriorMean::FittedConstant | PriorMean::FittedLinear => &[],
     };
     for (name, values) in [("time", times), ("target", targets), ("prior mean", given)] {
         if let Some(i) = values.iter().position(|v| !v.is_finite()) {
@@ -158,6 +176,7 @@ fn kernel_matrices(
 }
 
 fn condition(
+    times: &[f64],
     kernel_matrix: &DMatrix<f64>,
     targets: &[f64],
     prior: PriorMean<'_>,
@@ -170,14 +189,39 @@ fn condition(
     }
     let (factor, jitter) = factorize(a)?;
     let y = DVector::from_column_slice(targets);
-    let (residual, constant_mean) = match prior {
-        PriorMean::Given(m) => (y - DVector::from_column_slice(m), 0.0),
-        PriorMean::FittedConstant if n == 0 => (y, 0.0),
-        PriorMean::FittedConstant => {
+    let fitted_mean = match prior {
+        PriorMean::Given(_) => FittedMean::default(),
+        _ if n == 0 => FittedMean::default(),
+        PriorMean::FittedLinear if n >= 2 => {
+            // Generalised least squares β = (HᵀK⁻¹H)⁻¹HᵀK⁻¹y with H = [1, t − t_last].
+            let origin = times[n - 1];
+            let s = DVector::from_iterator(n, times.iter().map(|t| t - origin));
             let k_inv_ones = factor.solve(&DVector::from_element(n, 1.0));
-            let c = k_inv_ones.dot(&y) / k_inv_ones.sum();
-            (y.add_scalar(-c), c)
+            let k_inv_s = factor.solve(&s);
+            let (m11, m12, m22) = (k_inv_ones.sum(), k_inv_s.sum(), s.dot(&k_inv_s));
+            let (b1, b2) = (k_inv_ones.dot(&y), k_inv_s.dot(&y));
+            let det = m11 * m22 - m12 * m12;
+            if det > 1e-12 * m11 * m22 {
+                FittedMean {
+                    origin,
+                    intercept: (m22 * b1 - m12 * b2) / det,
+                    slope: (m11 * b2 - m12 * b1) / det,
+                }
+            } else {
+                FittedMean { origin, intercept: b1 / m11, slope: 0.0 }
+            }
         }
+        PriorMean::FittedConstant | PriorMean::FittedLinear => {
+            let k_inv_ones = factor.solve(&DVector::from_element(n, 1.0));
+            FittedMean {
+                intercept: k_inv_ones.dot(&y) / k_inv_ones.sum(),
+                ..FittedMean::default()
+            }
+        }
+    };
+    let residual = match prior {
+        PriorMean::Given(m) => y - DVector::from_column_slice(m),
+        _ => DVector::from_iterator(n, (0..n).map(|i| y[i] - fitted_mean.at(times[i]))),
     };
     let alpha = factor.solve(&residual);
     Ok(Conditioned {
@@ -185,7 +229,7 @@ fn condition(
         jitter,
         residual,
         alpha,
-        constant_mean,
+        fitted_mean,
     })
 }
 
@@ -197,8 +241,8 @@ fn nll_of(c: &Conditioned) -> f64 {
 
 /// The negative log marginal likelihood and its analytic gradient.
 ///
-/// With [`PriorMean::FittedConstant`] the constant is profiled out, so the gradient is that of the
-/// profile likelihood (exact, by the envelope theorem).
+/// With a fitted prior mean the mean's coefficients are profiled out, so the gradient is that of
+/// the profile likelihood (exact, by the envelope theorem).
 ///
 /// # Errors
 /// [`GpError::InvalidData`] for mismatched lengths or non-finite values;
@@ -211,7 +255,7 @@ pub fn negative_log_marginal_likelihood(
 ) -> Result<NllEvaluation, GpError> {
     check_data(times, targets, prior)?;
     let (kse, dkl) = kernel_matrices(times, hyperparameters, true);
-    let c = condition(&kse, targets, prior, hyperparameters.noise_variance)?;
+    let c = condition(times, &kse, targets, prior, hyperparameters.noise_variance)?;
     let nll = nll_of(&c);
     // ∂NLL/∂θ = ½ tr((K⁻¹ − ααᵀ) ∂K/∂θ), summed over the lower triangle (everything is
     // symmetric) with K⁻¹ = L⁻ᵀL⁻¹ formed from L⁻¹: a third of the work of a general inverse.
@@ -249,14 +293,14 @@ impl GpPosterior {
         hyperparameters.validate("hyperparameters")?;
         check_data(times, targets, prior)?;
         let (kse, _) = kernel_matrices(times, &hyperparameters, false);
-        let c = condition(&kse, targets, prior, hyperparameters.noise_variance)?;
+        let c = condition(times, &kse, targets, prior, hyperparameters.noise_variance)?;
         let nll = nll_of(&c);
         Ok(Self {
             hyperparameters,
             times: times.to_vec(),
             factor: c.factor,
             alpha: c.alpha,
-            constant_mean: c.constant_mean,
+            fitted_mean: c.fitted_mean,
             nll,
             jitter: c.jitter,
         })
@@ -287,9 +331,9 @@ impl GpPosterior {
         self.times.is_empty()
     }
 
-    /// The fitted constant prior mean (0 with [`PriorMean::Given`]).
-    pub fn constant_mean(&self) -> f64 {
-        self.constant_mean
+    /// The fitted part of the prior mean at time `t` (0 with [`PriorMean::Given`]).
+    pub fn fitted_mean(&self, t: f64) -> f64 {
+        self.fitted_mean.at(t)
     }
 
     fn cross_covariance(&self, test_times: &[f64]) -> DMatrix<f64> {
@@ -299,10 +343,14 @@ impl GpPosterior {
         })
     }
 
-    /// Posterior mean (8) at `test_times`: c + K_htᵀ(K_tt + σ²I)⁻¹ r, c the constant prior mean.
+    /// Posterior mean (8) at `test_times`: m(h) + K_htᵀ(K_tt + σ²I)⁻¹ r, m the fitted prior mean.
     pub fn mean(&self, test_times: &[f64]) -> DVector<f64> {
         let kth = self.cross_covariance(test_times);
-        (kth.transpose() * &self.alpha).add_scalar(self.constant_mean)
+        let mut mean = kth.transpose() * &self.alpha;
+        for (m, t) in mean.iter_mut().zip(test_times) {
+            *m += self.fitted_mean.at(*t);
+        }
+        mean
     }
 
     /// Posterior variance (9) of the latent function at `test_times` (no noise), clamped at 0.

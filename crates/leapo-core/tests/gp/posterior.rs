@@ -135,9 +135,33 @@ fn fitted_constant_is_the_generalised_least_squares_mean() {
     let yv = DVector::from_column_slice(&y);
     let expected = (ones.transpose() * &k_inv * &yv)[0] / (ones.transpose() * &k_inv * &ones)[0];
     let posterior = GpPosterior::new(&t, &y, PriorMean::FittedConstant, h).unwrap();
-    assert!((posterior.constant_mean() - expected).abs() < 1e-10);
+    assert!((posterior.fitted_mean(0.3) - expected).abs() < 1e-10);
     // Far from the data the posterior mean returns to the constant.
     assert!((posterior.mean(&[1e3])[0] - expected).abs() < 1e-10);
+}
+
+#[test]
+fn fitted_line_is_the_generalised_least_squares_line() {
+    let (t, y) = sample_data(14);
+    let h = hyper(1.5, 0.6, 0.2);
+    let k_inv = (dense_covariance(&t, &h) + DMatrix::identity(t.len(), t.len()) * h.noise_variance)
+        .try_inverse()
+        .unwrap();
+    let last = t[t.len() - 1];
+    let basis = DMatrix::from_fn(t.len(), 2, |i, j| if j == 0 { 1.0 } else { t[i] - last });
+    let yv = DVector::from_column_slice(&y);
+    let beta = (basis.transpose() * &k_inv * &basis).try_inverse().unwrap() * basis.transpose() * &k_inv * yv;
+    let posterior = GpPosterior::new(&t, &y, PriorMean::FittedLinear, h).unwrap();
+    for s in [-1.0, 0.0, 2.0] {
+        let expected = beta[0] + beta[1] * s;
+        assert!((posterior.fitted_mean(last + s) - expected).abs() < 1e-9);
+    }
+    // A straight line is fitted exactly, so the posterior extrapolates it.
+    let line: Vec<f64> = t.iter().map(|t| 2.0 - 3.0 * t).collect();
+    let p = GpPosterior::new(&t, &line, PriorMean::FittedLinear, h).unwrap();
+    assert!((p.mean(&[last + 1.0])[0] - (2.0 - 3.0 * (last + 1.0))).abs() < 1e-9);
+    // The profile-likelihood gradient is exact for the line too.
+    check_gradient(PriorMean::FittedLinear, &t, &y, h);
 }
 
 #[test]
