@@ -16,7 +16,7 @@ pub struct GpSettings {
     /// Largest number of quasi-Newton iterations per fit. Default 30.
     pub max_iterations: usize,
     /// The fit stops when the projected gradient of the NLL in log space is below this
-    /// (∞-norm). Default 1e-3.
+    /// (∞-norm). Default 1e-2.
     pub gradient_tolerance: f64,
     /// Below this many points the marginal likelihood is degenerate: the start is kept
     /// instead of fitted. Default 3.
@@ -29,7 +29,7 @@ impl Default for GpSettings {
             initial: GpHyperparameters::default(),
             bounds: GpBounds::default(),
             max_iterations: 30,
-            gradient_tolerance: 1e-3,
+            gradient_tolerance: 1e-2,
             min_points_to_fit: 8,
         }
     }
