@@ -208,7 +208,11 @@ fn condition(
                     slope: (m11 * b2 - m12 * b1) / det,
                 }
             } else {
-                FittedMean { origin, intercept: b1 / m11, slope: 0.0 }
+                FittedMean {
+                    origin,
+                    intercept: b1 / m11,
+                    slope: 0.0,
+                }
             }
         }
         PriorMean::FittedConstant | PriorMean::FittedLinear => {

@@ -150,7 +150,10 @@ fn fitted_line_is_the_generalised_least_squares_line() {
     let last = t[t.len() - 1];
     let basis = DMatrix::from_fn(t.len(), 2, |i, j| if j == 0 { 1.0 } else { t[i] - last });
     let yv = DVector::from_column_slice(&y);
-    let beta = (basis.transpose() * &k_inv * &basis).try_inverse().unwrap() * basis.transpose() * &k_inv * yv;
+    let beta = (basis.transpose() * &k_inv * &basis).try_inverse().unwrap()
+        * basis.transpose()
+        * &k_inv
+        * yv;
     let posterior = GpPosterior::new(&t, &y, PriorMean::FittedLinear, h).unwrap();
     for s in [-1.0, 0.0, 2.0] {
         let expected = beta[0] + beta[1] * s;
