@@ -3,7 +3,8 @@
 use leapo_core::{gp::GpError, predictor::PredictorError};
 use pyo3::{exceptions::PyRuntimeError, prelude::*};
 
-fn raise(py: Python<'_>, class: &str, message: String) -> PyErr {
+/// An instance of the exception class `class` of `leapo._errors`.
+pub fn raise_class(py: Python<'_>, class: &str, message: String) -> PyErr {
     let made = py
         .import("leapo._errors")
         .and_then(|m| m.getattr(class))
@@ -17,15 +18,15 @@ fn raise(py: Python<'_>, class: &str, message: String) -> PyErr {
 
 /// `leapo.InvalidInputError(message)`.
 pub fn invalid_input(py: Python<'_>, message: impl Into<String>) -> PyErr {
-    raise(py, "InvalidInputError", message.into())
+    raise_class(py, "InvalidInputError", message.into())
 }
 
 /// A predictor error as the right exception class.
 pub fn predictor_error(py: Python<'_>, e: PredictorError) -> PyErr {
     match e {
         PredictorError::Gp(GpError::NotPositiveDefinite { .. })
-        | PredictorError::ModelUnavailable => raise(py, "SolverError", e.to_string()),
-        PredictorError::NoObservations => raise(py, "LeapoError", e.to_string()),
+        | PredictorError::ModelUnavailable => raise_class(py, "SolverError", e.to_string()),
+        PredictorError::NoObservations => raise_class(py, "LeapoError", e.to_string()),
         _ => invalid_input(py, e.to_string()),
     }
 }

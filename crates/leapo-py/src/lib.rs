@@ -2,6 +2,7 @@
 //! work, and turn every Rust error into a Python exception of `leapo._errors`.
 
 mod errors;
+mod planner_py;
 mod predictor_py;
 
 use pyo3::prelude::*;
@@ -12,5 +13,8 @@ fn _leapo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<predictor_py::ObstaclePredictorPy>()?;
     m.add_class::<predictor_py::PredictionPy>()?;
+    m.add_class::<planner_py::PlannerPy>()?;
+    m.add_class::<planner_py::ObstaclePy>()?;
+    m.add_class::<planner_py::PlanPy>()?;
     Ok(())
 }

@@ -13,7 +13,10 @@ use pyo3::prelude::*;
 use crate::errors::{invalid_input, predictor_error};
 
 /// A (H, 2) float64 array from H vectors.
-fn rows<'py>(py: Python<'py>, v: &[Vector2<f64>]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+pub(crate) fn rows<'py>(
+    py: Python<'py>,
+    v: &[Vector2<f64>],
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y]).collect();
     PyArray1::from_vec(py, flat).reshape([v.len(), 2])
 }

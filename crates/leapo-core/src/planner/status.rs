@@ -61,6 +61,26 @@ pub enum FallbackKind {
 }
 
 impl ScpStatus {
+    /// A short stable name for reports and logs: `converged`, `max_iterations`, `time_budget`,
+    /// `stalled`, `infeasible`, `fallback_shifted` or `fallback_braking`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Converged => "converged",
+            Self::MaxIterations => "max_iterations",
+            Self::TimeBudget => "time_budget",
+            Self::Stalled => "stalled",
+            Self::Infeasible { .. } => "infeasible",
+            Self::Fallback {
+                kind: FallbackKind::ShiftedPrevious,
+                ..
+            } => "fallback_shifted",
+            Self::Fallback {
+                kind: FallbackKind::Braking,
+                ..
+            } => "fallback_braking",
+        }
+    }
+
     /// Whether the plan is a fallback rather than the optimiser's.
     pub fn is_fallback(&self) -> bool {
         matches!(self, Self::Fallback { .. })

@@ -4,12 +4,15 @@ The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with nu
 """
 
 from ._errors import InvalidInputError, LeapoError, SolverError
-from ._leapo import ObstaclePredictor, Prediction, __version__
+from ._leapo import Obstacle, ObstaclePredictor, Plan, Planner, Prediction, __version__
 
 __all__ = [
     "InvalidInputError",
     "LeapoError",
+    "Obstacle",
     "ObstaclePredictor",
+    "Plan",
+    "Planner",
     "Prediction",
     "SolverError",
     "__version__",
