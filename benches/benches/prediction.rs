@@ -4,6 +4,7 @@ use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use leapo_benches::circle_observations;
 use leapo_core::{
     gp::{GpFitter, GpSettings, PriorMean},
+    gru::{GruSettings, OnlineGru},
     predictor::{MeanFunction, ObstaclePredictor, Predictor, PredictorSettings},
 };
 
@@ -91,9 +92,33 @@ fn predictor_update(c: &mut Criterion) {
     group.finish();
 }
 
+/// One online GRU training step (5 epochs of BPTT + Adam on a 60-displacement window) and an
+/// 8-step rollout, on scenario 1's displacements.
+fn gru(c: &mut Criterion) {
+    let obs = circle_observations(0, 61);
+    let window: Vec<_> = obs.windows(2).map(|w| w[1].1 - w[0].1).collect();
+    let trained = {
+        let mut g = OnlineGru::new(GruSettings::default()).expect("valid settings");
+        for n in 9..window.len() {
+            g.update(&window[..n]).expect("finite data");
+        }
+        g
+    };
+    c.bench_function("gru_training_step_60", |b| {
+        b.iter_batched(
+            || trained.clone(),
+            |mut g| g.update(&window).expect("finite data"),
+            BatchSize::SmallInput,
+        );
+    });
+    c.bench_function("gru_rollout_8", |b| {
+        b.iter(|| trained.rollout(&window, 8).expect("finite data"));
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(3));
-    targets = gp_update, predictor_update
+    targets = gp_update, gru, predictor_update
 }
 criterion_main!(benches);

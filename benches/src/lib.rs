@@ -18,3 +18,72 @@ pub fn circle_observations(seed: u64, n: usize) -> Vec<(f64, Vector2<f64>)> {
         .map(|k| (k as f64 * scenario.dt, track[k]))
         .collect()
 }
+
+use leapo_core::{
+    chance::InflatedObstacle,
+    predictor::{ObstaclePredictor, Predictor, PredictorSettings},
+    robot::RobotState,
+};
+
+/// One planning period of scenario 1 (seed 0) at step `k`: the robot on its reference at 6 m/s,
+/// the reference r_1..r_H, and `n_obstacles` obstacles predicted by the LEAP-O predictor over
+/// horizon `horizon`: the circling obstacle, then copies of it mirrored about the reference and
+/// shifted ahead, so that every obstacle is near the robot's path.
+pub fn planning_period(
+    k: usize,
+    horizon: usize,
+    n_obstacles: usize,
+) -> (RobotState, Vec<Vector2<f64>>, Vec<InflatedObstacle>) {
+    let scenario = Scenario::builtin("circle").expect("built-in scenario");
+    let dt = scenario.dt;
+    let track = &obstacle_trajectories(&scenario, 0, scenario.steps + horizon)[0];
+    let settings = PredictorSettings {
+        horizon,
+        ..PredictorSettings::default()
+    };
+    let mut predictor = ObstaclePredictor::new(settings).expect("valid settings");
+    for (j, p) in track.iter().enumerate().take(k + 1) {
+        let robot = scenario.reference.at(j as f64 * dt);
+        if (p - robot).norm() <= scenario.detection_range {
+            predictor.observe(j as f64 * dt, *p).expect("finite data");
+        }
+    }
+    let first = predictor
+        .predict()
+        .expect("the obstacle is tracked by then")
+        .inflate(2.0);
+    let reference_y = scenario.reference.y;
+    let obstacles = (0..n_obstacles)
+        .map(|j| {
+            let mirror = j % 2 == 1;
+            let shift = Vector2::new(4.0 * (j / 2) as f64, 0.0);
+            InflatedObstacle {
+                centers: first
+                    .centers
+                    .iter()
+                    .map(|c| {
+                        let c = if mirror {
+                            Vector2::new(c.x + 3.0, 2.0 * reference_y - c.y)
+                        } else {
+                            *c
+                        };
+                        c + shift
+                    })
+                    .collect(),
+                ..first.clone()
+            }
+        })
+        .collect();
+    let t = k as f64 * dt;
+    let p = scenario.reference.at(t);
+    let state = RobotState {
+        x: p.x,
+        y: p.y,
+        theta: 0.0,
+        v: scenario.reference.speed,
+    };
+    let reference = (1..=horizon)
+        .map(|i| scenario.reference.at(t + i as f64 * dt))
+        .collect();
+    (state, reference, obstacles)
+}
