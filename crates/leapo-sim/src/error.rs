@@ -2,7 +2,7 @@
 
 use leapo_core::predictor::PredictorError;
 
-use crate::scenario::ScenarioError;
+use crate::{scenario::ScenarioError, tracks::TracksError};
 
 /// Anything that stops a simulation.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -13,6 +13,9 @@ pub enum SimError {
     /// A predictor.
     #[error(transparent)]
     Predictor(#[from] PredictorError),
+    /// A track evaluation (bad file, line, option).
+    #[error(transparent)]
+    Tracks(#[from] TracksError),
     /// A command-line option out of range.
     #[error("invalid option `{option}`: {reason}")]
     InvalidOption {

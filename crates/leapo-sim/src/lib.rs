@@ -9,6 +9,7 @@ pub mod predict_eval;
 mod predictor_kind;
 pub mod scenario;
 mod tracking;
+pub mod tracks;
 
 pub use error::SimError;
 pub use oracle::OraclePredictor;

@@ -2,6 +2,8 @@
 
 use std::process::ExitCode;
 
+use std::path::PathBuf;
+
 use clap::{Parser, Subcommand, ValueEnum};
 use leapo_core::{
     chance::ConfidenceSchedule,
@@ -11,6 +13,7 @@ use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::Scenario,
+    tracks::{Preset, Protocol, TracksConfig, eval_tracks},
 };
 
 #[derive(Parser)]
@@ -67,6 +70,64 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Prediction accuracy and calibration on recorded tracks (`frame ped_id x y` files, e.g.
+    /// ETH/UCY): every window of every track, the chosen predictor and constant velocity.
+    EvalTracks {
+        /// A `frame ped_id x y` file (TAB or whitespace separated); repeat for several.
+        #[arg(long, required = true)]
+        input: Vec<PathBuf>,
+        /// Seconds per frame step of the data (the frame step itself is read from the data).
+        #[arg(long, default_value_t = 0.4)]
+        dt: f64,
+        /// Observed points per window.
+        #[arg(long, default_value_t = 8)]
+        obs: usize,
+        /// Predicted points per window (the predictor's horizon).
+        #[arg(long, default_value_t = 12)]
+        pred: usize,
+        /// The predictor (constant velocity is always evaluated beside it).
+        #[arg(long, value_enum, default_value = "gru")]
+        predictor: PredictorKind,
+        /// strict: a fresh predictor sees only the last `obs` points; online: one predictor
+        /// per track sees all of its past.
+        #[arg(long, value_enum, default_value = "strict")]
+        protocol: Protocol,
+        /// Confidence γ of the boxes, in (0, 1).
+        #[arg(long, default_value_t = 0.95)]
+        confidence: f64,
+        /// Settings the predictors start from.
+        #[arg(long, value_enum, default_value = "pedestrian")]
+        preset: Preset,
+        /// Overrides the preset's box calibration (GP-based predictors).
+        #[arg(long, value_enum)]
+        calibration: Option<CalibrationArg>,
+        /// Overrides the preset's variance propagation (GP-based predictors).
+        #[arg(long, value_enum)]
+        propagation: Option<PropagationArg>,
+        /// Seed of the GRU's initial weights.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Worker threads (default: available cores); results do not depend on it.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Print one JSON object instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn propagation(p: PropagationArg) -> Propagation {
+    match p {
+        PropagationArg::Independent => Propagation::Independent,
+        PropagationArg::Joint => Propagation::Joint,
+    }
+}
+
+fn calibration(c: CalibrationArg) -> Calibration {
+    match c {
+        CalibrationArg::Model => Calibration::Model,
+        CalibrationArg::MissFloor => Calibration::default(),
+    }
 }
 
 fn main() -> ExitCode {
@@ -81,6 +142,46 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<(), SimError> {
     match cli.command {
+        Command::EvalTracks {
+            input,
+            dt,
+            obs,
+            pred,
+            predictor,
+            protocol,
+            confidence,
+            preset,
+            calibration: calibration_arg,
+            propagation: propagation_arg,
+            seed,
+            threads,
+            json,
+        } => {
+            let config = TracksConfig {
+                dt,
+                obs,
+                pred,
+                kind: predictor,
+                protocol,
+                confidence,
+                preset,
+                calibration: calibration_arg.map(calibration),
+                propagation: propagation_arg.map(propagation),
+                seed,
+                threads: threads
+                    .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+            };
+            let report = eval_tracks(&input, &config)?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string(&report).expect("report serialises")
+                );
+            } else {
+                print!("{}", report.table());
+            }
+            Ok(())
+        }
         Command::PredictEval {
             scenario,
             predictor,

@@ -1,0 +1,128 @@
+//! Running a predictor over tracks under a protocol, in parallel over tracks.
+
+use std::{
+    sync::atomic::{AtomicUsize, Ordering},
+    time::Instant,
+};
+
+use leapo_core::predictor::{Prediction, PredictorError};
+use nalgebra::Vector2;
+
+use super::{Protocol, Track, TracksConfig, window_ends};
+use crate::PredictorKind;
+
+/// One scored prediction: made after observing point `end` of a track, for the next `pred`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WindowRecord {
+    /// Index of the last observed point in its track.
+    pub end: usize,
+    /// Frame number of the last observed point.
+    pub frame: f64,
+    /// True minus predicted position at steps 1..pred.
+    pub errors: Vec<Vector2<f64>>,
+    /// Predicted per-axis variance at steps 1..pred.
+    pub variance: Vec<Vector2<f64>>,
+    /// Whether the true position lies in the predicted box, steps 1..pred.
+    pub inside: Vec<bool>,
+    /// Wall time to produce the prediction, µs: strict, the `obs` observations and the
+    /// prediction of a fresh predictor; online, the latest observation and the prediction.
+    pub predict_us: f64,
+}
+
+fn record(track: &Track, end: usize, prediction: &Prediction, predict_us: f64) -> WindowRecord {
+    let h = prediction.len();
+    let future = &track.positions[end + 1..=end + h];
+    WindowRecord {
+        end,
+        frame: track.frames[end],
+        errors: future
+            .iter()
+            .zip(&prediction.mean)
+            .map(|(p, m)| p - m)
+            .collect(),
+        variance: prediction.variance.clone(),
+        inside: future
+            .iter()
+            .enumerate()
+            .map(|(i, p)| prediction.box_contains(i + 1, p))
+            .collect(),
+        predict_us,
+    }
+}
+
+/// Every window of `track` predicted by a predictor of `kind` under `config.protocol`.
+///
+/// # Errors
+/// The predictor's first error.
+pub fn evaluate_track(
+    track: &Track,
+    config: &TracksConfig,
+    kind: PredictorKind,
+) -> Result<Vec<WindowRecord>, PredictorError> {
+    let ends = window_ends(track.len(), config.obs, config.pred);
+    let mut records = Vec::with_capacity(ends.len());
+    match config.protocol {
+        Protocol::Strict => {
+            for end in ends {
+                let mut predictor = config.build(kind)?;
+                let start = Instant::now();
+                for j in end + 1 - config.obs..=end {
+                    predictor.observe(track.times[j], track.positions[j])?;
+                }
+                let prediction = predictor.predict()?;
+                let us = start.elapsed().as_secs_f64() * 1e6;
+                records.push(record(track, end, &prediction, us));
+            }
+        }
+        Protocol::Online => {
+            if ends.is_empty() {
+                return Ok(records);
+            }
+            let mut predictor = config.build(kind)?;
+            for j in 0..ends.end {
+                let start = Instant::now();
+                predictor.observe(track.times[j], track.positions[j])?;
+                if ends.contains(&j) {
+                    let prediction = predictor.predict()?;
+                    let us = start.elapsed().as_secs_f64() * 1e6;
+                    records.push(record(track, j, &prediction, us));
+                }
+            }
+        }
+    }
+    Ok(records)
+}
+
+/// Runs `job(i)` for i in 0..n on `threads` workers; results in index order, whatever the
+/// scheduling. Jobs are started in the order of `order` (a permutation of 0..n), e.g. longest
+/// first.
+pub fn parallel_map<T: Send>(
+    order: &[usize],
+    threads: usize,
+    job: impl Fn(usize) -> T + Sync,
+) -> Vec<T> {
+    let n = order.len();
+    let next = AtomicUsize::new(0);
+    let mut done: Vec<(usize, T)> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads.clamp(1, n.max(1)))
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut out = Vec::new();
+                    loop {
+                        let k = next.fetch_add(1, Ordering::Relaxed);
+                        if k >= n {
+                            break out;
+                        }
+                        out.push((order[k], job(order[k])));
+                    }
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().expect("a worker panicked"))
+            .collect()
+    });
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(_, t)| t).collect()
+}

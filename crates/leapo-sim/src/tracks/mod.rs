@@ -1,0 +1,159 @@
+//! Prediction on recorded tracks (`frame ped_id x y` files such as the ETH/UCY pedestrian
+//! benchmarks): every window of `obs` observed and `pred` future points of every track is
+//! predicted and scored, by the chosen predictor and by constant velocity on the same windows.
+//!
+//! The pieces, one per file: [`read_rows`] parses a file, [`split_tracks`] groups it into tracks
+//! and reads the frame step from the data, [`evaluate_track`] runs a predictor over a track's
+//! windows under a [`Protocol`], [`TrackScores`] scores the predictions, and [`TracksReport`]
+//! gathers them per file and overall.
+
+mod config;
+mod error;
+mod evaluate;
+mod pedestrian;
+mod read;
+mod report;
+mod score;
+mod split;
+
+use std::path::PathBuf;
+
+pub use config::{Preset, Protocol, TracksConfig};
+pub use error::TracksError;
+pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
+pub use pedestrian::{pedestrian_cv_settings, pedestrian_settings};
+pub use read::{Row, parse_rows, read_rows};
+pub use report::{FileScores, PredictorScores, TracksReport, calibration_name, propagation_name};
+pub use score::{NLL_MIN_VARIANCE, TrackScores};
+pub use split::{SceneTracks, Track, split_tracks, window_ends};
+
+use crate::PredictorKind;
+use leapo_core::predictor::MeanFunction;
+
+/// The predictions of one file's windows, per track, for the evaluated predictor and for
+/// constant velocity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileRecords {
+    /// The path as given.
+    pub path: String,
+    /// Its tracks.
+    pub scene: SceneTracks,
+    /// The evaluated predictor's windows, per track (in track order).
+    pub records: Vec<Vec<WindowRecord>>,
+    /// Constant velocity's windows, per track.
+    pub cv_records: Vec<Vec<WindowRecord>>,
+}
+
+/// Reads every input and predicts every window, the evaluated predictor and constant velocity.
+///
+/// # Errors
+/// [`TracksError`]: a bad option, an unreadable or malformed file (naming the file and line), a
+/// predictor failure (naming the file and pedestrian).
+pub fn predict_files(
+    inputs: &[PathBuf],
+    config: &TracksConfig,
+) -> Result<Vec<FileRecords>, TracksError> {
+    config.validate()?;
+    if inputs.is_empty() {
+        return Err(TracksError::InvalidOption {
+            option: "--input",
+            reason: "give at least one file".into(),
+        });
+    }
+    let mut scenes = Vec::with_capacity(inputs.len());
+    for path in inputs {
+        let name = path.display().to_string();
+        let rows = read_rows(path)?;
+        let scene = split_tracks(&name, &rows, config.dt)?;
+        scenes.push((name, scene));
+    }
+    // One job per (file, track), longest tracks first for balance.
+    let jobs: Vec<(usize, usize)> = scenes
+        .iter()
+        .enumerate()
+        .flat_map(|(f, (_, s))| (0..s.tracks.len()).map(move |t| (f, t)))
+        .collect();
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by_key(|&j| std::cmp::Reverse(scenes[jobs[j].0].1.tracks[jobs[j].1].len()));
+    type Pair = (Vec<WindowRecord>, Vec<WindowRecord>);
+    let results: Vec<Result<Pair, TracksError>> = parallel_map(&order, config.threads, |j| {
+        let (f, t) = jobs[j];
+        let (path, scene) = &scenes[f];
+        let track = &scene.tracks[t];
+        let failed = |source| TracksError::Predictor {
+            path: path.clone(),
+            id: track.id,
+            source,
+        };
+        let main = evaluate_track(track, config, config.kind).map_err(failed)?;
+        let cv = if config.kind == PredictorKind::Cv {
+            main.clone()
+        } else {
+            evaluate_track(track, config, PredictorKind::Cv).map_err(failed)?
+        };
+        Ok((main, cv))
+    });
+    let mut files: Vec<FileRecords> = scenes
+        .into_iter()
+        .map(|(path, scene)| FileRecords {
+            path,
+            scene,
+            records: Vec::new(),
+            cv_records: Vec::new(),
+        })
+        .collect();
+    for ((f, _), result) in jobs.iter().zip(results) {
+        let (main, cv) = result?;
+        files[*f].records.push(main);
+        files[*f].cv_records.push(cv);
+    }
+    Ok(files)
+}
+
+/// Scores the predictions of [`predict_files`] into the report.
+pub fn report(files: &[FileRecords], config: &TracksConfig) -> TracksReport {
+    let scores = |pick: fn(&FileRecords) -> &Vec<Vec<WindowRecord>>| {
+        let per_file: Vec<FileScores> = files
+            .iter()
+            .map(|f| FileScores {
+                path: f.path.clone(),
+                frame_step: f.scene.frame_step,
+                tracks: f.scene.tracks.len(),
+                scores: TrackScores::of(pick(f).iter().flatten(), config.pred),
+            })
+            .collect();
+        let overall = TrackScores::of(
+            files.iter().flat_map(|f| pick(f).iter().flatten()),
+            config.pred,
+        );
+        PredictorScores {
+            overall,
+            files: per_file,
+        }
+    };
+    let main = scores(|f| &f.records);
+    let settings = config.predictor_settings(MeanFunction::Gru);
+    TracksReport {
+        predictor: config.kind.name().into(),
+        protocol: config.protocol.name().into(),
+        confidence: config.confidence,
+        dt: config.dt,
+        obs: config.obs,
+        pred: config.pred,
+        preset: config.preset.name().into(),
+        calibration: calibration_name(&settings.calibration).into(),
+        propagation: propagation_name(&settings.propagation).into(),
+        overall: main.overall,
+        files: main.files,
+        cv: scores(|f| &f.cv_records),
+    }
+}
+
+/// [`predict_files`] then [`report`]: what `leapo-sim eval-tracks` runs.
+///
+/// # Errors
+/// As [`predict_files`].
+pub fn eval_tracks(inputs: &[PathBuf], config: &TracksConfig) -> Result<TracksReport, TracksError> {
+    let files = predict_files(inputs, config)?;
+    Ok(report(&files, config))
+}

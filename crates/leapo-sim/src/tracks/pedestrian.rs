@@ -1,0 +1,63 @@
+//! Predictor settings for pedestrians observed every 0.4 s (ETH/UCY-like data).
+//!
+//! The core defaults are tuned for the paper's simulated obstacles: 0.1 s steps, speeds of a few
+//! m/s, detected well before they matter. Pedestrians walk at about 1.3 m/s, stand still for long
+//! stretches, and in the literature's protocol are seen for only 8 points (7 displacements).
+
+use leapo_core::{
+    chance::ConfidenceSchedule,
+    gp::{GpBounds, GpHyperparameters, GpSettings},
+    predictor::{ConstantVelocitySettings, PredictorSettings},
+};
+
+/// LEAP-O settings for pedestrians at step `dt` and horizon `horizon` (both kinds of mean).
+pub fn pedestrian_settings(
+    dt: f64,
+    horizon: usize,
+    confidence: ConfidenceSchedule,
+) -> PredictorSettings {
+    let core = PredictorSettings::default();
+    PredictorSettings {
+        horizon,
+        dt,
+        confidence,
+        gru_min_points: 5,
+        gp: GpSettings {
+            initial: GpHyperparameters {
+                signal_variance: 0.5,
+                length_scale: 2.0,
+                noise_variance: 0.02,
+            },
+            bounds: GpBounds {
+                lower: GpHyperparameters {
+                    signal_variance: 1e-4,
+                    length_scale: dt,
+                    noise_variance: 1e-4,
+                },
+                upper: GpHyperparameters {
+                    signal_variance: 10.0,
+                    length_scale: 30.0,
+                    noise_variance: 1.0,
+                },
+            },
+            min_points_to_fit: 4,
+            ..core.gp
+        },
+        ..core
+    }
+}
+
+/// Constant-velocity settings for pedestrians: the speed-change prior of a walker, not a car.
+pub fn pedestrian_cv_settings(
+    dt: f64,
+    horizon: usize,
+    confidence: ConfidenceSchedule,
+) -> ConstantVelocitySettings {
+    ConstantVelocitySettings {
+        horizon,
+        dt,
+        confidence,
+        prior_speed_std: 0.5,
+        ..ConstantVelocitySettings::default()
+    }
+}
