@@ -13,7 +13,10 @@ use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::Scenario,
-    tracks::{Preset, Protocol, TracksConfig, eval_tracks},
+    tracks::{
+        Preset, Protocol, SceneCalibration, SettingsOverrides, TracksConfig, TracksError,
+        eval_tracks,
+    },
 };
 
 #[derive(Parser)]
@@ -39,6 +42,15 @@ enum CalibrationArg {
     Model,
     /// Variance floored by the predictor's own recent misses (the default).
     MissFloor,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SceneCalibrationArg {
+    /// The predictor's own boxes.
+    None,
+    /// Rolling split-conformal factor per step over the scene's realised predictions
+    /// (window 500, from 20 scores on).
+    Conformal,
 }
 
 #[derive(Subcommand)]
@@ -104,6 +116,14 @@ enum Command {
         /// Overrides the preset's variance propagation (GP-based predictors).
         #[arg(long, value_enum)]
         propagation: Option<PropagationArg>,
+        /// A TOML file of overrides over the preset: tables `[predictor]` (PredictorSettings
+        /// fields, e.g. `gru_min_points = 5`, `[predictor.gp.initial]`) and `[cv]`.
+        #[arg(long)]
+        settings: Option<PathBuf>,
+        /// Scene-level calibration of both predictors' boxes from the realised predictions of
+        /// every pedestrian so far (causal).
+        #[arg(long, value_enum, default_value = "none")]
+        scene_calibration: SceneCalibrationArg,
         /// Seed of the GRU's initial weights.
         #[arg(long, default_value_t = 0)]
         seed: u64,
@@ -153,10 +173,23 @@ fn run(cli: Cli) -> Result<(), SimError> {
             preset,
             calibration: calibration_arg,
             propagation: propagation_arg,
+            settings,
+            scene_calibration,
             seed,
             threads,
             json,
         } => {
+            let overrides = match settings {
+                None => SettingsOverrides::default(),
+                Some(path) => {
+                    let name = path.display().to_string();
+                    let text = std::fs::read_to_string(&path).map_err(|e| TracksError::Io {
+                        path: name.clone(),
+                        reason: e.to_string(),
+                    })?;
+                    SettingsOverrides::parse(&name, &text)?
+                }
+            };
             let config = TracksConfig {
                 dt,
                 obs,
@@ -170,6 +203,11 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 seed,
                 threads: threads
                     .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+                overrides,
+                scene_calibration: match scene_calibration {
+                    SceneCalibrationArg::None => SceneCalibration::None,
+                    SceneCalibrationArg::Conformal => SceneCalibration::CONFORMAL,
+                },
             };
             let report = eval_tracks(&input, &config)?;
             if json {

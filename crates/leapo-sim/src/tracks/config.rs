@@ -9,7 +9,7 @@ use leapo_core::{
 };
 use serde::{Deserialize, Serialize};
 
-use super::{TracksError, pedestrian_cv_settings, pedestrian_settings};
+use super::{SceneCalibration, TracksError, pedestrian_cv_settings, pedestrian_settings};
 use crate::PredictorKind;
 
 /// What the predictor is allowed to see at a window.
@@ -79,6 +79,83 @@ pub struct TracksConfig {
     pub seed: u64,
     /// Worker threads over tracks; the results do not depend on it.
     pub threads: usize,
+    /// Overrides merged over the preset (see [`SettingsOverrides`]).
+    pub overrides: SettingsOverrides,
+    /// Scene-level calibration of both predictors' boxes.
+    pub scene_calibration: SceneCalibration,
+}
+
+/// Settings overrides, read from a TOML file with optional tables `[predictor]` (fields of
+/// [`PredictorSettings`], nested tables such as `[predictor.gp.initial]` allowed) and `[cv]`
+/// (fields of [`ConstantVelocitySettings`]). Each table is merged key by key over the preset's
+/// settings; `horizon`, `dt`, `confidence`, `mean` and the GRU seed always come from the command
+/// line.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SettingsOverrides {
+    /// Over the GP-based predictor's settings.
+    pub predictor: Option<toml::Table>,
+    /// Over constant velocity's settings.
+    pub cv: Option<toml::Table>,
+}
+
+impl SettingsOverrides {
+    /// Parses the text of a settings file `path`.
+    ///
+    /// # Errors
+    /// [`TracksError::InvalidOption`] for bad TOML or a table other than `predictor` and `cv`;
+    /// unknown or mistyped fields are reported when the settings are built.
+    pub fn parse(path: &str, text: &str) -> Result<Self, TracksError> {
+        let bad = |reason: String| TracksError::InvalidOption {
+            option: "--settings",
+            reason: format!("{path}: {reason}"),
+        };
+        let mut table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| bad(e.to_string()))?;
+        let mut take = |key: &str| -> Result<Option<toml::Table>, TracksError> {
+            match table.remove(key) {
+                None => Ok(None),
+                Some(toml::Value::Table(t)) => Ok(Some(t)),
+                Some(_) => Err(bad(format!("`{key}` must be a table"))),
+            }
+        };
+        let predictor = take("predictor")?;
+        let cv = take("cv")?;
+        if let Some(key) = table.keys().next() {
+            return Err(bad(format!(
+                "unknown key `{key}` (expected tables `predictor` and `cv`)"
+            )));
+        }
+        Ok(Self { predictor, cv })
+    }
+}
+
+fn merge(base: &mut toml::Table, over: &toml::Table) {
+    for (k, v) in over {
+        match (base.get_mut(k), v) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
+            _ => {
+                base.insert(k.clone(), v.clone());
+            }
+        }
+    }
+}
+
+fn apply<T: Serialize + serde::de::DeserializeOwned>(
+    base: T,
+    over: Option<&toml::Table>,
+    what: &str,
+) -> Result<T, TracksError> {
+    let Some(over) = over else { return Ok(base) };
+    let bad = |reason: String| TracksError::InvalidOption {
+        option: "--settings",
+        reason: format!("[{what}]: {reason}"),
+    };
+    let mut table = toml::Table::try_from(&base).map_err(|e| bad(e.to_string()))?;
+    merge(&mut table, over);
+    table
+        .try_into()
+        .map_err(|e: toml::de::Error| bad(e.to_string()))
 }
 
 impl TracksConfig {
@@ -96,6 +173,8 @@ impl TracksConfig {
             propagation: None,
             seed: 0,
             threads: 1,
+            overrides: SettingsOverrides::default(),
+            scene_calibration: SceneCalibration::None,
         }
     }
 
@@ -120,20 +199,33 @@ impl TracksConfig {
         if self.kind == PredictorKind::Oracle {
             return bad("--predictor", "the oracle exists only in simulation".into());
         }
+        if let SceneCalibration::Conformal { window, min_scores } = self.scene_calibration
+            && (window == 0 || min_scores == 0 || min_scores > window)
+        {
+            return bad(
+                "--scene-calibration",
+                format!("needs 1 <= min_scores <= window, got {min_scores} and {window}"),
+            );
+        }
         if self.threads == 0 {
             return bad("--threads", "must be at least 1".into());
         }
         ConfidenceSchedule::Constant(self.confidence)
             .validate()
             .map_err(|e| TracksError::Settings(e.into()))?;
-        self.build(self.kind).map_err(TracksError::Settings)?;
+        self.factory()?
+            .build(self.kind)
+            .map_err(TracksError::Settings)?;
         Ok(())
     }
 
-    /// The settings of the GP-based predictors.
-    pub fn predictor_settings(&self, mean: MeanFunction) -> PredictorSettings {
+    /// The settings of the GP-based predictors: the preset, the overrides, then the command line.
+    ///
+    /// # Errors
+    /// [`TracksError::InvalidOption`] for an override that does not fit the settings.
+    pub fn predictor_settings(&self, mean: MeanFunction) -> Result<PredictorSettings, TracksError> {
         let confidence = ConfidenceSchedule::Constant(self.confidence);
-        let mut s = match self.preset {
+        let s = match self.preset {
             Preset::Pedestrian => pedestrian_settings(self.dt, self.pred, confidence),
             Preset::Core => PredictorSettings {
                 horizon: self.pred,
@@ -142,7 +234,8 @@ impl TracksConfig {
                 ..PredictorSettings::default()
             },
         };
-        s.mean = mean;
+        let mut s = apply(s, self.overrides.predictor.as_ref(), "predictor")?;
+        (s.horizon, s.dt, s.confidence, s.mean) = (self.pred, self.dt, confidence, mean);
         s.gru.seed = self.seed;
         if let Some(c) = self.calibration {
             s.calibration = c;
@@ -150,13 +243,17 @@ impl TracksConfig {
         if let Some(p) = self.propagation {
             s.propagation = p;
         }
-        s
+        Ok(s)
     }
 
-    /// The settings of the constant-velocity baseline.
-    pub fn cv_settings(&self) -> ConstantVelocitySettings {
+    /// The settings of the constant-velocity baseline: the preset, the overrides, then the
+    /// command line.
+    ///
+    /// # Errors
+    /// [`TracksError::InvalidOption`] for an override that does not fit the settings.
+    pub fn cv_settings(&self) -> Result<ConstantVelocitySettings, TracksError> {
         let confidence = ConfidenceSchedule::Constant(self.confidence);
-        match self.preset {
+        let s = match self.preset {
             Preset::Pedestrian => pedestrian_cv_settings(self.dt, self.pred, confidence),
             Preset::Core => ConstantVelocitySettings {
                 horizon: self.pred,
@@ -164,22 +261,46 @@ impl TracksConfig {
                 confidence,
                 ..ConstantVelocitySettings::default()
             },
-        }
+        };
+        let mut s = apply(s, self.overrides.cv.as_ref(), "cv")?;
+        (s.horizon, s.dt, s.confidence) = (self.pred, self.dt, confidence);
+        Ok(s)
     }
 
+    /// The settings of every predictor of the run, resolved once.
+    ///
+    /// # Errors
+    /// As [`Self::predictor_settings`] and [`Self::cv_settings`].
+    pub fn factory(&self) -> Result<PredictorFactory, TracksError> {
+        Ok(PredictorFactory {
+            gru: self.predictor_settings(MeanFunction::Gru)?,
+            gp: self.predictor_settings(MeanFunction::Constant)?,
+            cv: self.cv_settings()?,
+        })
+    }
+}
+
+/// Builds the run's predictors from settings resolved once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PredictorFactory {
+    /// LEAP-O (GRU mean).
+    pub gru: PredictorSettings,
+    /// GP with a constant mean.
+    pub gp: PredictorSettings,
+    /// Constant velocity.
+    pub cv: ConstantVelocitySettings,
+}
+
+impl PredictorFactory {
     /// A fresh predictor of `kind`.
     ///
     /// # Errors
     /// [`PredictorError`] naming an invalid setting (the oracle is one).
     pub fn build(&self, kind: PredictorKind) -> Result<Box<dyn Predictor>, PredictorError> {
         Ok(match kind {
-            PredictorKind::Gru => Box::new(ObstaclePredictor::new(
-                self.predictor_settings(MeanFunction::Gru),
-            )?),
-            PredictorKind::Gp => Box::new(ObstaclePredictor::new(
-                self.predictor_settings(MeanFunction::Constant),
-            )?),
-            PredictorKind::Cv => Box::new(ConstantVelocityPredictor::new(self.cv_settings())?),
+            PredictorKind::Gru => Box::new(ObstaclePredictor::new(self.gru.clone())?),
+            PredictorKind::Gp => Box::new(ObstaclePredictor::new(self.gp.clone())?),
+            PredictorKind::Cv => Box::new(ConstantVelocityPredictor::new(self.cv.clone())?),
             PredictorKind::Oracle => {
                 return Err(PredictorError::InvalidSettings {
                     field: "kind",

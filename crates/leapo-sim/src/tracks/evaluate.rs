@@ -8,7 +8,7 @@ use std::{
 use leapo_core::predictor::{Prediction, PredictorError};
 use nalgebra::Vector2;
 
-use super::{Protocol, Track, TracksConfig, window_ends};
+use super::{PredictorFactory, Protocol, Track, TracksConfig, window_ends};
 use crate::PredictorKind;
 
 /// One scored prediction: made after observing point `end` of a track, for the next `pred`.
@@ -50,13 +50,15 @@ fn record(track: &Track, end: usize, prediction: &Prediction, predict_us: f64) -
     }
 }
 
-/// Every window of `track` predicted by a predictor of `kind` under `config.protocol`.
+/// Every window of `track` predicted by a predictor of `kind` (built by `factory`) under
+/// `config.protocol`.
 ///
 /// # Errors
 /// The predictor's first error.
 pub fn evaluate_track(
     track: &Track,
     config: &TracksConfig,
+    factory: &PredictorFactory,
     kind: PredictorKind,
 ) -> Result<Vec<WindowRecord>, PredictorError> {
     let ends = window_ends(track.len(), config.obs, config.pred);
@@ -64,7 +66,7 @@ pub fn evaluate_track(
     match config.protocol {
         Protocol::Strict => {
             for end in ends {
-                let mut predictor = config.build(kind)?;
+                let mut predictor = factory.build(kind)?;
                 let start = Instant::now();
                 for j in end + 1 - config.obs..=end {
                     predictor.observe(track.times[j], track.positions[j])?;
@@ -78,7 +80,7 @@ pub fn evaluate_track(
             if ends.is_empty() {
                 return Ok(records);
             }
-            let mut predictor = config.build(kind)?;
+            let mut predictor = factory.build(kind)?;
             for j in 0..ends.end {
                 let start = Instant::now();
                 predictor.observe(track.times[j], track.positions[j])?;

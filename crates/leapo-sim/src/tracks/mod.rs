@@ -7,6 +7,7 @@
 //! windows under a [`Protocol`], [`TrackScores`] scores the predictions, and [`TracksReport`]
 //! gathers them per file and overall.
 
+mod calibrate;
 mod config;
 mod error;
 mod evaluate;
@@ -18,7 +19,8 @@ mod split;
 
 use std::path::PathBuf;
 
-pub use config::{Preset, Protocol, TracksConfig};
+pub use calibrate::{SceneCalibration, calibrate_scene};
+pub use config::{PredictorFactory, Preset, Protocol, SettingsOverrides, TracksConfig};
 pub use error::TracksError;
 pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
 pub use pedestrian::{pedestrian_cv_settings, pedestrian_settings};
@@ -44,7 +46,8 @@ pub struct FileRecords {
     pub cv_records: Vec<Vec<WindowRecord>>,
 }
 
-/// Reads every input and predicts every window, the evaluated predictor and constant velocity.
+/// Reads every input and predicts every window, the evaluated predictor and constant velocity,
+/// then applies `config.scene_calibration` to both, scene by scene.
 ///
 /// # Errors
 /// [`TracksError`]: a bad option, an unreadable or malformed file (naming the file and line), a
@@ -54,6 +57,7 @@ pub fn predict_files(
     config: &TracksConfig,
 ) -> Result<Vec<FileRecords>, TracksError> {
     config.validate()?;
+    let factory = config.factory()?;
     if inputs.is_empty() {
         return Err(TracksError::InvalidOption {
             option: "--input",
@@ -85,11 +89,11 @@ pub fn predict_files(
             id: track.id,
             source,
         };
-        let main = evaluate_track(track, config, config.kind).map_err(failed)?;
+        let main = evaluate_track(track, config, &factory, config.kind).map_err(failed)?;
         let cv = if config.kind == PredictorKind::Cv {
             main.clone()
         } else {
-            evaluate_track(track, config, PredictorKind::Cv).map_err(failed)?
+            evaluate_track(track, config, &factory, PredictorKind::Cv).map_err(failed)?
         };
         Ok((main, cv))
     });
@@ -107,11 +111,21 @@ pub fn predict_files(
         files[*f].records.push(main);
         files[*f].cv_records.push(cv);
     }
+    for f in &mut files {
+        if let Some(step) = f.scene.frame_step {
+            for records in [&mut f.records, &mut f.cv_records] {
+                calibrate_scene(records, step, config.confidence, config.scene_calibration);
+            }
+        }
+    }
     Ok(files)
 }
 
 /// Scores the predictions of [`predict_files`] into the report.
-pub fn report(files: &[FileRecords], config: &TracksConfig) -> TracksReport {
+///
+/// # Errors
+/// As [`TracksConfig::factory`].
+pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksReport, TracksError> {
     let scores = |pick: fn(&FileRecords) -> &Vec<Vec<WindowRecord>>| {
         let per_file: Vec<FileScores> = files
             .iter()
@@ -132,8 +146,8 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> TracksReport {
         }
     };
     let main = scores(|f| &f.records);
-    let settings = config.predictor_settings(MeanFunction::Gru);
-    TracksReport {
+    let settings = config.predictor_settings(MeanFunction::Gru)?;
+    Ok(TracksReport {
         predictor: config.kind.name().into(),
         protocol: config.protocol.name().into(),
         confidence: config.confidence,
@@ -143,10 +157,11 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> TracksReport {
         preset: config.preset.name().into(),
         calibration: calibration_name(&settings.calibration).into(),
         propagation: propagation_name(&settings.propagation).into(),
+        scene_calibration: config.scene_calibration.name().into(),
         overall: main.overall,
         files: main.files,
         cv: scores(|f| &f.cv_records),
-    }
+    })
 }
 
 /// [`predict_files`] then [`report`]: what `leapo-sim eval-tracks` runs.
@@ -155,5 +170,5 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> TracksReport {
 /// As [`predict_files`].
 pub fn eval_tracks(inputs: &[PathBuf], config: &TracksConfig) -> Result<TracksReport, TracksError> {
     let files = predict_files(inputs, config)?;
-    Ok(report(&files, config))
+    report(&files, config)
 }

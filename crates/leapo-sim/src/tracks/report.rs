@@ -51,6 +51,8 @@ pub struct TracksReport {
     pub calibration: String,
     /// Variance propagation of the GP-based predictor: `independent` or `joint`.
     pub propagation: String,
+    /// Scene-level calibration applied to both predictors: `none` or `conformal`.
+    pub scene_calibration: String,
     /// Over every window of every file.
     pub overall: TrackScores,
     /// One entry per input, in input order.
@@ -85,7 +87,7 @@ impl TracksReport {
         let mut s = String::new();
         let _ = writeln!(
             s,
-            "eval-tracks: predictor {}, protocol {}, {} + {} steps of {} s, confidence {}, preset {}, calibration {}, propagation {}",
+            "eval-tracks: predictor {}, protocol {}, {} + {} steps of {} s, confidence {}, preset {}, calibration {}, propagation {}, scene calibration {}",
             self.predictor,
             self.protocol,
             self.obs,
@@ -94,7 +96,8 @@ impl TracksReport {
             self.confidence,
             self.preset,
             self.calibration,
-            self.propagation
+            self.propagation,
+            self.scene_calibration
         );
         let _ = writeln!(s);
         let _ = writeln!(
