@@ -4,3 +4,4 @@ mod oracle;
 mod predict_eval;
 mod scenario;
 mod tracking;
+mod tracks;

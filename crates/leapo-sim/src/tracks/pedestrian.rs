@@ -3,10 +3,19 @@
 //! The core defaults are tuned for the paper's simulated obstacles: 0.1 s steps, speeds of a few
 //! m/s, detected well before they matter. Pedestrians walk at about 1.3 m/s, stand still for long
 //! stretches, and in the literature's protocol are seen for only 8 points (7 displacements).
+//!
+//! Measured on ETH/UCY hotel, zara1, univ (students001), strict 8 + 12, `leapo-sim eval-tracks`:
+//! - the core GP prior (σ_f² = 25 (m/s)², σ² = 1) is kept until 8 points, so a strict window is
+//!   never fitted: `min_points_to_fit` 4 and a walker's prior (σ_f² = 0.5, ℓ = 2 s, σ² = 0.02);
+//! - the GRU's core learning rate (0.002) fitted on 4-7 displacements predicts far worse than
+//!   not training it (zara1 ADE 0.81 m against 0.46 m frozen); 1e-4 keeps it near its residual
+//!   skip, which continues the GP-smoothed last displacement (zara1 0.47 m);
+//! - n0 = 5 so that the GRU mean is used inside an 8-point window (7 displacements).
 
 use leapo_core::{
     chance::ConfidenceSchedule,
     gp::{GpBounds, GpHyperparameters, GpSettings},
+    gru::GruSettings,
     predictor::{ConstantVelocitySettings, PredictorSettings},
 };
 
@@ -42,6 +51,10 @@ pub fn pedestrian_settings(
             },
             min_points_to_fit: 4,
             ..core.gp
+        },
+        gru: GruSettings {
+            learning_rate: 1e-4,
+            ..core.gru
         },
         ..core
     }
