@@ -1,0 +1,312 @@
+//! What an `eval-tracks` run evaluates, and building its predictors.
+
+use leapo_core::{
+    chance::ConfidenceSchedule,
+    predictor::{
+        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction,
+        ObstaclePredictor, Predictor, PredictorError, PredictorSettings, Propagation,
+    },
+};
+use serde::{Deserialize, Serialize};
+
+use super::{SceneCalibration, TracksError, pedestrian_cv_settings, pedestrian_settings};
+use crate::PredictorKind;
+
+/// What the predictor is allowed to see at a window.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Protocol {
+    /// A fresh predictor sees only the window's `obs` points (the literature's setting).
+    Strict,
+    /// One predictor per track, fed all of the track's past (up to its window cap) and asked at
+    /// every window (how LEAP-O runs on a robot).
+    Online,
+}
+
+impl Protocol {
+    /// Its name on the command line and in reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Strict => "strict",
+            Self::Online => "online",
+        }
+    }
+}
+
+/// Which settings the predictors start from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Preset {
+    /// [`pedestrian_settings`] and [`pedestrian_cv_settings`].
+    Pedestrian,
+    /// The core defaults ([`PredictorSettings::default`], [`ConstantVelocitySettings::default`])
+    /// with only horizon, step and confidence set.
+    Core,
+}
+
+impl Preset {
+    /// Its name on the command line and in reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Pedestrian => "pedestrian",
+            Self::Core => "core",
+        }
+    }
+}
+
+/// One `eval-tracks` run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TracksConfig {
+    /// Seconds per frame step of the data.
+    pub dt: f64,
+    /// Observed points per window.
+    pub obs: usize,
+    /// Predicted points per window (the predictor's horizon).
+    pub pred: usize,
+    /// The predictor evaluated (constant velocity is always evaluated beside it).
+    pub kind: PredictorKind,
+    /// Strict or online.
+    pub protocol: Protocol,
+    /// γ of the boxes.
+    pub confidence: f64,
+    /// The settings the predictors start from.
+    pub preset: Preset,
+    /// Overrides the preset's box calibration (GP-based kinds).
+    pub calibration: Option<Calibration>,
+    /// Overrides the preset's variance propagation (GP-based kinds).
+    pub propagation: Option<Propagation>,
+    /// Seed of the GRU's initial weights (every predictor gets the same).
+    pub seed: u64,
+    /// Worker threads over tracks; the results do not depend on it.
+    pub threads: usize,
+    /// Overrides merged over the preset (see [`SettingsOverrides`]).
+    pub overrides: SettingsOverrides,
+    /// Scene-level calibration of both predictors' boxes.
+    pub scene_calibration: SceneCalibration,
+}
+
+/// Settings overrides, read from a TOML file with optional tables `[predictor]` (fields of
+/// [`PredictorSettings`], nested tables such as `[predictor.gp.initial]` allowed) and `[cv]`
+/// (fields of [`ConstantVelocitySettings`]). Each table is merged key by key over the preset's
+/// settings; `horizon`, `dt`, `confidence`, `mean` and the GRU seed always come from the command
+/// line.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SettingsOverrides {
+    /// Over the GP-based predictor's settings.
+    pub predictor: Option<toml::Table>,
+    /// Over constant velocity's settings.
+    pub cv: Option<toml::Table>,
+}
+
+impl SettingsOverrides {
+    /// Parses the text of a settings file `path`.
+    ///
+    /// # Errors
+    /// [`TracksError::InvalidOption`] for bad TOML or a table other than `predictor` and `cv`;
+    /// unknown or mistyped fields are reported when the settings are built.
+    pub fn parse(path: &str, text: &str) -> Result<Self, TracksError> {
+        let bad = |reason: String| TracksError::InvalidOption {
+            option: "--settings",
+            reason: format!("{path}: {reason}"),
+        };
+        let mut table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| bad(e.to_string()))?;
+        let mut take = |key: &str| -> Result<Option<toml::Table>, TracksError> {
+            match table.remove(key) {
+                None => Ok(None),
+                Some(toml::Value::Table(t)) => Ok(Some(t)),
+                Some(_) => Err(bad(format!("`{key}` must be a table"))),
+            }
+        };
+        let predictor = take("predictor")?;
+        let cv = take("cv")?;
+        if let Some(key) = table.keys().next() {
+            return Err(bad(format!(
+                "unknown key `{key}` (expected tables `predictor` and `cv`)"
+            )));
+        }
+        Ok(Self { predictor, cv })
+    }
+}
+
+fn merge(base: &mut toml::Table, over: &toml::Table) {
+    for (k, v) in over {
+        match (base.get_mut(k), v) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
+            _ => {
+                base.insert(k.clone(), v.clone());
+            }
+        }
+    }
+}
+
+fn apply<T: Serialize + serde::de::DeserializeOwned>(
+    base: T,
+    over: Option<&toml::Table>,
+    what: &str,
+) -> Result<T, TracksError> {
+    let Some(over) = over else { return Ok(base) };
+    let bad = |reason: String| TracksError::InvalidOption {
+        option: "--settings",
+        reason: format!("[{what}]: {reason}"),
+    };
+    let mut table = toml::Table::try_from(&base).map_err(|e| bad(e.to_string()))?;
+    merge(&mut table, over);
+    table
+        .try_into()
+        .map_err(|e: toml::de::Error| bad(e.to_string()))
+}
+
+impl TracksConfig {
+    /// A strict 8 + 12 run at 0.4 s with the pedestrian preset, γ = 0.95.
+    pub fn new(kind: PredictorKind) -> Self {
+        Self {
+            dt: 0.4,
+            obs: 8,
+            pred: 12,
+            kind,
+            protocol: Protocol::Strict,
+            confidence: 0.95,
+            preset: Preset::Pedestrian,
+            calibration: None,
+            propagation: None,
+            seed: 0,
+            threads: 1,
+            overrides: SettingsOverrides::default(),
+            scene_calibration: SceneCalibration::None,
+        }
+    }
+
+    /// Checks the options.
+    ///
+    /// # Errors
+    /// [`TracksError::InvalidOption`] naming the option, or [`TracksError::Settings`].
+    pub fn validate(&self) -> Result<(), TracksError> {
+        let bad = |option, reason: String| Err(TracksError::InvalidOption { option, reason });
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return bad("--dt", format!("must be finite and > 0, got {}", self.dt));
+        }
+        if self.obs < 2 {
+            return bad(
+                "--obs",
+                format!("needs at least 2 points, got {}", self.obs),
+            );
+        }
+        if self.pred == 0 {
+            return bad("--pred", "must be at least 1".into());
+        }
+        if self.kind == PredictorKind::Oracle {
+            return bad("--predictor", "the oracle exists only in simulation".into());
+        }
+        if let SceneCalibration::Conformal { window, min_scores } = self.scene_calibration
+            && (window == 0 || min_scores == 0 || min_scores > window)
+        {
+            return bad(
+                "--scene-calibration",
+                format!("needs 1 <= min_scores <= window, got {min_scores} and {window}"),
+            );
+        }
+        if self.threads == 0 {
+            return bad("--threads", "must be at least 1".into());
+        }
+        ConfidenceSchedule::Constant(self.confidence)
+            .validate()
+            .map_err(|e| TracksError::Settings(e.into()))?;
+        self.factory()?
+            .build(self.kind)
+            .map_err(TracksError::Settings)?;
+        Ok(())
+    }
+
+    /// The settings of the GP-based predictors: the preset, the overrides, then the command line.
+    ///
+    /// # Errors
+    /// [`TracksError::InvalidOption`] for an override that does not fit the settings.
+    pub fn predictor_settings(&self, mean: MeanFunction) -> Result<PredictorSettings, TracksError> {
+        let confidence = ConfidenceSchedule::Constant(self.confidence);
+        let s = match self.preset {
+            Preset::Pedestrian => pedestrian_settings(self.dt, self.pred, confidence),
+            Preset::Core => PredictorSettings {
+                horizon: self.pred,
+                dt: self.dt,
+                confidence,
+                ..PredictorSettings::default()
+            },
+        };
+        let mut s = apply(s, self.overrides.predictor.as_ref(), "predictor")?;
+        (s.horizon, s.dt, s.confidence, s.mean) = (self.pred, self.dt, confidence, mean);
+        s.gru.seed = self.seed;
+        if let Some(c) = self.calibration {
+            s.calibration = c;
+        }
+        if let Some(p) = self.propagation {
+            s.propagation = p;
+        }
+        Ok(s)
+    }
+
+    /// The settings of the constant-velocity baseline: the preset, the overrides, then the
+    /// command line.
+    ///
+    /// # Errors
+    /// [`TracksError::InvalidOption`] for an override that does not fit the settings.
+    pub fn cv_settings(&self) -> Result<ConstantVelocitySettings, TracksError> {
+        let confidence = ConfidenceSchedule::Constant(self.confidence);
+        let s = match self.preset {
+            Preset::Pedestrian => pedestrian_cv_settings(self.dt, self.pred, confidence),
+            Preset::Core => ConstantVelocitySettings {
+                horizon: self.pred,
+                dt: self.dt,
+                confidence,
+                ..ConstantVelocitySettings::default()
+            },
+        };
+        let mut s = apply(s, self.overrides.cv.as_ref(), "cv")?;
+        (s.horizon, s.dt, s.confidence) = (self.pred, self.dt, confidence);
+        Ok(s)
+    }
+
+    /// The settings of every predictor of the run, resolved once.
+    ///
+    /// # Errors
+    /// As [`Self::predictor_settings`] and [`Self::cv_settings`].
+    pub fn factory(&self) -> Result<PredictorFactory, TracksError> {
+        Ok(PredictorFactory {
+            gru: self.predictor_settings(MeanFunction::Gru)?,
+            gp: self.predictor_settings(MeanFunction::Constant)?,
+            cv: self.cv_settings()?,
+        })
+    }
+}
+
+/// Builds the run's predictors from settings resolved once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PredictorFactory {
+    /// LEAP-O (GRU mean).
+    pub gru: PredictorSettings,
+    /// GP with a constant mean.
+    pub gp: PredictorSettings,
+    /// Constant velocity.
+    pub cv: ConstantVelocitySettings,
+}
+
+impl PredictorFactory {
+    /// A fresh predictor of `kind`.
+    ///
+    /// # Errors
+    /// [`PredictorError`] naming an invalid setting (the oracle is one).
+    pub fn build(&self, kind: PredictorKind) -> Result<Box<dyn Predictor>, PredictorError> {
+        Ok(match kind {
+            PredictorKind::Gru => Box::new(ObstaclePredictor::new(self.gru.clone())?),
+            PredictorKind::Gp => Box::new(ObstaclePredictor::new(self.gp.clone())?),
+            PredictorKind::Cv => Box::new(ConstantVelocityPredictor::new(self.cv.clone())?),
+            PredictorKind::Oracle => {
+                return Err(PredictorError::InvalidSettings {
+                    field: "kind",
+                    reason: "the oracle needs the simulated motion".into(),
+                });
+            }
+        })
+    }
+}
