@@ -25,6 +25,10 @@ pub struct ConstantVelocitySettings {
     /// Until a step has 5 recorded misses its standard deviation per axis is
     /// `prior_speed_std` · i τ: an unknown speed change of this size. Default 2 m/s.
     pub prior_speed_std: f64,
+    /// Smallest standard deviation per axis at step i, as `min_std` · i: data that repeats a
+    /// position exactly (a person standing still) would otherwise give zero misses, a zero-size
+    /// box and an infinite likelihood. Default 0.01 m.
+    pub min_std: f64,
     /// γ_i for the boxes. Default constant 0.95.
     pub confidence: ConfidenceSchedule,
 }
@@ -37,6 +41,7 @@ impl Default for ConstantVelocitySettings {
             velocity_window: 1,
             error_window: 100,
             prior_speed_std: 2.0,
+            min_std: 0.01,
             confidence: ConfidenceSchedule::default(),
         }
     }
@@ -65,6 +70,12 @@ impl ConstantVelocitySettings {
             return bad(
                 "prior_speed_std",
                 format!("must be finite and > 0, got {}", self.prior_speed_std),
+            );
+        }
+        if !(self.min_std.is_finite() && self.min_std >= 0.0) {
+            return bad(
+                "min_std",
+                format!("must be finite and >= 0, got {}", self.min_std),
             );
         }
         self.confidence.validate()?;
@@ -132,10 +143,14 @@ impl Predictor for ConstantVelocityPredictor {
         let s = &self.settings;
         let variance = (1..=s.horizon)
             .map(|i| {
-                self.misses.mean_squared(i).unwrap_or_else(|| {
-                    let sd = s.prior_speed_std * i as f64 * s.dt;
-                    Vector2::repeat(sd * sd)
-                })
+                let floor = (s.min_std * i as f64).powi(2);
+                self.misses
+                    .mean_squared(i)
+                    .unwrap_or_else(|| {
+                        let sd = s.prior_speed_std * i as f64 * s.dt;
+                        Vector2::repeat(sd * sd)
+                    })
+                    .map(|v| v.max(floor))
             })
             .collect();
         let times = (1..=s.horizon).map(|i| t + i as f64 * s.dt).collect();

@@ -18,6 +18,7 @@ fn variance_is_learned_from_its_own_misses() {
     // A short memory, so the misses of the first prediction (no velocity yet) are forgotten.
     let mut p = ConstantVelocityPredictor::new(ConstantVelocitySettings {
         error_window: 10,
+        min_std: 0.0,
         ..Default::default()
     })
     .unwrap();
@@ -41,6 +42,20 @@ fn variance_is_learned_from_its_own_misses() {
     }
     // Before any miss it uses the prior, (2 m/s · τ)² at step 1.
     assert!((before - 0.04).abs() < 1e-12);
+}
+
+#[test]
+fn a_standing_target_keeps_a_minimum_box() {
+    let mut p = ConstantVelocityPredictor::new(ConstantVelocitySettings::default()).unwrap();
+    for k in 0..30 {
+        p.observe(0.1 * k as f64, Vector2::new(1.0, 1.0)).unwrap();
+    }
+    let pred = p.predict().unwrap();
+    for i in 1..=8 {
+        let floor = (0.01 * i as f64).powi(2);
+        assert!((pred.variance[i - 1].x - floor).abs() < 1e-15, "step {i}");
+        assert!(pred.half_widths[i - 1].y > 0.0);
+    }
 }
 
 #[test]
