@@ -127,8 +127,6 @@ impl ObstaclePredictor {
         let mut variance = vec![Vector2::zeros(); h];
         for (axis, posterior) in fitted.posteriors.iter().enumerate() {
             let mut velocity_mean = posterior.mean(&step_times);
-                velocity_mean.fill(0.0);
-            }
             if let Some(prior) = &fitted.future_prior {
                 velocity_mean += DVector::from_iterator(h, prior.iter().map(|v| v[axis]));
             }
