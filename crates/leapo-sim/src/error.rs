@@ -1,6 +1,6 @@
 //! Simulator errors.
 
-use leapo_core::predictor::PredictorError;
+use leapo_core::{planner::PlannerError, predictor::PredictorError};
 
 use crate::scenario::ScenarioError;
 
@@ -13,6 +13,19 @@ pub enum SimError {
     /// A predictor.
     #[error(transparent)]
     Predictor(#[from] PredictorError),
+    /// The planner (bad configuration or input; solver trouble is a plan status instead).
+    #[error(transparent)]
+    Planner(#[from] PlannerError),
+    /// An obstacle overlaps the robot at t = 0: the run would start in a collision.
+    #[error(
+        "obstacle {obstacle} overlaps the robot at the start (clearance {clearance:.3} m): move its `start` or the robot's"
+    )]
+    StartsInCollision {
+        /// Index of the obstacle in the scenario.
+        obstacle: usize,
+        /// Exact signed clearance at t = 0 \[m\] (< 0, or NaN for non-finite input).
+        clearance: f64,
+    },
     /// A command-line option out of range.
     #[error("invalid option `{option}`: {reason}")]
     InvalidOption {

@@ -3,6 +3,9 @@
 //! Scenarios, the simulated world, metrics and the `leapo-sim` command line for the LEAP-O
 //! method of [`leapo_core`].
 
+pub mod batch;
+pub mod closed_loop;
+pub mod collision;
 mod error;
 mod oracle;
 pub mod predict_eval;
@@ -12,5 +15,5 @@ mod tracking;
 
 pub use error::SimError;
 pub use oracle::OraclePredictor;
-pub use predictor_kind::{PredictorConfig, PredictorKind};
+pub use predictor_kind::{PredictorConfig, PredictorKind, SimPredictor};
 pub use tracking::TrackedObstacle;

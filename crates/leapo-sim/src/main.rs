@@ -9,8 +9,10 @@ use leapo_core::{
 };
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
+    batch::{BatchReport, run_batch},
+    closed_loop::{LoopConfig, PlannerPreset, Recovery, RunRecord, run_closed_loop},
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
-    scenario::Scenario,
+    scenario::{Scenario, builtin_names, builtin_toml},
 };
 
 #[derive(Parser)]
@@ -38,8 +40,111 @@ enum CalibrationArg {
     MissFloor,
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum RecoveryArg {
+    /// The loop's recovery mode (the default).
+    On,
+    /// Apply the planner's first input whatever its status.
+    Off,
+}
+
+/// Options shared by `run` and `batch`.
+#[derive(clap::Args)]
+struct LoopArgs {
+    /// The predictor of every obstacle.
+    #[arg(long, value_enum, default_value = "gru")]
+    predictor: PredictorKind,
+    /// Planner preset: `default` (measured best) or `reference` (the paper code's NLP).
+    #[arg(long, value_enum, default_value = "default")]
+    planner: PlannerPreset,
+    /// A TOML file of planner settings (fields of `PlannerConfig`; missing ones default), used
+    /// instead of the preset.
+    #[arg(long, value_name = "FILE")]
+    planner_config: Option<String>,
+    /// Horizon H in steps.
+    #[arg(long, default_value_t = 8)]
+    horizon: usize,
+    /// Recovery mode when the plan is not safe by the method's guarantee.
+    #[arg(long, value_enum, default_value = "on")]
+    recovery: RecoveryArg,
+}
+
+impl LoopArgs {
+    fn config(&self, seed: u64) -> Result<LoopConfig, SimError> {
+        let mut config = LoopConfig::new(self.predictor, self.planner, self.horizon, seed);
+        if let Some(path) = &self.planner_config {
+            let text = std::fs::read_to_string(path).map_err(|e| SimError::InvalidOption {
+                option: "--planner-config",
+                reason: format!("cannot read {path}: {e}"),
+            })?;
+            config.planner = toml::from_str(&text).map_err(|e| SimError::InvalidOption {
+                option: "--planner-config",
+                reason: format!("{path}: {e}"),
+            })?;
+            config.planner_name = path.clone();
+        }
+        if let RecoveryArg::Off = self.recovery {
+            config.recovery = Recovery::Off;
+        }
+        Ok(config)
+    }
+}
+
+#[derive(Subcommand)]
+enum ScenarioCommand {
+    /// The names of the built-in scenarios.
+    List,
+    /// Prints a built-in scenario's TOML.
+    Show {
+        /// Its name.
+        name: String,
+    },
+}
+
 #[derive(Subcommand)]
 enum Command {
+    /// One closed-loop run: the robot, the obstacles, a predictor per obstacle and the planner.
+    Run {
+        /// A built-in scenario (see `scenario list`) or a scenario TOML file.
+        #[arg(default_value = "circle")]
+        scenario: String,
+        /// A scenario TOML file (instead of the positional name).
+        #[arg(long, value_name = "FILE")]
+        config: Option<String>,
+        /// Seed of the obstacle noise and the GRU's initial weights.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        #[command(flatten)]
+        options: LoopArgs,
+        /// Print the run's metrics as one JSON object instead of a summary.
+        #[arg(long)]
+        json: bool,
+        /// Also write the whole run record (every step) as JSON to FILE.
+        #[arg(long, value_name = "FILE")]
+        record: Option<String>,
+    },
+    /// Many seeds of several scenarios in closed loop, in parallel.
+    Batch {
+        /// Comma-separated scenarios: built-in names or TOML files.
+        #[arg(long, value_delimiter = ',', default_value = "circle,sine,two")]
+        scenario: Vec<String>,
+        /// Number of seeds (0..N) per scenario.
+        #[arg(long, default_value_t = 100)]
+        seeds: u64,
+        /// Worker threads.
+        #[arg(long, default_value_t = 2)]
+        threads: usize,
+        #[command(flatten)]
+        options: LoopArgs,
+        /// Print one JSON object instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Built-in scenarios.
+    Scenario {
+        #[command(subcommand)]
+        command: ScenarioCommand,
+    },
     /// Prediction accuracy and calibration with the robot on its reference (no planner).
     PredictEval {
         /// A built-in scenario (circle, sine, two) or a scenario TOML file.
@@ -81,6 +186,82 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<(), SimError> {
     match cli.command {
+        Command::Run {
+            scenario,
+            config,
+            seed,
+            options,
+            json,
+            record,
+        } => {
+            let scenario = Scenario::load(config.as_deref().unwrap_or(&scenario))?;
+            let run = run_closed_loop(&scenario, &options.config(seed)?)?;
+            if let Some(path) = record {
+                let text = serde_json::to_string(&run).expect("run record serialises");
+                std::fs::write(&path, text).map_err(|e| SimError::InvalidOption {
+                    option: "--record",
+                    reason: format!("cannot write {path}: {e}"),
+                })?;
+            }
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string(&run.metrics).expect("metrics serialise")
+                );
+            } else {
+                print_run(&run);
+            }
+            Ok(())
+        }
+        Command::Batch {
+            scenario,
+            seeds,
+            threads,
+            options,
+            json,
+        } => {
+            let scenarios: Vec<Scenario> = scenario
+                .iter()
+                .map(|s| Scenario::load(s))
+                .collect::<Result<_, _>>()?;
+            let bar = indicatif::ProgressBar::new(seeds * scenarios.len() as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{elapsed_precise} [{bar:40}] {pos}/{len} runs, eta {eta}",
+                )
+                .expect("valid template")
+                .progress_chars("=> "),
+            );
+            let report = run_batch(&scenarios, &options.config(0)?, seeds, threads, &|| {
+                bar.inc(1)
+            });
+            bar.finish_and_clear();
+            let report = report?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string(&report).expect("report serialises")
+                );
+            } else {
+                print_batch(&report);
+            }
+            Ok(())
+        }
+        Command::Scenario { command } => {
+            match command {
+                ScenarioCommand::List => {
+                    for name in builtin_names() {
+                        println!("{name}");
+                    }
+                }
+                ScenarioCommand::Show { name } => {
+                    // Checks the name (and gives the list of known ones when wrong).
+                    Scenario::builtin(&name)?;
+                    print!("{}", builtin_toml(&name).expect("checked above"));
+                }
+            }
+            Ok(())
+        }
         Command::PredictEval {
             scenario,
             predictor,
@@ -169,4 +350,64 @@ fn print_table(r: &PredictEvalReport) {
         "  update + predict: median {:.1} us, p99 {:.1} us",
         r.update_us.median, r.update_us.p99
     );
+}
+
+fn print_run(run: &RunRecord) {
+    let m = &run.metrics;
+    println!(
+        "run: scenario {}, seed {}, predictor {}, planner {}, H = {}, {} periods",
+        run.scenario, run.seed, run.predictor, run.planner, run.horizon, m.periods
+    );
+    println!("  collisions: {} steps", m.collision_steps);
+    println!("  min clearance: {:.3} m", m.min_clearance);
+    println!(
+        "  tracking error: mean {:.3} m, max {:.3} m; detour {:.3} m, max lateral deviation {:.3} m",
+        m.tracking_error_mean, m.tracking_error_max, m.detour, m.max_lateral_deviation
+    );
+    println!(
+        "  planner time: median {:.2} ms, p99 {:.2} ms, max {:.2} ms",
+        m.plan_ms.median, m.plan_ms.p99, m.plan_ms.max
+    );
+    println!("  SCP iterations: mean {:.2}", m.scp_iterations_mean);
+    let statuses: Vec<String> = m.statuses.iter().map(|(k, v)| format!("{k} {v}")).collect();
+    println!("  statuses: {}", statuses.join(", "));
+    println!(
+        "  fallbacks: {}, recovery periods: {}",
+        m.fallbacks, m.recoveries
+    );
+}
+
+fn print_batch(r: &BatchReport) {
+    println!(
+        "batch: predictor {}, planner {}, H = {}, {} seeds, {} threads",
+        r.predictor, r.planner, r.horizon, r.seeds, r.threads
+    );
+    println!(
+        "  {:<12} {:>5} {:>9} {:>9} {:>9} {:>23} {:>6} {:>9} {:>9}",
+        "scenario",
+        "runs",
+        "coll.runs",
+        "min clr",
+        "track err",
+        "plan ms med/p99/max",
+        "iters",
+        "fallbacks",
+        "recovery"
+    );
+    for (name, s) in &r.scenarios {
+        println!(
+            "  {:<12} {:>5} {:>9} {:>9.3} {:>9.3} {:>7.2}/{:>7.2}/{:>7.2} {:>6.2} {:>9} {:>9}",
+            name,
+            s.runs,
+            s.collision_runs,
+            s.min_clearance,
+            s.tracking_error_mean,
+            s.plan_ms.median,
+            s.plan_ms.p99,
+            s.plan_ms.max,
+            s.scp_iterations_mean,
+            s.fallbacks,
+            s.recoveries
+        );
+    }
 }

@@ -4,7 +4,8 @@ use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
         Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction,
-        ObstaclePredictor, Predictor, PredictorError, PredictorSettings, Propagation,
+        ObstaclePredictor, Predictor, PredictorError, PredictorSettings, PredictorStats,
+        Propagation,
     },
 };
 use serde::{Deserialize, Serialize};
@@ -65,6 +66,26 @@ impl PredictorConfig {
     /// # Errors
     /// [`PredictorError`] naming an invalid setting.
     pub fn build(&self, spec: &ObstacleSpec) -> Result<Box<dyn Predictor>, PredictorError> {
+        Ok(match self.build_concrete(spec)? {
+            Built::Leapo(p) => Box::new(p),
+            Built::Cv(p) => Box::new(p),
+            Built::Oracle(p) => Box::new(p),
+        })
+    }
+
+    /// As [`Self::build`], as a [`SimPredictor`] that also reports the model's statistics.
+    ///
+    /// # Errors
+    /// [`PredictorError`] naming an invalid setting.
+    pub fn build_sim(&self, spec: &ObstacleSpec) -> Result<Box<dyn SimPredictor>, PredictorError> {
+        Ok(match self.build_concrete(spec)? {
+            Built::Leapo(p) => Box::new(p),
+            Built::Cv(p) => Box::new(p),
+            Built::Oracle(p) => Box::new(p),
+        })
+    }
+
+    fn build_concrete(&self, spec: &ObstacleSpec) -> Result<Built, PredictorError> {
         let leapo = |mean| {
             let mut s = PredictorSettings {
                 horizon: self.horizon,
@@ -79,10 +100,10 @@ impl PredictorConfig {
             ObstaclePredictor::new(s)
         };
         Ok(match self.kind {
-            PredictorKind::Gru => Box::new(leapo(MeanFunction::Gru)?),
-            PredictorKind::Gp => Box::new(leapo(MeanFunction::Constant)?),
+            PredictorKind::Gru => Built::Leapo(leapo(MeanFunction::Gru)?),
+            PredictorKind::Gp => Built::Leapo(leapo(MeanFunction::Constant)?),
             PredictorKind::Cv => {
-                Box::new(ConstantVelocityPredictor::new(ConstantVelocitySettings {
+                Built::Cv(ConstantVelocityPredictor::new(ConstantVelocitySettings {
                     horizon: self.horizon,
                     dt: self.dt,
                     confidence: self.confidence,
@@ -91,7 +112,7 @@ impl PredictorConfig {
             }
             PredictorKind::Oracle => {
                 self.confidence.validate()?;
-                Box::new(OraclePredictor::new(
+                Built::Oracle(OraclePredictor::new(
                     spec.clone(),
                     self.horizon,
                     self.dt,
@@ -101,3 +122,27 @@ impl PredictorConfig {
         })
     }
 }
+
+enum Built {
+    Leapo(ObstaclePredictor),
+    Cv(ConstantVelocityPredictor),
+    Oracle(OraclePredictor),
+}
+
+/// A [`Predictor`] that can also say what its last update did (for run records).
+pub trait SimPredictor: Predictor {
+    /// The model's statistics after the last update, where the predictor has any.
+    fn model_stats(&self) -> Option<PredictorStats> {
+        None
+    }
+}
+
+impl SimPredictor for ObstaclePredictor {
+    fn model_stats(&self) -> Option<PredictorStats> {
+        self.stats().copied()
+    }
+}
+
+impl SimPredictor for ConstantVelocityPredictor {}
+
+impl SimPredictor for OraclePredictor {}

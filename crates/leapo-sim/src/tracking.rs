@@ -5,13 +5,17 @@ use nalgebra::Vector2;
 
 /// One obstacle as the robot perceives it: a predictor fed while the obstacle is within the
 /// detection range R_d, and reset as soon as it leaves (the paper deletes its recordings then).
-pub struct TrackedObstacle {
-    predictor: Box<dyn Predictor>,
+///
+/// Generic over the predictor type so that the closed loop can keep a
+/// [`SimPredictor`](crate::SimPredictor) (which also reports statistics); by default any
+/// [`Predictor`].
+pub struct TrackedObstacle<P: ?Sized + Predictor = dyn Predictor> {
+    predictor: Box<P>,
 }
 
-impl TrackedObstacle {
+impl<P: ?Sized + Predictor> TrackedObstacle<P> {
     /// Tracks with `predictor`, which must hold no data yet.
-    pub fn new(predictor: Box<dyn Predictor>) -> Self {
+    pub fn new(predictor: Box<P>) -> Self {
         Self { predictor }
     }
 
@@ -21,7 +25,7 @@ impl TrackedObstacle {
     }
 
     /// The predictor.
-    pub fn predictor(&self) -> &dyn Predictor {
+    pub fn predictor(&self) -> &P {
         self.predictor.as_ref()
     }
 

@@ -6,6 +6,16 @@ const BUILTIN: &[(&str, &str)] = &[
     ("circle", include_str!("../../scenarios/circle.toml")),
     ("sine", include_str!("../../scenarios/sine.toml")),
     ("two", include_str!("../../scenarios/two.toml")),
+    ("crossing", include_str!("../../scenarios/crossing.toml")),
+    ("head_on", include_str!("../../scenarios/head_on.toml")),
+    (
+        "converging",
+        include_str!("../../scenarios/converging.toml"),
+    ),
+    (
+        "sudden_turn",
+        include_str!("../../scenarios/sudden_turn.toml"),
+    ),
 ];
 
 /// Names of the built-in scenarios.

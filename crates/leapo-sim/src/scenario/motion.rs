@@ -24,6 +24,15 @@ pub enum Motion {
         /// Phase per axis, rad.
         phase: [f64; 2],
     },
+    /// Piecewise-constant velocity (a sudden turn): `velocities[0]` until `switch_times[0]`,
+    /// `velocities[k]` on [`switch_times[k−1]`, `switch_times[k]`), the last one after the last
+    /// switch. Needs one more velocity than switch times, and increasing switch times.
+    PiecewiseConstant {
+        /// Times of the switches, s, increasing.
+        switch_times: Vec<f64>,
+        /// Velocities, m/s: one more than `switch_times`.
+        velocities: Vec<[f64; 2]>,
+    },
 }
 
 impl Motion {
@@ -38,6 +47,70 @@ impl Motion {
                 phase,
             } => {
                 Vector2::from_fn(|a, _| offset[a] + amplitude[a] * (frequency * t + phase[a]).cos())
+            }
+            Self::PiecewiseConstant {
+                switch_times,
+                velocities,
+            } => {
+                let k = switch_times.iter().take_while(|&&s| t >= s).count();
+                velocities
+                    .get(k)
+                    .or(velocities.last())
+                    .map_or_else(Vector2::zeros, |v| Vector2::new(v[0], v[1]))
+            }
+        }
+    }
+
+    /// Why the motion cannot be simulated, naming the sub-field (relative to the motion), or
+    /// `None` when it is valid.
+    pub fn invalid(&self) -> Option<(&'static str, &'static str)> {
+        if !self.is_finite() {
+            return Some((self.first_non_finite(), "must be finite"));
+        }
+        if let Self::PiecewiseConstant {
+            switch_times,
+            velocities,
+        } = self
+        {
+            if velocities.len() != switch_times.len() + 1 {
+                return Some((
+                    "velocities",
+                    "must have exactly one more entry than switch_times",
+                ));
+            }
+            if switch_times.windows(2).any(|w| w[1] <= w[0]) {
+                return Some(("switch_times", "must be increasing"));
+            }
+        }
+        None
+    }
+
+    fn first_non_finite(&self) -> &'static str {
+        let fin = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        match self {
+            Self::Constant { .. } => "velocity",
+            Self::Sinusoidal {
+                offset,
+                amplitude,
+                frequency,
+                ..
+            } => {
+                if !fin(offset) {
+                    "offset"
+                } else if !fin(amplitude) {
+                    "amplitude"
+                } else if !frequency.is_finite() {
+                    "frequency"
+                } else {
+                    "phase"
+                }
+            }
+            Self::PiecewiseConstant { switch_times, .. } => {
+                if !fin(switch_times) {
+                    "switch_times"
+                } else {
+                    "velocities"
+                }
             }
         }
     }
@@ -56,6 +129,13 @@ impl Motion {
                 .chain(amplitude)
                 .chain(phase)
                 .chain(std::iter::once(frequency))
+                .all(|v| v.is_finite()),
+            Self::PiecewiseConstant {
+                switch_times,
+                velocities,
+            } => switch_times
+                .iter()
+                .chain(velocities.iter().flatten())
                 .all(|v| v.is_finite()),
         }
     }

@@ -3,6 +3,8 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
+use leapo_core::robot::RobotState;
+
 use super::{Motion, ScenarioError};
 
 /// One obstacle: a disc whose centre starts at `start` and moves with `motion` plus noise.
@@ -63,11 +65,28 @@ pub struct Scenario {
     pub detection_range: f64,
     /// The robot's reference path.
     pub reference: Reference,
+    /// The robot's initial state (x, y, θ, v) \[m, m, rad, m/s\]; when absent, the reference's
+    /// start (x₀, y, 0, speed), which is the paper's (0, 2, 0, 6).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot_start: Option<[f64; 4]>,
     /// The obstacles.
     pub obstacles: Vec<ObstacleSpec>,
 }
 
 impl Scenario {
+    /// The robot's state at t = 0: `robot_start`, or the reference's start (x₀, y, 0, speed).
+    pub fn robot_start_state(&self) -> RobotState {
+        match self.robot_start {
+            Some([x, y, theta, v]) => RobotState::new(x, y, theta, v),
+            None => RobotState::new(
+                self.reference.x0,
+                self.reference.y,
+                0.0,
+                self.reference.speed,
+            ),
+        }
+    }
+
     /// Checks that the scenario can be simulated.
     ///
     /// # Errors
@@ -90,12 +109,22 @@ impl Scenario {
             return bad("detection_range".into(), "must be finite and > 0");
         }
         let r = &self.reference;
-        if ![r.x0, r.y, r.speed].iter().all(|v| v.is_finite()) {
-            return bad("reference".into(), "every number must be finite");
+        for (field, v) in [("x0", r.x0), ("y", r.y), ("speed", r.speed)] {
+            if !v.is_finite() {
+                return bad(format!("reference.{field}"), "must be finite");
+            }
+        }
+        if let Some(s) = self.robot_start
+            && !s.iter().all(|v| v.is_finite())
+        {
+            return bad("robot_start".into(), "every number must be finite");
         }
         for (j, o) in self.obstacles.iter().enumerate() {
-            if !o.start.iter().all(|v| v.is_finite()) || !o.motion.is_finite() {
-                return bad(format!("obstacles[{j}]"), "every number must be finite");
+            if !o.start.iter().all(|v| v.is_finite()) {
+                return bad(format!("obstacles[{j}].start"), "must be finite");
+            }
+            if let Some((field, reason)) = o.motion.invalid() {
+                return bad(format!("obstacles[{j}].motion.{field}"), reason);
             }
             if !(o.noise_std.is_finite() && o.noise_std >= 0.0) {
                 return bad(

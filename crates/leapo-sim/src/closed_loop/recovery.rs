@@ -1,0 +1,217 @@
+//! The loop's recovery mode: what to apply when the plan is not safe by the method's guarantee.
+//!
+//! The planner looks H steps (0.8 s at the defaults) ahead. When it cannot keep the margin
+//! within that horizon (status `Infeasible`, or a fallback), it returns the least violating plan
+//! it found, which is local: it may brake while turning into the side an obstacle is drifting
+//! to, and stay infeasible for many periods (two obstacles converging, or the sine obstacle's
+//! upward drift). The evasive recovery then searches a small set of manoeuvres over a longer
+//! look-ahead (the predictions extrapolated beyond H at their last velocity, their boxes still
+//! growing) and applies the first input of the one that keeps the most clearance, when it keeps
+//! more than the plan itself continued over the same look-ahead.
+
+use leapo_core::{
+    chance::InflatedObstacle,
+    planner::{Plan, PlannerConfig, box_clearance},
+    robot::{RobotInput, RobotState},
+};
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+/// What the loop does with a plan that is not the optimiser's feasible plan.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Recovery {
+    /// Apply the plan's first input whatever its status.
+    Off,
+    /// Evasive search over a longer look-ahead when the plan is not ok.
+    Evasive {
+        /// Look-ahead of the search, steps (default 20, 2 s at τ = 0.1 s).
+        lookahead: usize,
+        /// Clearance beyond which a manoeuvre counts as safe and is judged on tracking only \[m\]
+        /// (default 1: above the planner's required margin of 0.5 m).
+        clearance_cap: f64,
+    },
+}
+
+impl Default for Recovery {
+    fn default() -> Self {
+        Self::Evasive {
+            lookahead: 20,
+            clearance_cap: 1.0,
+        }
+    }
+}
+
+/// A recovery mode's state within one run.
+#[derive(Debug, Clone)]
+pub(crate) struct RecoveryState {
+    mode: Recovery,
+    /// The rest of the manoeuvre recovery applied last period, while it is in charge.
+    committed: Option<Vec<RobotInput>>,
+}
+
+impl Recovery {
+    pub(crate) fn start(&self) -> RecoveryState {
+        RecoveryState {
+            mode: *self,
+            committed: None,
+        }
+    }
+}
+
+/// The obstacle's box centre and half widths at look-ahead step `i` (1-based): the prediction
+/// up to H, then the centre extrapolated at the last predicted velocity and the box held at
+/// its size at H (growing it further makes every manoeuvre look hopeless).
+fn extrapolate(o: &InflatedObstacle, i: usize) -> (Vector2<f64>, Vector2<f64>) {
+    let h = o.centers.len();
+    if i <= h {
+        return (o.centers[i - 1], o.half_widths[i - 1]);
+    }
+    let (c, d) = (o.centers[h - 1], o.half_widths[h - 1]);
+    let dc = if h >= 2 {
+        c - o.centers[h - 2]
+    } else {
+        Vector2::zeros()
+    };
+    (c + dc * (i - h) as f64, d)
+}
+
+/// How good a manoeuvre is; compared clearance first, then safe time, then tracking.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Score {
+    /// Worst clearance over the look-ahead, capped \[m\].
+    clearance: f64,
+    /// Look-ahead steps before the first overlap with an inflated box (the look-ahead + 1 when
+    /// none): time left to replan.
+    safe_steps: usize,
+    /// Σ ||p_i − r_i||², to be small.
+    tracking: f64,
+}
+
+impl Score {
+    /// Whether `self` is better than `other` by more than the hysteresis: 5 cm more (capped)
+    /// clearance, else a step more of safe time, else 1% less tracking cost.
+    fn beats(&self, other: &Self) -> bool {
+        if (self.clearance - other.clearance).abs() > 0.05 {
+            return self.clearance > other.clearance;
+        }
+        if self.safe_steps != other.safe_steps {
+            return self.safe_steps > other.safe_steps;
+        }
+        self.tracking < 0.99 * other.tracking
+    }
+}
+
+/// The score of `inputs` rolled out from `state` (Euler, as the planner predicts).
+fn score(
+    cfg: &PlannerConfig,
+    state: &RobotState,
+    inputs: &[RobotInput],
+    reference: &[Vector2<f64>],
+    obstacles: &[InflatedObstacle],
+    cap: f64,
+) -> Score {
+    let mut s = *state;
+    let mut worst = f64::INFINITY;
+    let mut tracking = 0.0;
+    let mut safe_steps = inputs.len() + 1;
+    for (i, (u, r)) in inputs.iter().zip(reference).enumerate() {
+        s = cfg.model.step_euler(&s, u, cfg.dt);
+        s.v = s.v.clamp(cfg.model.v_min, cfg.model.v_max);
+        for o in obstacles.iter().filter(|o| !o.centers.is_empty()) {
+            let (c, d) = extrapolate(o, i + 1);
+            let clearance = box_clearance(&cfg.shape, &s, &c, &d, o.radius);
+            if clearance < 0.0 && safe_steps > inputs.len() {
+                safe_steps = i;
+            }
+            worst = worst.min(clearance);
+        }
+        tracking += (s.position() - r).norm_squared();
+    }
+    Score {
+        safe_steps,
+        clearance: worst.min(cap),
+        tracking,
+    }
+}
+
+/// The manoeuvres searched: steering in seven levels from full left to full right, held
+/// throughout or for the first half and then straight on, each with full braking, coasting or
+/// full acceleration.
+fn manoeuvres(cfg: &PlannerConfig, n: usize) -> Vec<Vec<RobotInput>> {
+    let m = &cfg.model;
+    let mut out = Vec::new();
+    for k in -3..=3 {
+        let steer = m.steer_max * f64::from(k) / 3.0;
+        for accel in [m.accel_min, 0.0, m.accel_max] {
+            for straighten in [false, true] {
+                if straighten && k == 0 {
+                    continue;
+                }
+                out.push(
+                    (0..n)
+                        .map(|i| {
+                            let steer = if straighten && i >= n / 2 { 0.0 } else { steer };
+                            RobotInput::new(steer, accel)
+                        })
+                        .collect(),
+                );
+            }
+        }
+    }
+    out
+}
+
+impl RecoveryState {
+    /// The input to apply, and whether recovery chose it.
+    pub(crate) fn choose(
+        &mut self,
+        cfg: &PlannerConfig,
+        state: &RobotState,
+        plan: &Plan,
+        obstacles: &[InflatedObstacle],
+        reference: impl Fn(usize) -> Vector2<f64>,
+    ) -> (RobotInput, bool) {
+        let Recovery::Evasive {
+            lookahead,
+            clearance_cap,
+        } = self.mode
+        else {
+            return (plan.inputs[0], false);
+        };
+        if plan.ok() || obstacles.is_empty() || lookahead == 0 {
+            self.committed = None;
+            return (plan.inputs[0], false);
+        }
+        let n = lookahead.max(plan.inputs.len());
+        let reference: Vec<Vector2<f64>> = (1..=n).map(reference).collect();
+        let last = |v: &[RobotInput]| *v.last().expect("H >= 1");
+        // The plan continued with its last input is what recovery has to beat.
+        let mut own = plan.inputs.clone();
+        own.resize(n, last(&plan.inputs));
+        let mut best = score(cfg, state, &own, &reference, obstacles, clearance_cap);
+        let mut choice: Option<Vec<RobotInput>> = None;
+        // The manoeuvre under way, shifted one step, is kept unless another one beats it.
+        if let Some(mut previous) = self.committed.take() {
+            previous.remove(0);
+            previous.resize(n, last(&previous));
+            let s = score(cfg, state, &previous, &reference, obstacles, clearance_cap);
+            if !best.beats(&s) {
+                best = s;
+                choice = Some(previous);
+            }
+        }
+        for inputs in manoeuvres(cfg, n) {
+            let s = score(cfg, state, &inputs, &reference, obstacles, clearance_cap);
+            if s.beats(&best) {
+                best = s;
+                choice = Some(inputs);
+            }
+        }
+        self.committed = choice.clone();
+        match choice {
+            Some(inputs) => (inputs[0], true),
+            None => (plan.inputs[0], false),
+        }
+    }
+}
