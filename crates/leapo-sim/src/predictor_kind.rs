@@ -67,7 +67,7 @@ impl PredictorConfig {
     /// [`PredictorError`] naming an invalid setting.
     pub fn build(&self, spec: &ObstacleSpec) -> Result<Box<dyn Predictor>, PredictorError> {
         Ok(match self.build_concrete(spec)? {
-            Built::Leapo(p) => Box::new(p),
+            Built::Leapo(p) => p,
             Built::Cv(p) => Box::new(p),
             Built::Oracle(p) => Box::new(p),
         })
@@ -79,7 +79,7 @@ impl PredictorConfig {
     /// [`PredictorError`] naming an invalid setting.
     pub fn build_sim(&self, spec: &ObstacleSpec) -> Result<Box<dyn SimPredictor>, PredictorError> {
         Ok(match self.build_concrete(spec)? {
-            Built::Leapo(p) => Box::new(p),
+            Built::Leapo(p) => p,
             Built::Cv(p) => Box::new(p),
             Built::Oracle(p) => Box::new(p),
         })
@@ -100,8 +100,8 @@ impl PredictorConfig {
             ObstaclePredictor::new(s)
         };
         Ok(match self.kind {
-            PredictorKind::Gru => Built::Leapo(leapo(MeanFunction::Gru)?),
-            PredictorKind::Gp => Built::Leapo(leapo(MeanFunction::Constant)?),
+            PredictorKind::Gru => Built::Leapo(Box::new(leapo(MeanFunction::Gru)?)),
+            PredictorKind::Gp => Built::Leapo(Box::new(leapo(MeanFunction::Constant)?)),
             PredictorKind::Cv => {
                 Built::Cv(ConstantVelocityPredictor::new(ConstantVelocitySettings {
                     horizon: self.horizon,
@@ -124,7 +124,7 @@ impl PredictorConfig {
 }
 
 enum Built {
-    Leapo(ObstaclePredictor),
+    Leapo(Box<ObstaclePredictor>),
     Cv(ConstantVelocityPredictor),
     Oracle(OraclePredictor),
 }

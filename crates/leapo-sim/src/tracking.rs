@@ -13,9 +13,17 @@ pub struct TrackedObstacle<P: ?Sized + Predictor = dyn Predictor> {
     predictor: Box<P>,
 }
 
-impl<P: ?Sized + Predictor> TrackedObstacle<P> {
+impl TrackedObstacle {
     /// Tracks with `predictor`, which must hold no data yet.
-    pub fn new(predictor: Box<P>) -> Self {
+    pub fn new(predictor: Box<dyn Predictor>) -> Self {
+        Self { predictor }
+    }
+}
+
+impl<P: ?Sized + Predictor> TrackedObstacle<P> {
+    /// Tracks with a predictor of any type `P` (e.g. `dyn SimPredictor`), which must hold no
+    /// data yet.
+    pub fn with_predictor(predictor: Box<P>) -> Self {
         Self { predictor }
     }
 

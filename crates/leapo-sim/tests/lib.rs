@@ -1,5 +1,8 @@
 //! Behaviour tests of leapo-sim; the modules mirror `src/`.
 
+mod batch;
+mod closed_loop;
+mod collision;
 mod oracle;
 mod predict_eval;
 mod scenario;

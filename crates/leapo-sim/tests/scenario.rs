@@ -4,7 +4,7 @@ use leapo_sim::scenario::{
 
 #[test]
 fn builtin_scenarios_are_the_papers() {
-    assert_eq!(builtin_names(), vec!["circle", "sine", "two"]);
+    assert_eq!(builtin_names()[..3], ["circle", "sine", "two"]);
     let circle = Scenario::builtin("circle").unwrap();
     assert_eq!(circle.obstacles.len(), 1);
     assert_eq!(circle.steps, 70);
@@ -66,4 +66,77 @@ fn trajectories_are_seeded_and_have_the_stated_noise() {
     let var = residuals.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / n;
     assert!(mean.abs() < 0.15, "mean {mean}");
     assert!((var - 1.0).abs() < 0.15, "variance {var}");
+}
+
+#[test]
+fn every_builtin_scenario_round_trips_through_toml() {
+    for name in builtin_names() {
+        let s = Scenario::builtin(name).unwrap();
+        let text = toml::to_string(&s).unwrap();
+        let back = Scenario::from_toml(&text, name).unwrap();
+        assert_eq!(back, s, "{name}:\n{text}");
+        assert_eq!(back.name, name);
+    }
+    assert!(builtin_names().len() >= 7);
+}
+
+#[test]
+fn nan_in_a_scenario_file_is_rejected_with_the_field_named() {
+    let circle = builtin_toml("circle").unwrap();
+    let cases = [
+        (
+            "start = [18.0, -10.0]",
+            "start = [nan, -10.0]",
+            "obstacles[0].start",
+        ),
+        (
+            "frequency = 0.7853981633974483",
+            "frequency = nan",
+            "obstacles[0].motion.frequency",
+        ),
+        ("x0 = 0.0", "x0 = nan", "reference.x0"),
+        ("dt = 0.1", "dt = nan", "dt"),
+        (
+            "detection_range = 20.0",
+            "detection_range = inf",
+            "detection_range",
+        ),
+    ];
+    for (from, to, field) in cases {
+        assert!(circle.contains(from), "{from}");
+        let text = circle.replacen(from, to, 1);
+        let err = Scenario::from_toml(&text, "nan.toml").unwrap_err();
+        assert!(
+            matches!(&err, ScenarioError::Invalid { field: f, .. } if f == field),
+            "{field}: {err}"
+        );
+        assert!(err.to_string().contains(field), "{err}");
+    }
+    let with_start = format!("robot_start = [0.0, nan, 0.0, 6.0]\n{circle}");
+    let err = Scenario::from_toml(&with_start, "s.toml").unwrap_err();
+    assert!(err.to_string().contains("robot_start"), "{err}");
+}
+
+#[test]
+fn piecewise_motion_turns_and_is_checked() {
+    let s = Scenario::builtin("sudden_turn").unwrap();
+    let m = &s.obstacles[0].motion;
+    assert_eq!(m.velocity(2.4).y, 0.0);
+    assert_eq!(m.velocity(2.5).y, -6.0);
+    assert_eq!(m.velocity(10.0).x, -3.0);
+    let text = builtin_toml("sudden_turn").unwrap().replace(
+        "velocities = [[-3.0, 0.0], [-3.0, -6.0]]",
+        "velocities = [[-3.0, 0.0]]",
+    );
+    let err = Scenario::from_toml(&text, "t.toml").unwrap_err();
+    assert!(
+        err.to_string().contains("obstacles[0].motion.velocities"),
+        "{err}"
+    );
+    // A scenario without `robot_start` starts on the reference.
+    let start = Scenario::builtin("circle").unwrap().robot_start_state();
+    assert_eq!(
+        (start.x, start.y, start.theta, start.v),
+        (0.0, 2.0, 0.0, 6.0)
+    );
 }

@@ -155,7 +155,7 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
     let mut tracked: Vec<TrackedObstacle<dyn SimPredictor>> = scenario
         .obstacles
         .iter()
-        .map(|o| predictors.build_sim(o).map(TrackedObstacle::new))
+        .map(|o| predictors.build_sim(o).map(TrackedObstacle::with_predictor))
         .collect::<Result<_, _>>()?;
     let truth = obstacle_trajectories(scenario, config.seed, scenario.steps);
     let mut state = scenario.robot_start_state();

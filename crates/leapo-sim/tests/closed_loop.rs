@@ -1,0 +1,156 @@
+use leapo_core::planner::ScpStatus;
+use leapo_sim::{
+    PredictorKind, SimError,
+    closed_loop::{LoopConfig, PlannerPreset, Recovery, run_closed_loop, status_name},
+    scenario::Scenario,
+};
+
+#[test]
+fn circle_seed_0_runs_without_collision() {
+    let scenario = Scenario::builtin("circle").unwrap();
+    let run = run_closed_loop(&scenario, &untimed(0)).unwrap();
+    let m = &run.metrics;
+    assert_eq!(run.steps.len(), scenario.steps + 1);
+    assert_eq!(m.periods, scenario.steps);
+    assert_eq!(m.collision_steps, 0);
+    assert!(
+        m.min_clearance > 0.0 && m.min_clearance.is_finite(),
+        "{m:?}"
+    );
+    assert!(
+        m.tracking_error_mean.is_finite() && m.tracking_error_mean < 6.0,
+        "{m:?}"
+    );
+    // Every period has a plan with a status, the statuses add up, and the obstacle was tracked.
+    let plans: Vec<_> = run.steps.iter().filter_map(|s| s.plan.as_ref()).collect();
+    assert_eq!(plans.len(), scenario.steps);
+    assert_eq!(m.statuses.values().sum::<usize>(), scenario.steps);
+    assert!(plans.iter().all(|p| !status_name(&p.status).is_empty()));
+    assert!(run.steps.iter().any(|s| s.obstacles[0].tracked));
+    // Records keep what the next issue needs: truths, predictions, stats and plan data.
+    let tracked = run.steps.iter().find(|s| s.obstacles[0].tracked).unwrap();
+    assert_eq!(tracked.planned_obstacles, vec![0]);
+    assert_eq!(tracked.obstacles[0].prediction.as_ref().unwrap().len(), 8);
+    assert!(tracked.obstacles[0].stats.is_some());
+    assert_eq!(tracked.plan.as_ref().unwrap().clearance.len(), 1);
+    // The world moved the robot: it starts at the paper's (0, 2, 0, 6) and gets ahead.
+    let s0 = run.steps[0].state;
+    assert_eq!((s0.x, s0.y, s0.theta, s0.v), (0.0, 2.0, 0.0, 6.0));
+    assert!(run.steps.last().unwrap().state.x > 30.0);
+}
+
+#[test]
+fn a_run_is_reproducible_apart_from_timings() {
+    let scenario = Scenario::builtin("sine").unwrap();
+    let mut config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 3);
+    config.planner.scp.time_budget_ms = 1e6;
+    let a = run_closed_loop(&scenario, &config).unwrap();
+    let b = run_closed_loop(&scenario, &config).unwrap();
+    let states = |r: &leapo_sim::closed_loop::RunRecord| -> Vec<_> {
+        r.steps.iter().map(|s| (s.state, s.input)).collect()
+    };
+    assert_eq!(states(&a), states(&b));
+    assert_eq!(a.metrics.statuses, b.metrics.statuses);
+}
+
+/// The loop with a wall-time budget that cannot bind, so that outcomes do not depend on the
+/// machine's load.
+fn untimed(seed: u64) -> LoopConfig {
+    let mut config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, seed);
+    config.planner.scp.time_budget_ms = 1e6;
+    config
+}
+
+/// Issue 3: two obstacles converging on the robot at H = 8 are known to be hard (the planner
+/// alone cannot keep the margin in some periods); the loop (swerve restarts, recovery mode)
+/// gets through without a collision.
+#[test]
+fn issue_3_converging_obstacles_do_not_collide() {
+    let scenario = Scenario::builtin("converging").unwrap();
+    for seed in 0..3 {
+        let config = untimed(seed);
+        assert!(matches!(config.recovery, Recovery::Evasive { .. }));
+        let run = run_closed_loop(&scenario, &config).unwrap();
+        assert_eq!(
+            run.metrics.collision_steps, 0,
+            "seed {seed}: {:?}",
+            run.metrics
+        );
+        // It is hard: the planner alone cannot keep the margin everywhere.
+        let flagged = run
+            .steps
+            .iter()
+            .filter_map(|s| s.plan.as_ref())
+            .filter(|p| !p.ok())
+            .count();
+        assert!(flagged > 0, "seed {seed}: no period was infeasible");
+    }
+}
+
+/// Issue 3: the recovery mode is what gets sine seed 19 through. Without it the planner's
+/// least-violating plans turn the robot into the obstacle's upward drift for 30 periods and it
+/// collides; with it the robot passes below the obstacle.
+#[test]
+fn issue_3_recovery_avoids_the_sine_collision() {
+    let scenario = Scenario::builtin("sine").unwrap();
+    let mut off = untimed(19);
+    off.recovery = Recovery::Off;
+    let without = run_closed_loop(&scenario, &off).unwrap().metrics;
+    assert!(without.collision_steps > 0, "{without:?}");
+    assert_eq!(without.recoveries, 0);
+    let with = run_closed_loop(&scenario, &untimed(19)).unwrap().metrics;
+    assert_eq!(with.collision_steps, 0, "{with:?}");
+    assert!(with.recoveries > 0);
+    assert!(with.tracking_error_mean < without.tracking_error_mean);
+}
+
+#[test]
+fn an_obstacle_overlapping_the_start_is_a_typed_error() {
+    let mut scenario = Scenario::builtin("circle").unwrap();
+    scenario.obstacles[0].start = [1.0, 2.5];
+    let err = run_closed_loop(&scenario, &LoopConfig::default()).unwrap_err();
+    assert!(
+        matches!(err, SimError::StartsInCollision { obstacle: 0, clearance } if clearance < 0.0),
+        "{err}"
+    );
+    assert!(err.to_string().contains("obstacle 0"), "{err}");
+}
+
+#[test]
+fn bad_loop_settings_are_typed_errors() {
+    let scenario = Scenario::builtin("circle").unwrap();
+    let config = LoopConfig {
+        horizon: 0,
+        ..LoopConfig::default()
+    };
+    assert!(matches!(
+        run_closed_loop(&scenario, &config),
+        Err(SimError::InvalidOption { .. })
+    ));
+    let mut config = LoopConfig::default();
+    config.planner.tracking_weight = [f64::NAN, 1.0];
+    assert!(matches!(
+        run_closed_loop(&scenario, &config),
+        Err(SimError::Planner(_))
+    ));
+    // A NaN robot start never reaches the planner.
+    let mut scenario = scenario;
+    scenario.robot_start = Some([0.0, f64::NAN, 0.0, 6.0]);
+    let err = run_closed_loop(&scenario, &LoopConfig::default()).unwrap_err();
+    assert!(err.to_string().contains("robot_start"), "{err}");
+}
+
+#[test]
+fn without_an_obstacle_in_range_the_plan_tracks() {
+    let mut scenario = Scenario::builtin("circle").unwrap();
+    scenario.obstacles[0].start = [500.0, 500.0];
+    scenario.steps = 20;
+    let run = run_closed_loop(&scenario, &LoopConfig::default()).unwrap();
+    assert!(run.metrics.tracking_error_max < 1e-3, "{:?}", run.metrics);
+    assert!(
+        run.steps
+            .iter()
+            .filter_map(|s| s.plan.as_ref())
+            .all(|p| p.status == ScpStatus::Converged)
+    );
+}
