@@ -130,7 +130,7 @@ impl PlanPy {
     }
 
     /// The status name: converged, max_iterations, time_budget, stalled, infeasible,
-    /// fallback_shifted or fallback_braking.
+    /// fallback_shifted_previous or fallback_braking.
     #[getter]
     fn status(&self) -> &'static str {
         self.inner.status.name()

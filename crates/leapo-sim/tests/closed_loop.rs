@@ -1,7 +1,7 @@
 use leapo_core::planner::ScpStatus;
 use leapo_sim::{
     PredictorKind, SimError,
-    closed_loop::{LoopConfig, PlannerPreset, Recovery, run_closed_loop, status_name},
+    closed_loop::{LoopConfig, PlannerPreset, Recovery, run_closed_loop},
     scenario::Scenario,
 };
 
@@ -25,7 +25,7 @@ fn circle_seed_0_runs_without_collision() {
     let plans: Vec<_> = run.steps.iter().filter_map(|s| s.plan.as_ref()).collect();
     assert_eq!(plans.len(), scenario.steps);
     assert_eq!(m.statuses.values().sum::<usize>(), scenario.steps);
-    assert!(plans.iter().all(|p| !status_name(&p.status).is_empty()));
+    assert!(plans.iter().all(|p| !p.status.name().is_empty()));
     assert!(run.steps.iter().any(|s| s.obstacles[0].tracked));
     // Records keep what the next issue needs: truths, predictions, stats and plan data.
     let tracked = run.steps.iter().find(|s| s.obstacles[0].tracked).unwrap();

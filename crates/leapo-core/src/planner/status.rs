@@ -62,7 +62,7 @@ pub enum FallbackKind {
 
 impl ScpStatus {
     /// A short stable name for reports and logs: `converged`, `max_iterations`, `time_budget`,
-    /// `stalled`, `infeasible`, `fallback_shifted` or `fallback_braking`.
+    /// `stalled`, `infeasible`, `fallback_shifted_previous` or `fallback_braking`.
     pub fn name(&self) -> &'static str {
         match self {
             Self::Converged => "converged",
@@ -73,7 +73,7 @@ impl ScpStatus {
             Self::Fallback {
                 kind: FallbackKind::ShiftedPrevious,
                 ..
-            } => "fallback_shifted",
+            } => "fallback_shifted_previous",
             Self::Fallback {
                 kind: FallbackKind::Braking,
                 ..

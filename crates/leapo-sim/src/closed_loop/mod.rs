@@ -21,7 +21,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 pub use metrics::{Percentiles, RunMetrics};
-pub use record::{ObstacleStep, RunRecord, StepRecord, status_name};
+pub use record::{ObstacleStep, RunRecord, StepRecord};
 pub use recovery::Recovery;
 
 use crate::{

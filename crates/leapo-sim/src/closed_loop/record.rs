@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 
 use leapo_core::{
-    planner::{Plan, ScpStatus},
+    planner::Plan,
     predictor::{Prediction, PredictorStats},
     robot::{RobotInput, RobotState},
 };
@@ -74,34 +74,11 @@ pub struct RunRecord {
     pub metrics: RunMetrics,
 }
 
-/// The name of a status in reports: `converged`, `max_iterations`, `time_budget`, `stalled`,
-/// `infeasible`, `fallback_braking`, `fallback_shifted_previous`.
-pub fn status_name(status: &ScpStatus) -> &'static str {
-    use leapo_core::planner::FallbackKind;
-    match status {
-        ScpStatus::Converged => "converged",
-        ScpStatus::MaxIterations => "max_iterations",
-        ScpStatus::TimeBudget => "time_budget",
-        ScpStatus::Stalled => "stalled",
-        ScpStatus::Infeasible { .. } => "infeasible",
-        ScpStatus::Fallback {
-            kind: FallbackKind::Braking,
-            ..
-        } => "fallback_braking",
-        ScpStatus::Fallback {
-            kind: FallbackKind::ShiftedPrevious,
-            ..
-        } => "fallback_shifted_previous",
-    }
-}
-
 /// Counts of each status name over `plans`.
 pub(crate) fn count_statuses<'a>(plans: impl Iterator<Item = &'a Plan>) -> BTreeMap<String, usize> {
     let mut counts = BTreeMap::new();
     for p in plans {
-        *counts
-            .entry(status_name(&p.status).to_string())
-            .or_insert(0) += 1;
+        *counts.entry(p.status.name().to_string()).or_insert(0) += 1;
     }
     counts
 }
