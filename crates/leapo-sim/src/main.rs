@@ -82,6 +82,10 @@ struct LoopArgs {
     /// Recovery mode when the plan is not safe by the method's guarantee.
     #[arg(long, value_enum, default_value = "on")]
     recovery: RecoveryArg,
+    /// The planner's real-time budget per period, ms. Default: none, so that the outcome of a
+    /// run does not depend on the machine's load (a robot would use the planner's 50 ms).
+    #[arg(long, value_name = "MS")]
+    time_budget_ms: Option<f64>,
 }
 
 impl LoopArgs {
@@ -100,6 +104,9 @@ impl LoopArgs {
         }
         if let RecoveryArg::Off = self.recovery {
             config.recovery = Recovery::Off;
+        }
+        if let Some(ms) = self.time_budget_ms {
+            config.planner.scp.time_budget_ms = ms;
         }
         Ok(config)
     }

@@ -13,8 +13,7 @@ fn small_batch(threads: usize) -> Value {
         Scenario::builtin("circle").unwrap(),
         Scenario::builtin("head_on").unwrap(),
     ];
-    let mut config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
-    config.planner.scp.time_budget_ms = 1e6;
+    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
     let done = AtomicUsize::new(0);
     let report = run_batch(&scenarios, &config, 2, threads, &|| {
         done.fetch_add(1, std::sync::atomic::Ordering::Relaxed);

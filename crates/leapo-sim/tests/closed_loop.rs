@@ -42,8 +42,7 @@ fn circle_seed_0_runs_without_collision() {
 #[test]
 fn a_run_is_reproducible_apart_from_timings() {
     let scenario = Scenario::builtin("sine").unwrap();
-    let mut config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 3);
-    config.planner.scp.time_budget_ms = 1e6;
+    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 3);
     let a = run_closed_loop(&scenario, &config).unwrap();
     let b = run_closed_loop(&scenario, &config).unwrap();
     let states = |r: &leapo_sim::closed_loop::RunRecord| -> Vec<_> {
@@ -56,8 +55,7 @@ fn a_run_is_reproducible_apart_from_timings() {
 /// The loop with a wall-time budget that cannot bind, so that outcomes do not depend on the
 /// machine's load.
 fn untimed(seed: u64) -> LoopConfig {
-    let mut config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, seed);
-    config.planner.scp.time_budget_ms = 1e6;
+    let config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, seed);
     config
 }
 
@@ -153,4 +151,18 @@ fn without_an_obstacle_in_range_the_plan_tracks() {
             .filter_map(|s| s.plan.as_ref())
             .all(|p| p.status == ScpStatus::Converged)
     );
+}
+
+#[test]
+fn simulations_have_no_real_time_budget_so_runs_repeat() {
+    let config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, 4);
+    assert!(config.planner.scp.time_budget_ms.is_infinite());
+    let scenario = Scenario::builtin("two").unwrap();
+    let a = run_closed_loop(&scenario, &config).unwrap();
+    let b = run_closed_loop(&scenario, &config).unwrap();
+    let states = |r: &leapo_sim::closed_loop::RunRecord| -> Vec<_> {
+        r.steps.iter().map(|s| s.state).collect()
+    };
+    assert_eq!(states(&a), states(&b));
+    assert_eq!(a.metrics.statuses, b.metrics.statuses);
 }

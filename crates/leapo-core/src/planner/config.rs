@@ -112,6 +112,7 @@ pub struct ScpSettings {
     /// A margin shortfall up to this counts as feasible \[m\] (default 1e-4).
     pub tol_violation: f64,
     /// Wall-time budget per plan \[ms\] (default 50); checked before each subproblem.
+    /// `f64::INFINITY` means no budget.
     pub time_budget_ms: f64,
     /// Add the dynamics' curvature, weighted by the subproblem's multipliers of the dynamics rows
     /// and projected to positive semidefinite, to the subproblem's quadratic cost (default true).

@@ -46,14 +46,15 @@ pub(crate) fn run(
 ) -> ScpRun {
     let s = &problem.cfg.scp;
     let layout = problem.layout;
-    let budget = Duration::from_secs_f64(s.time_budget_ms / 1e3);
+    // An infinite (or absurdly large) budget means no budget: `try_from` rather than a panic.
+    let budget = Duration::try_from_secs_f64(s.time_budget_ms / 1e3).ok();
     let mut it = start;
     let mut accepted = 0usize;
     let mut iterations = 0usize;
     let mut status = ScpStatus::MaxIterations;
     let mut failure = None;
     while iterations < s.max_iterations {
-        if iterations > 0 && t0.elapsed() >= budget {
+        if iterations > 0 && budget.is_some_and(|b| t0.elapsed() >= b) {
             status = ScpStatus::TimeBudget;
             if accepted == 0 {
                 failure = Some(super::FallbackReason::TimeBudget);

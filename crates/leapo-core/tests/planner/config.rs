@@ -1,7 +1,8 @@
 use leapo_core::{
     planner::{Planner, PlannerConfig, PlannerError, RiskCost},
-    robot::RobotError,
+    robot::{RobotError, RobotState},
 };
+use nalgebra::Vector2;
 
 fn field_of(cfg: PlannerConfig) -> Option<&'static str> {
     match Planner::new(cfg) {
@@ -58,4 +59,20 @@ fn reference_config_is_the_peer_nlp() {
     assert_eq!(r.rate_weight(0), [20.0, 0.0]);
     assert_eq!(r.risk.bounds(), (2.0, 10.0));
     assert_eq!(r.risk.value(3.0), -30.0);
+}
+
+#[test]
+fn an_infinite_time_budget_means_none() {
+    let mut config = PlannerConfig::default();
+    config.scp.time_budget_ms = f64::INFINITY;
+    let mut planner = Planner::new(config).unwrap();
+    let state = RobotState {
+        x: 0.0,
+        y: 2.0,
+        theta: 0.0,
+        v: 6.0,
+    };
+    let reference: Vec<_> = (1..=8).map(|i| Vector2::new(0.6 * i as f64, 2.0)).collect();
+    let plan = planner.plan(&state, &reference, &[]).unwrap();
+    assert!(plan.ok(), "{:?}", plan.status);
 }

@@ -88,10 +88,16 @@ impl Default for LoopConfig {
 
 impl LoopConfig {
     /// The default loop with `predictor`, planner `preset`, horizon and seed.
+    ///
+    /// The planner's real-time budget is lifted (`scp.time_budget_ms = ∞`): a simulation's
+    /// outcome must not depend on how loaded the machine is, and the same seed must give the same
+    /// run. Planner times are still measured and reported; set a budget to study its effect.
     pub fn new(predictor: PredictorKind, preset: PlannerPreset, horizon: usize, seed: u64) -> Self {
+        let mut planner = preset.config();
+        planner.scp.time_budget_ms = f64::INFINITY;
         Self {
             predictor,
-            planner: preset.config(),
+            planner,
             planner_name: preset.name().to_string(),
             horizon,
             seed,

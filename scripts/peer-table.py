@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""The closed loop beside the Python peer (../shared/peers): scenarios 1-3, seeds 0-9, per-run
+metrics from `leapo-sim run SCENARIO --seed N --json`, medians over seeds like the peer's README.
+Usage, from the repository root:
+
+    cargo build --release -p leapo-sim && python3 scripts/peer-table.py
+"""
+import json
+import statistics
+import subprocess
+
+BIN = "target/release/leapo-sim"
+# The peer's README, "Figures measured on this machine" (sklearn GP + CasADi/IPOPT, seeds 0-9).
+PEER = {
+    "circle": dict(collision_runs=0, clearance="3.57 (2.32)", tracking=5.23, plan_ms=11.0),
+    "sine": dict(collision_runs=1, clearance="2.56 (-0.01)", tracking=8.96, plan_ms=11.0),
+    "two": dict(collision_runs=0, clearance="3.51 (2.32)", tracking=5.82, plan_ms=18.8),
+}
+
+
+def runs(scenario, planner):
+    out = []
+    for seed in range(10):
+        text = subprocess.run([BIN, "run", scenario, "--seed", str(seed), "--planner", planner,
+                               "--json", "--no-mcap", "--no-plot"],
+                              capture_output=True, text=True)
+        if text.returncode != 0:  # a build without the log/plot flags
+            text = subprocess.run([BIN, "run", scenario, "--seed", str(seed), "--planner", planner,
+                                   "--json"], check=True, capture_output=True, text=True)
+        out.append(json.loads(text.stdout))
+    return out
+
+
+def main():
+    print("| scenario | who | runs with a collision / 10 | min clearance, median (worst) [m] | "
+          "tracking error, median [m] | planner ms, median of run medians |")
+    print("|---|---|---|---|---|---|")
+    for scenario, peer in PEER.items():
+        print(f"| {scenario} | peer (its README) | {peer['collision_runs']} | {peer['clearance']} | "
+              f"{peer['tracking']:.2f} | {peer['plan_ms']:.1f} |")
+        for planner in ["default", "reference"]:
+            r = runs(scenario, planner)
+            clearance = [m["min_clearance"] for m in r]
+            print(f"| {scenario} | leapo, {planner} planner | "
+                  f"{sum(m['collision_steps'] > 0 for m in r)} | "
+                  f"{statistics.median(clearance):.2f} ({min(clearance):.2f}) | "
+                  f"{statistics.median(m['tracking_error_mean'] for m in r):.2f} | "
+                  f"{statistics.median(m['plan_ms']['median'] for m in r):.1f} |")
+
+
+if __name__ == "__main__":
+    main()
