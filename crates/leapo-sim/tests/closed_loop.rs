@@ -52,11 +52,9 @@ fn a_run_is_reproducible_apart_from_timings() {
     assert_eq!(a.metrics.statuses, b.metrics.statuses);
 }
 
-/// The loop with a wall-time budget that cannot bind, so that outcomes do not depend on the
-/// machine's load.
+/// The default loop (no wall-time budget, so outcomes do not depend on the machine's load).
 fn untimed(seed: u64) -> LoopConfig {
-    let config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, seed);
-    config
+    LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, seed)
 }
 
 /// Issue 3: two obstacles converging on the robot at H = 8 are known to be hard (the planner
