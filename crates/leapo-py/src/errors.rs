@@ -1,6 +1,7 @@
 //! Rust errors as the Python exception classes defined in `leapo/_errors.py`.
 
 use leapo_core::{gp::GpError, predictor::PredictorError};
+use leapo_sim::SimError;
 use pyo3::{exceptions::PyRuntimeError, prelude::*};
 
 /// An instance of the exception class `class` of `leapo._errors`.
@@ -28,5 +29,14 @@ pub fn predictor_error(py: Python<'_>, e: PredictorError) -> PyErr {
         | PredictorError::ModelUnavailable => raise_class(py, "SolverError", e.to_string()),
         PredictorError::NoObservations => raise_class(py, "LeapoError", e.to_string()),
         _ => invalid_input(py, e.to_string()),
+    }
+}
+
+/// A simulator error as the right exception class: the predictor's own classes, otherwise
+/// `InvalidInputError` (the scenario, a setting or the start state is bad).
+pub fn sim_error(py: Python<'_>, e: SimError) -> PyErr {
+    match e {
+        SimError::Predictor(p) => predictor_error(py, p),
+        other => invalid_input(py, other.to_string()),
     }
 }

@@ -1,9 +1,11 @@
 //! Python bindings of leapo: thin wrappers that convert arguments, release the GIL around the
 //! work, and turn every Rust error into a Python exception of `leapo._errors`.
 
+mod convert;
 mod errors;
 mod planner_py;
 mod predictor_py;
+mod sim_py;
 
 use pyo3::prelude::*;
 
@@ -16,5 +18,9 @@ fn _leapo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<planner_py::PlannerPy>()?;
     m.add_class::<planner_py::ObstaclePy>()?;
     m.add_class::<planner_py::PlanPy>()?;
+    m.add_class::<sim_py::SimulationResultPy>()?;
+    m.add_function(wrap_pyfunction!(sim_py::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sim_py::scenarios, m)?)?;
+    m.add_function(wrap_pyfunction!(sim_py::predict_eval, m)?)?;
     Ok(())
 }

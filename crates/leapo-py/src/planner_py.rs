@@ -7,9 +7,77 @@ use leapo_core::{
 };
 use nalgebra::Vector2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
-use pyo3::prelude::*;
+use pyo3::{prelude::*, types::PyMapping};
+use serde_json::Value;
 
-use crate::errors::{invalid_input, raise_class};
+use crate::{
+    convert::to_json,
+    errors::{invalid_input, raise_class},
+};
+
+/// `base` with the fields of `over` (a mapping of `PlannerConfig` fields, nested like its TOML)
+/// replaced; `path` names `over` in errors.
+///
+/// # Errors
+/// `InvalidInputError` naming an unknown key, a value of the wrong type or a non-finite number.
+pub(crate) fn settings_over(
+    py: Python<'_>,
+    base: PlannerConfig,
+    over: &Bound<'_, PyMapping>,
+    path: &str,
+) -> PyResult<PlannerConfig> {
+    let given = to_json(over.as_any(), path)?;
+    let mut merged = serde_json::to_value(base).unwrap_or_default();
+    merge(&mut merged, &given);
+    let config: PlannerConfig = serde_json::from_value(merged)
+        .map_err(|e| invalid_input(py, format!("{path} is not valid planner settings: {e}")))?;
+    // PlannerConfig ignores unknown fields: a key that does not survive the round trip is a typo.
+    let read_back = serde_json::to_value(config).unwrap_or_default();
+    if let Some(key) = unknown_key(&given, &read_back, path) {
+        return Err(invalid_input(
+            py,
+            format!("{key} is not a planner setting (see the Rust PlannerConfig)"),
+        ));
+    }
+    Ok(config)
+}
+
+/// Recursive update of `base` by `over`; a tagged enum (an object with `kind`) is replaced whole.
+fn merge(base: &mut Value, over: &Value) {
+    match (base, over) {
+        (Value::Object(b), Value::Object(o)) if !o.contains_key("kind") => {
+            for (k, v) in o {
+                match b.get_mut(k) {
+                    Some(slot) => merge(slot, v),
+                    None => {
+                        b.insert(k.clone(), v.clone());
+                    }
+                }
+            }
+        }
+        (slot, v) => *slot = v.clone(),
+    }
+}
+
+/// The first key of `given` (recursively) that `parsed` does not have, as a path.
+fn unknown_key(given: &Value, parsed: &Value, path: &str) -> Option<String> {
+    match (given, parsed) {
+        (Value::Object(g), Value::Object(p)) => g.iter().find_map(|(k, v)| {
+            let here = format!("{path}[{k:?}]");
+            match p.get(k) {
+                None => Some(here),
+                Some(pv) => unknown_key(v, pv, &here),
+            }
+        }),
+        (Value::Object(g), _) => g.keys().next().map(|k| format!("{path}[{k:?}]")),
+        (Value::Array(g), Value::Array(p)) => g
+            .iter()
+            .zip(p)
+            .enumerate()
+            .find_map(|(i, (gv, pv))| unknown_key(gv, pv, &format!("{path}[{i}]"))),
+        _ => None,
+    }
+}
 
 /// H rows of 2 numbers from a float64 array of shape (H, 2).
 fn points(
@@ -103,6 +171,12 @@ pub struct PlanPy {
     inner: Plan,
 }
 
+impl From<Plan> for PlanPy {
+    fn from(inner: Plan) -> Self {
+        Self { inner }
+    }
+}
+
 #[pymethods]
 impl PlanPy {
     /// Planned states s_1..s_H as rows (x, y, theta, v), shape (H, 4).
@@ -194,7 +268,16 @@ fn planner_error(py: Python<'_>, e: PlannerError) -> PyErr {
     invalid_input(py, e.to_string())
 }
 
-fn build(py: Python<'_>, mut config: PlannerConfig, horizon: i64, dt: f64) -> PyResult<PlannerPy> {
+fn build(
+    py: Python<'_>,
+    mut config: PlannerConfig,
+    horizon: i64,
+    dt: f64,
+    settings: Option<&Bound<'_, PyMapping>>,
+) -> PyResult<PlannerPy> {
+    if let Some(settings) = settings {
+        config = settings_over(py, config, settings, "settings")?;
+    }
     config.horizon = usize::try_from(horizon)
         .map_err(|_| invalid_input(py, format!("horizon must be >= 1, got {horizon}")))?;
     config.dt = dt;
@@ -204,19 +287,36 @@ fn build(py: Python<'_>, mut config: PlannerConfig, horizon: i64, dt: f64) -> Py
 
 #[pymethods]
 impl PlannerPy {
-    /// The default planner (see the Rust `PlannerConfig::default`).
+    /// The default planner (see the Rust `PlannerConfig::default`); `settings` replaces some
+    /// of its fields (a dict nested like the planner TOML, e.g. `{"scp": {"max_iterations": 5}}`).
     #[new]
-    #[pyo3(signature = (horizon=8, dt=0.1))]
-    fn new(py: Python<'_>, horizon: i64, dt: f64) -> PyResult<Self> {
-        build(py, PlannerConfig::default(), horizon, dt)
+    #[pyo3(signature = (horizon=8, dt=0.1, settings=None))]
+    fn new(
+        py: Python<'_>,
+        horizon: i64,
+        dt: f64,
+        settings: Option<&Bound<'_, PyMapping>>,
+    ) -> PyResult<Self> {
+        build(py, PlannerConfig::default(), horizon, dt, settings)
     }
 
     /// The planner that solves the NLP of the paper's public code (cost Σ||p − r||² − 10 Σ α,
     /// α in [2, 10]): like for like with the Python peer.
     #[staticmethod]
-    #[pyo3(signature = (horizon=8, dt=0.1))]
-    fn reference(py: Python<'_>, horizon: i64, dt: f64) -> PyResult<Self> {
-        build(py, PlannerConfig::reference(), horizon, dt)
+    #[pyo3(signature = (horizon=8, dt=0.1, settings=None))]
+    fn reference(
+        py: Python<'_>,
+        horizon: i64,
+        dt: f64,
+        settings: Option<&Bound<'_, PyMapping>>,
+    ) -> PyResult<Self> {
+        build(py, PlannerConfig::reference(), horizon, dt, settings)
+    }
+
+    /// The planner's settings (the Rust `PlannerConfig`) as a dict, nested like its TOML.
+    #[getter]
+    fn settings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        crate::convert::to_python(py, self.inner.config())
     }
 
     /// Plans from `state` (x, y, theta, v) along `reference` (H, 2) around `obstacles`.

@@ -3,7 +3,8 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        MeanFunction, ObstaclePredictor, Prediction, Predictor, PredictorSettings, Propagation,
+        Calibration, MeanFunction, ObstaclePredictor, Prediction, Predictor, PredictorSettings,
+        Propagation,
     },
 };
 use nalgebra::Vector2;
@@ -25,6 +26,37 @@ pub(crate) fn rows<'py>(
 #[pyclass(name = "Prediction", module = "leapo", frozen)]
 pub struct PredictionPy {
     inner: Prediction,
+}
+
+impl From<Prediction> for PredictionPy {
+    fn from(inner: Prediction) -> Self {
+        Self { inner }
+    }
+}
+
+/// `propagation=`: "joint" or "independent".
+pub(crate) fn propagation_of(py: Python<'_>, name: &str) -> PyResult<Propagation> {
+    match name {
+        "joint" => Ok(Propagation::Joint),
+        "independent" => Ok(Propagation::Independent),
+        other => Err(invalid_input(
+            py,
+            format!("propagation must be 'joint' or 'independent', got {other:?}"),
+        )),
+    }
+}
+
+/// `calibration=`: "miss_floor" (the default floor of the variance by recent misses) or
+/// "model" (the model variance alone).
+pub(crate) fn calibration_of(py: Python<'_>, name: &str) -> PyResult<Calibration> {
+    match name {
+        "miss_floor" => Ok(Calibration::default()),
+        "model" => Ok(Calibration::Model),
+        other => Err(invalid_input(
+            py,
+            format!("calibration must be 'miss_floor' or 'model', got {other:?}"),
+        )),
+    }
 }
 
 #[pymethods]
@@ -81,7 +113,7 @@ pub struct ObstaclePredictorPy {
 #[pymethods]
 impl ObstaclePredictorPy {
     #[new]
-    #[pyo3(signature = (horizon=8, dt=0.1, mean="gru", propagation="joint", confidence=0.95, window=60, gru_min_points=9, seed=0))]
+    #[pyo3(signature = (horizon=8, dt=0.1, mean="gru", propagation="joint", confidence=0.95, window=60, gru_min_points=9, seed=0, calibration="miss_floor"))]
     fn new(
         py: Python<'_>,
         horizon: i64,
@@ -91,7 +123,8 @@ impl ObstaclePredictorPy {
         confidence: f64,
         window: i64,
         gru_min_points: i64,
-        seed: u64,
+        seed: i64,
+        calibration: &str,
     ) -> PyResult<Self> {
         let count = |name: &str, v: i64| {
             usize::try_from(v)
@@ -107,16 +140,10 @@ impl ObstaclePredictorPy {
                 ));
             }
         };
-        let propagation = match propagation {
-            "joint" => Propagation::Joint,
-            "independent" => Propagation::Independent,
-            other => {
-                return Err(invalid_input(
-                    py,
-                    format!("propagation must be 'joint' or 'independent', got {other:?}"),
-                ));
-            }
-        };
+        let propagation = propagation_of(py, propagation)?;
+        let calibration = calibration_of(py, calibration)?;
+        let seed = u64::try_from(seed)
+            .map_err(|_| invalid_input(py, format!("seed must be >= 0, got {seed}")))?;
         let mut settings = PredictorSettings {
             horizon: count("horizon", horizon)?,
             dt,
@@ -125,6 +152,7 @@ impl ObstaclePredictorPy {
             mean,
             propagation,
             confidence: ConfidenceSchedule::Constant(confidence),
+            calibration,
             ..PredictorSettings::default()
         };
         settings.gru.seed = seed;

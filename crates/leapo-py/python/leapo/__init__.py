@@ -4,7 +4,18 @@ The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with nu
 """
 
 from ._errors import InvalidInputError, LeapoError, SolverError
-from ._leapo import Obstacle, ObstaclePredictor, Plan, Planner, Prediction, __version__
+from ._leapo import (
+    Obstacle,
+    ObstaclePredictor,
+    Plan,
+    Planner,
+    Prediction,
+    SimulationResult,
+    __version__,
+    predict_eval,
+    scenarios,
+    simulate,
+)
 
 __all__ = [
     "InvalidInputError",
@@ -14,6 +25,10 @@ __all__ = [
     "Plan",
     "Planner",
     "Prediction",
+    "SimulationResult",
     "SolverError",
     "__version__",
+    "predict_eval",
+    "scenarios",
+    "simulate",
 ]

@@ -1,12 +1,30 @@
-from typing import Literal, Sequence, Union
+import os
+from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
+from typing_extensions import Self, final
+
+__all__ = [
+    "__version__",
+    "ObstaclePredictor",
+    "Prediction",
+    "Planner",
+    "Obstacle",
+    "Plan",
+    "SimulationResult",
+    "simulate",
+    "scenarios",
+    "predict_eval",
+]
 
 __version__: str
 
 _Position = Union[Sequence[float], npt.NDArray[np.float64]]
+_Scenario = Union[str, "os.PathLike[str]", Mapping[str, Any]]
+_PredictorName = Literal["gru", "gp", "cv", "oracle"]
 
+@final
 class Prediction:
     """An obstacle-centre prediction for steps 1..H; every array has shape (H, 2) or (H,)."""
 
@@ -20,11 +38,12 @@ class Prediction:
     def half_widths(self) -> npt.NDArray[np.float64]: ...
     def __len__(self) -> int: ...
 
+@final
 class ObstaclePredictor:
     """LEAP-O's online predictor of one obstacle (GP whose prior mean is a GRU)."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         horizon: int = 8,
         dt: float = 0.1,
         mean: Literal["gru", "constant"] = "gru",
@@ -33,7 +52,8 @@ class ObstaclePredictor:
         window: int = 60,
         gru_min_points: int = 9,
         seed: int = 0,
-    ) -> None: ...
+        calibration: Literal["miss_floor", "model"] = "miss_floor",
+    ) -> Self: ...
     def observe(self, time: float, position: _Position) -> None: ...
     def predict(self) -> Prediction: ...
     def reset(self) -> None: ...
@@ -42,15 +62,16 @@ class ObstaclePredictor:
     @property
     def horizon(self) -> int: ...
 
+@final
 class Obstacle:
     """A predicted obstacle: per-step box centres and half-widths, grown by the disc radius."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         center: npt.NDArray[np.float64],
         half_widths: npt.NDArray[np.float64],
         radius: float = 2.0,
-    ) -> None: ...
+    ) -> Self: ...
     @property
     def center(self) -> npt.NDArray[np.float64]: ...
     @property
@@ -58,6 +79,7 @@ class Obstacle:
     @property
     def radius(self) -> float: ...
 
+@final
 class Plan:
     """A planned trajectory with its status."""
 
@@ -80,12 +102,20 @@ class Plan:
     @property
     def clearance(self) -> npt.NDArray[np.float64]: ...
 
+@final
 class Planner:
     """The chance-constrained trajectory planner."""
 
-    def __init__(self, horizon: int = 8, dt: float = 0.1) -> None: ...
+    def __new__(
+        cls, horizon: int = 8, dt: float = 0.1, settings: Optional[Mapping[str, Any]] = None
+    ) -> Self:
+        """The default planner; ``settings`` replaces some fields of the Rust ``PlannerConfig``
+        (a dict nested like the planner TOML, e.g. ``{"scp": {"time_budget_ms": 100.0}}``)."""
     @staticmethod
-    def reference(horizon: int = 8, dt: float = 0.1) -> Planner: ...
+    def reference(
+        horizon: int = 8, dt: float = 0.1, settings: Optional[Mapping[str, Any]] = None
+    ) -> Planner:
+        """The NLP of the paper's public code (like for like with the Python peer)."""
     def plan(
         self,
         state: _Position,
@@ -95,3 +125,104 @@ class Planner:
     def reset(self) -> None: ...
     @property
     def horizon(self) -> int: ...
+    @property
+    def settings(self) -> dict[str, Any]:
+        """The planner's settings (the Rust ``PlannerConfig``) as a dict."""
+
+@final
+class SimulationResult:
+    """One closed-loop run: T = periods + 1 steps (the last one only observed), M obstacles."""
+
+    @property
+    def metrics(self) -> dict[str, Any]:
+        """The run's measures, as ``leapo-sim run --json`` prints them (non-finite numbers,
+        e.g. ``min_clearance`` without obstacles, are None as in that JSON)."""
+    @property
+    def times(self) -> npt.NDArray[np.float64]:
+        """Times t_k, shape (T,)."""
+    @property
+    def robot(self) -> npt.NDArray[np.float64]:
+        """The robot's true states (x, y, theta, v), shape (T, 4)."""
+    @property
+    def reference(self) -> npt.NDArray[np.float64]:
+        """The reference r(t_k), shape (T, 2)."""
+    @property
+    def inputs(self) -> npt.NDArray[np.float64]:
+        """The inputs applied (steer, accel), shape (T - 1, 2)."""
+    @property
+    def recovery(self) -> npt.NDArray[np.bool_]:
+        """Whether the recovery mode chose the input, per period, shape (T - 1,)."""
+    @property
+    def obstacles(self) -> npt.NDArray[np.float64]:
+        """The obstacles' true centres, shape (M, T, 2)."""
+    @property
+    def clearance(self) -> npt.NDArray[np.float64]:
+        """Exact signed clearance robot rectangle to each true disc, shape (M, T)."""
+    @property
+    def tracked(self) -> npt.NDArray[np.bool_]:
+        """Whether each obstacle was within detection range, shape (M, T)."""
+    @property
+    def plans(self) -> list[Plan]:
+        """The plan of every period (T - 1 of them)."""
+    def predictions(self, obstacle: int) -> list[Optional[Prediction]]:
+        """Obstacle ``obstacle``'s prediction at every step (None where not tracked), T entries."""
+    def to_json(self) -> str:
+        """The whole run record, as ``leapo-sim run --record FILE`` writes it."""
+    @property
+    def scenario(self) -> str: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def predictor(self) -> str: ...
+    @property
+    def planner(self) -> str: ...
+    @property
+    def horizon(self) -> int: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def run_interval(self) -> Tuple[float, float]:
+        """When the Rust run started and ended (GIL released), seconds on a monotonic clock
+        shared by every run of the process."""
+    def __len__(self) -> int: ...
+
+def scenarios() -> list[str]:
+    """The names of the built-in scenarios."""
+
+def simulate(
+    scenario: _Scenario,
+    seed: int = 0,
+    predictor: _PredictorName = "gru",
+    planner: Union[Literal["default", "reference"], Mapping[str, Any]] = "default",
+    horizon: int = 8,
+    recovery: bool = True,
+    confidence: float = 0.95,
+    rk4_substeps: int = 10,
+    mcap: Optional[Union[str, "os.PathLike[str]"]] = None,
+) -> SimulationResult:
+    """Runs ``scenario`` in closed loop, with the GIL released.
+
+    ``scenario`` is a built-in name (see ``scenarios()``), a path to a scenario TOML file (a str
+    ending in ``.toml``, or any ``os.PathLike``), or a dict with the TOML file's fields.
+    ``planner`` is a preset or a dict of the Rust ``PlannerConfig`` fields (missing ones
+    default; ``horizon`` and ``dt`` are the run's). ``recovery=False`` applies the planner's
+    first input whatever its status.
+
+    ``mcap``: only None is accepted in this build; a path raises ``InvalidInputError``
+    ("MCAP logging is not available in this build") until the MCAP writer is wired in.
+
+    Raises ``InvalidInputError`` for an unknown scenario or predictor name, a bad dict key or
+    value, a horizon < 1, a negative seed, or a scenario that starts in a collision.
+    """
+
+def predict_eval(
+    scenario: _Scenario,
+    predictor: _PredictorName = "gru",
+    seeds: int = 10,
+    propagation: Literal["joint", "independent"] = "joint",
+    confidence: float = 0.95,
+    horizon: int = 8,
+    calibration: Literal["miss_floor", "model"] = "miss_floor",
+) -> dict[str, Any]:
+    """Prediction accuracy and calibration over seeds 0..seeds with the robot on its
+    reference: the object ``leapo-sim predict-eval --json`` prints, as a dict (GIL released)."""
