@@ -80,3 +80,36 @@ def test_bad_settings_and_obstacles():
 def test_reprs():
     assert "horizon=8" in repr(leapo.Planner())
     assert "status=" in repr(leapo.Planner().plan(STATE, REF))
+
+
+def test_settings_dict():
+    default = leapo.Planner()
+    s = default.settings
+    assert s["horizon"] == 8 and s["scp"]["max_iterations"] == 15 and s["risk"]["kind"] == "hinge"
+    tuned = leapo.Planner(horizon=6, settings={"scp": {"max_iterations": 2}, "tracking_weight": [2.0, 1.0]})
+    assert tuned.settings["scp"]["max_iterations"] == 2
+    assert tuned.settings["scp"]["trust_init"] == s["scp"]["trust_init"]  # the rest stays
+    assert tuned.settings["tracking_weight"] == [2.0, 1.0] and tuned.horizon == 6
+    assert leapo.Planner.reference().settings["risk"]["kind"] == "linear"
+    hinge = {"kind": "hinge", "weight": 1.0, "desired": 3.0, "alpha_min": 0.5}
+    assert leapo.Planner.reference(settings={"risk": hinge}).settings["risk"] == hinge
+    # what `settings` gives back is accepted again
+    assert leapo.Planner(settings=s).settings == s
+
+
+@pytest.mark.parametrize(
+    "settings, message",
+    [
+        ({"scpp": {}}, r'settings\["scpp"\] is not a planner setting'),
+        ({"scp": {"max_iter": 1}}, r'settings\["scp"\]\["max_iter"\] is not a planner setting'),
+        ({"risk": {"kind": "hinge", "weight": 1.0, "desired": 3.0, "alpha_min": 0.5, "w": 2}},
+         r'settings\["risk"\]\["w"\]'),
+        ({"risk": {"kind": "cubic"}}, "unknown variant `cubic`"),
+        ({"scp": {"max_iterations": 0}}, "max_iterations"),
+        ({"scp": {"trust_init": float("nan")}}, "must be finite"),
+        ({"dt": "fast"}, "invalid type"),
+    ],
+)
+def test_bad_settings_dict(settings, message):
+    with pytest.raises(leapo.InvalidInputError, match=message):
+        leapo.Planner(settings=settings)
