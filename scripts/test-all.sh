@@ -15,11 +15,13 @@ echo "== cargo doc"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -j "$jobs" --quiet
 echo "== cargo test (release: the GRU, GP and solver tests want optimised code)"
 cargo test --release -j "$jobs"
+echo "== leapo-sim release binary (the Python agreement tests compare with it)"
+cargo build --release -p leapo-sim -j "$jobs"
 
 echo "== python: build and install leapo into .venv-test"
 python3 -m venv .venv-test
 py=.venv-test/bin/python
-"$py" -m pip install --quiet --disable-pip-version-check pytest numpy
+"$py" -m pip install --quiet --disable-pip-version-check pytest numpy mypy
 CARGO_BUILD_JOBS="$jobs" "$py" -m pip install --quiet --disable-pip-version-check ./crates/leapo-py
-echo "== pytest"
+echo "== pytest (includes the stub check, python -m mypy.stubtest leapo)"
 "$py" -m pytest crates/leapo-py/tests -q
