@@ -2,7 +2,7 @@
 
 use leapo_core::{
     chance::InflatedObstacle,
-    planner::{Plan, Planner, PlannerConfig, PlannerError},
+    planner::{Plan, Planner, PlannerConfig, PlannerError, RiskCost},
     robot::RobotState,
 };
 use nalgebra::Vector2;
@@ -370,9 +370,13 @@ impl PlannerPy {
 
     fn __repr__(&self) -> String {
         let c = self.inner.config();
+        let risk = match c.risk {
+            RiskCost::Linear { .. } => "linear",
+            RiskCost::Hinge { .. } => "hinge",
+        };
         format!(
-            "Planner(horizon={}, dt={}, risk={:?})",
-            c.horizon, c.dt, c.risk
+            "Planner(horizon={}, dt={}, risk={risk:?}, max_iterations={}, time_budget_ms={})",
+            c.horizon, c.dt, c.scp.max_iterations, c.scp.time_budget_ms
         )
     }
 }

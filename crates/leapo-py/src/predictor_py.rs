@@ -209,8 +209,8 @@ impl ObstaclePredictorPy {
             "ObstaclePredictor(horizon={}, dt={}, mean={:?}, propagation={:?}, n_observations={})",
             s.horizon,
             s.dt,
-            s.mean,
-            s.propagation,
+            format!("{:?}", s.mean).to_lowercase(),
+            format!("{:?}", s.propagation).to_lowercase(),
             self.inner.n_observations()
         )
     }

@@ -78,7 +78,8 @@ def test_bad_settings_and_obstacles():
 
 
 def test_reprs():
-    assert "horizon=8" in repr(leapo.Planner())
+    assert "horizon=8" in repr(leapo.Planner()) and "risk=\"hinge\"" in repr(leapo.Planner())
+    assert "risk=\"linear\"" in repr(leapo.Planner.reference())
     assert "status=" in repr(leapo.Planner().plan(STATE, REF))
 
 
