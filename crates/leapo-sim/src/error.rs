@@ -2,7 +2,7 @@
 
 use leapo_core::{planner::PlannerError, predictor::PredictorError};
 
-use crate::scenario::ScenarioError;
+use crate::{mcap_log::LogError, plot::PlotError, scenario::ScenarioError};
 
 /// Anything that stops a simulation.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -16,6 +16,12 @@ pub enum SimError {
     /// The planner (bad configuration or input; solver trouble is a plan status instead).
     #[error(transparent)]
     Planner(#[from] PlannerError),
+    /// Writing the MCAP log.
+    #[error(transparent)]
+    Log(#[from] LogError),
+    /// Drawing a picture.
+    #[error(transparent)]
+    Plot(#[from] PlotError),
     /// An obstacle overlaps the robot at t = 0: the run would start in a collision.
     #[error(
         "obstacle {obstacle} overlaps the robot at the start (clearance {clearance:.3} m): move its `start` or the robot's"

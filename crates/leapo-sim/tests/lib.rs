@@ -3,7 +3,9 @@
 mod batch;
 mod closed_loop;
 mod collision;
+mod mcap_log;
 mod oracle;
+mod plot;
 mod predict_eval;
 mod scenario;
 mod tracking;

@@ -1,0 +1,156 @@
+//! Writing a run's messages to an MCAP file: zstd-compressed chunks, message and chunk
+//! indexes, a summary section with schemas, channels and statistics, and a `leapo.run`
+//! metadata record (scenario, seed, predictor, planner, metrics).
+
+use std::{
+    collections::BTreeMap,
+    fs::File,
+    io::{BufWriter, Seek, Write},
+    path::Path,
+    time::{Duration, Instant},
+};
+
+use leapo_core::robot::RobotShape;
+use mcap::{Compression, WriteOptions, records::MessageHeader};
+
+use super::{
+    LogError, MESSAGE_ENCODING, SCHEMA_ENCODING, TOPICS,
+    from_record::{LogMessage, run_messages},
+};
+use crate::closed_loop::RunRecord;
+
+/// Target uncompressed chunk size \[bytes\].
+pub const CHUNK_SIZE: u64 = 128 * 1024;
+
+/// What writing a log did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LogSummary {
+    /// Messages written.
+    pub messages: u64,
+    /// Channels.
+    pub channels: usize,
+    /// Size of the log \[bytes\].
+    pub bytes: u64,
+    /// Wall time of building the messages and writing them, `finish` and the flush included.
+    pub write_time: Duration,
+}
+
+fn mcap_err(stage: &'static str) -> impl Fn(mcap::McapError) -> LogError {
+    move |e| LogError::Mcap {
+        stage,
+        reason: e.to_string(),
+    }
+}
+
+/// Writes `record` as an MCAP log to `w`, and returns the stream (flushed) and the number of
+/// messages. `shape` is the robot rectangle the run used.
+///
+/// # Errors
+/// [`LogError::Mcap`] when the MCAP writer fails, including its `finish`.
+pub fn write_run<W: Write + Seek>(
+    w: W,
+    record: &RunRecord,
+    shape: &RobotShape,
+) -> Result<(W, u64), LogError> {
+    let messages = run_messages(record, shape);
+    let mut writer = WriteOptions::new()
+        .compression(Some(Compression::Zstd))
+        // zstd level 1 on the calling thread: a log is small, and worker threads or higher
+        // levels cost more time than they save bytes.
+        .compression_level(1)
+        .compression_threads(0)
+        // Chunks of about this many uncompressed bytes (a 70-step run is ~0.4 MB of JSON):
+        // several chunks, so a viewer seeking in time decompresses only a few.
+        .chunk_size(Some(CHUNK_SIZE))
+        .profile("")
+        .library(concat!("leapo-sim ", env!("CARGO_PKG_VERSION")))
+        .create(w)
+        .map_err(mcap_err("header"))?;
+    let mut channel_ids = BTreeMap::new();
+    for topic in &TOPICS {
+        let schema_id = writer
+            .add_schema(
+                topic.schema.name,
+                SCHEMA_ENCODING,
+                topic.schema.text.as_bytes(),
+            )
+            .map_err(mcap_err("schema"))?;
+        let channel_id = writer
+            .add_channel(schema_id, topic.name, MESSAGE_ENCODING, &BTreeMap::new())
+            .map_err(mcap_err("channel"))?;
+        channel_ids.insert(topic.name, channel_id);
+    }
+    let mut sequences: BTreeMap<&str, u32> = BTreeMap::new();
+    for LogMessage {
+        topic,
+        log_time,
+        payload,
+    } in &messages
+    {
+        let sequence = sequences.entry(topic).or_insert(0);
+        let header = MessageHeader {
+            channel_id: channel_ids[topic],
+            sequence: *sequence,
+            log_time: *log_time,
+            publish_time: *log_time,
+        };
+        *sequence += 1;
+        writer
+            .write_to_known_channel(&header, &payload.to_json())
+            .map_err(mcap_err("message"))?;
+    }
+    writer
+        .write_metadata(&mcap::records::Metadata {
+            name: "leapo.run".into(),
+            metadata: run_metadata(record),
+        })
+        .map_err(mcap_err("metadata"))?;
+    writer.finish().map_err(mcap_err("finish"))?;
+    Ok((writer.into_inner(), messages.len() as u64))
+}
+
+fn run_metadata(record: &RunRecord) -> BTreeMap<String, String> {
+    BTreeMap::from([
+        ("scenario".into(), record.scenario.clone()),
+        ("seed".into(), record.seed.to_string()),
+        ("predictor".into(), record.predictor.clone()),
+        ("planner".into(), record.planner.clone()),
+        ("horizon".into(), record.horizon.to_string()),
+        ("dt".into(), record.dt.to_string()),
+        (
+            "metrics".into(),
+            serde_json::to_string(&record.metrics).expect("metrics serialise"),
+        ),
+    ])
+}
+
+/// Writes `record` as an MCAP log to the file `path`, creating its folder.
+///
+/// # Errors
+/// [`LogError::Io`] when the folder or file cannot be created or written, [`LogError::Mcap`]
+/// when the MCAP writer fails.
+pub fn write_run_file(
+    path: &Path,
+    record: &RunRecord,
+    shape: &RobotShape,
+) -> Result<LogSummary, LogError> {
+    let start = Instant::now();
+    let io = |e: std::io::Error| LogError::Io {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    let file = BufWriter::new(File::create(path).map_err(io)?);
+    let (file, messages) = write_run(file, record, shape)?;
+    // Flushes the buffer; a flush error is an error of the log.
+    let file = file.into_inner().map_err(|e| io(e.into_error()))?;
+    let bytes = file.metadata().map_err(io)?.len();
+    Ok(LogSummary {
+        messages,
+        channels: TOPICS.len(),
+        bytes,
+        write_time: start.elapsed(),
+    })
+}

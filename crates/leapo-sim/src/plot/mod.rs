@@ -1,0 +1,10 @@
+//! Pictures as SVG (plotters' SVG backend; text is laid out without system fonts): the
+//! scenario picture of one run, like the paper's Fig. 2-4, and the summary plots of a batch.
+
+mod batch;
+mod error;
+mod scenario;
+
+pub use batch::{BatchPlotData, ScenarioPlotData, write_batch_plots};
+pub use error::PlotError;
+pub use scenario::{ScenarioPlotOptions, scenario_svg, write_scenario_svg};

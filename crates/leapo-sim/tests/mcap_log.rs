@@ -1,0 +1,198 @@
+//! MCAP logs: a run written and read back with the `mcap` crate.
+
+use std::{collections::BTreeMap, io::Cursor};
+
+use leapo_sim::{
+    PredictorKind,
+    closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
+    mcap_log::{
+        LogError, MESSAGE_ENCODING, SCHEMA_ENCODING, TOPICS, messages::Payload, run_messages,
+        write_run, write_run_file,
+    },
+    scenario::Scenario,
+};
+
+/// A short circle run in which the obstacle is tracked (cheap: 25 periods).
+pub(crate) fn short_run() -> (RunRecord, LoopConfig) {
+    let mut scenario = Scenario::builtin("circle").unwrap();
+    scenario.steps = 25;
+    let mut config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, 0);
+    config.planner.scp.time_budget_ms = 1e6;
+    let record = run_closed_loop(&scenario, &config).unwrap();
+    assert!(record.steps.iter().any(|s| s.obstacles[0].tracked));
+    (record, config)
+}
+
+/// Whether two JSON values are equal, numbers up to a relative 1e-12 (serde_json's default
+/// float parsing may differ from the written value in the last bit).
+fn json_close(a: &serde_json::Value, b: &serde_json::Value) -> bool {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            (x - y).abs() <= 1e-12 * x.abs().max(y.abs()).max(1.0)
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(x, y)| json_close(x, y))
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            x.len() == y.len()
+                && x.iter()
+                    .all(|(k, v)| y.get(k).is_some_and(|w| json_close(v, w)))
+        }
+        _ => a == b,
+    }
+}
+
+#[test]
+fn a_run_round_trips_through_the_mcap_crate() {
+    let (record, config) = short_run();
+    let shape = config.planner.shape;
+    let expected = run_messages(&record, &shape);
+    let (cursor, count) = write_run(Cursor::new(Vec::new()), &record, &shape).unwrap();
+    let bytes = cursor.into_inner();
+    assert_eq!(count as usize, expected.len());
+
+    // Summary: schemas, channels, statistics, compressed and indexed chunks, metadata.
+    let summary = mcap::Summary::read(&bytes)
+        .unwrap()
+        .expect("a summary section");
+    assert_eq!(summary.channels.len(), TOPICS.len());
+    for topic in &TOPICS {
+        let channel = summary
+            .channels
+            .values()
+            .find(|c| c.topic == topic.name)
+            .unwrap_or_else(|| panic!("no channel {}", topic.name));
+        assert_eq!(channel.message_encoding, MESSAGE_ENCODING);
+        let schema = channel.schema.as_ref().expect("a schema");
+        assert_eq!(schema.name, topic.schema.name);
+        assert_eq!(schema.encoding, SCHEMA_ENCODING);
+        let text: serde_json::Value = serde_json::from_slice(&schema.data).unwrap();
+        assert_eq!(text["title"], topic.schema.name);
+    }
+    let stats = summary.stats.as_ref().expect("statistics");
+    assert_eq!(stats.message_count, count);
+    assert!(!summary.chunk_indexes.is_empty());
+    assert!(
+        summary
+            .chunk_indexes
+            .iter()
+            .all(|c| c.compression == "zstd" && !c.message_index_offsets.is_empty())
+    );
+    let meta_index = summary
+        .metadata_indexes
+        .iter()
+        .find(|m| m.name == "leapo.run")
+        .expect("a leapo.run metadata record");
+    let meta = mcap::read::metadata(&bytes, meta_index).unwrap();
+    assert_eq!(meta.metadata["scenario"], "circle");
+    assert_eq!(meta.metadata["predictor"], "gru");
+
+    // Every message decodes into its typed payload and equals what was written.
+    let mut last_time: BTreeMap<String, u64> = BTreeMap::new();
+    let mut counts: BTreeMap<String, usize> = BTreeMap::new();
+    let mut n = 0;
+    for (message, want) in mcap::MessageStream::new(&bytes).unwrap().zip(&expected) {
+        let message = message.unwrap();
+        n += 1;
+        assert_eq!(message.channel.topic, want.topic);
+        assert_eq!(
+            (message.log_time, message.publish_time),
+            (want.log_time, want.log_time)
+        );
+        let schema = message.channel.schema.as_ref().unwrap();
+        let decoded = Payload::from_json(&schema.name, &message.data).unwrap();
+        assert_eq!(decoded.schema_name(), want.payload.schema_name());
+        let (a, b): (serde_json::Value, serde_json::Value) = (
+            serde_json::from_slice(&decoded.to_json()).unwrap(),
+            serde_json::from_slice(&want.payload.to_json()).unwrap(),
+        );
+        assert!(json_close(&a, &b), "{}: {a} != {b}", want.topic);
+        if let Some(&t) = last_time.get(want.topic) {
+            assert!(
+                message.log_time > t,
+                "{}: log time not increasing",
+                want.topic
+            );
+        }
+        last_time.insert(want.topic.to_string(), message.log_time);
+        *counts.entry(want.topic.to_string()).or_default() += 1;
+    }
+    assert_eq!(n, expected.len());
+    // One message per simulated step: states k = 0..=N, plans and predictions k = 0..N-1.
+    let periods = record.steps.len() - 1;
+    for topic in &TOPICS {
+        let want = periods + usize::from(topic.includes_final_step);
+        assert_eq!(counts[topic.name], want, "{}", topic.name);
+    }
+}
+
+#[test]
+fn the_scene_holds_what_the_run_did() {
+    let (record, config) = short_run();
+    let messages = run_messages(&record, &config.planner.shape);
+    let k = record
+        .steps
+        .iter()
+        .position(|s| s.obstacles[0].tracked)
+        .unwrap();
+    let t = leapo_sim::mcap_log::step_nanos(&record.steps[k]);
+    let at = |topic: &str| {
+        messages
+            .iter()
+            .find(|m| m.topic == topic && m.log_time == t)
+            .map(|m| m.payload.clone())
+            .unwrap()
+    };
+    let Payload::SceneUpdate(prediction) = at("/obstacles/prediction") else {
+        panic!("scene update")
+    };
+    assert_eq!(prediction.entities.len(), 1);
+    assert_eq!(prediction.entities[0].id, "prediction_0");
+    assert_eq!(prediction.entities[0].cubes.len(), record.horizon);
+    let Payload::SceneUpdate(plan) = at("/robot/plan") else {
+        panic!("scene update")
+    };
+    assert_eq!(plan.entities[0].lines[0].points.len(), record.horizon + 1);
+    let Payload::PlannerStats(stats) = at("/planner/stats") else {
+        panic!("planner stats")
+    };
+    let p = record.steps[k].plan.as_ref().unwrap();
+    assert_eq!(stats.iterations as usize, p.iterations);
+    assert_eq!(stats.planned_obstacles, 1);
+    let Payload::PredictorStats(pred) = at("/predictor/stats") else {
+        panic!("predictor stats")
+    };
+    assert!(pred.obstacles[0].tracked && pred.obstacles[0].model.is_some());
+    // Before detection, nothing is predicted: the prediction entity is deleted.
+    if k > 0 {
+        let t0 = leapo_sim::mcap_log::step_nanos(&record.steps[0]);
+        let first = messages
+            .iter()
+            .find(|m| m.topic == "/obstacles/prediction" && m.log_time == t0)
+            .unwrap();
+        let Payload::SceneUpdate(u) = &first.payload else {
+            panic!("scene update")
+        };
+        assert!(u.entities.is_empty() && u.deletions[0].id == "prediction_0");
+    }
+}
+
+#[test]
+fn an_unwritable_log_path_is_a_typed_error() {
+    let (record, config) = short_run();
+    let dir = std::env::temp_dir().join(format!("leapo-mcap-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A regular file where the log's folder should be.
+    let blocker = dir.join("not-a-dir");
+    std::fs::write(&blocker, b"x").unwrap();
+    let err =
+        write_run_file(&blocker.join("run.mcap"), &record, &config.planner.shape).unwrap_err();
+    assert!(matches!(err, LogError::Io { .. }), "{err:?}");
+    // And a writable one works, creating its folder.
+    let path = dir.join("sub").join("run.mcap");
+    let summary = write_run_file(&path, &record, &config.planner.shape).unwrap();
+    assert_eq!(summary.bytes, std::fs::metadata(&path).unwrap().len());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
