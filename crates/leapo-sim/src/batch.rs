@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::{
     SimError,
-    closed_loop::{LoopConfig, Percentiles, run_closed_loop},
+    closed_loop::{LoopConfig, Percentiles, RunRecord, run_closed_loop},
     scenario::Scenario,
 };
 
@@ -76,8 +76,14 @@ struct RunOutcome {
     recoveries: usize,
 }
 
-fn run_one(scenario: &Scenario, config: &LoopConfig, seed: u64) -> Result<RunOutcome, SimError> {
+fn run_one(
+    scenario: &Scenario,
+    config: &LoopConfig,
+    seed: u64,
+    on_record: &(dyn Fn(&RunRecord) + Sync),
+) -> Result<RunOutcome, SimError> {
     let record = run_closed_loop(scenario, &config.with_seed(seed))?;
+    on_record(&record);
     let plans = record.steps.iter().filter_map(|s| s.plan.as_ref());
     let m = &record.metrics;
     Ok(RunOutcome {
@@ -148,6 +154,22 @@ pub fn run_batch(
     threads: usize,
     on_run_done: &(dyn Fn() + Sync),
 ) -> Result<BatchReport, SimError> {
+    run_batch_observed(scenarios, config, seeds, threads, on_run_done, &|_| {})
+}
+
+/// [`run_batch`], also handing every run's record to `on_record` as it finishes (from the
+/// worker thread that ran it, in no particular order), e.g. to collect plot data.
+///
+/// # Errors
+/// As [`run_batch`].
+pub fn run_batch_observed(
+    scenarios: &[Scenario],
+    config: &LoopConfig,
+    seeds: u64,
+    threads: usize,
+    on_run_done: &(dyn Fn() + Sync),
+    on_record: &(dyn Fn(&RunRecord) + Sync),
+) -> Result<BatchReport, SimError> {
     if seeds == 0 {
         return Err(SimError::InvalidOption {
             option: "--seeds",
@@ -175,7 +197,7 @@ pub fn run_batch(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(&(s, seed)) = jobs.get(i) else { break };
-                    let outcome = run_one(&scenarios[s], config, seed);
+                    let outcome = run_one(&scenarios[s], config, seed, on_record);
                     let failed = outcome.is_err();
                     results.lock().expect("no worker panics holding the lock")[i] = Some(outcome);
                     on_run_done();

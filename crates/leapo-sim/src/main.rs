@@ -1,6 +1,11 @@
 //! The `leapo-sim` command line.
 
-use std::process::ExitCode;
+use std::{
+    path::{Path, PathBuf},
+    process::ExitCode,
+    sync::Mutex,
+    time::{Duration, Instant},
+};
 
 use clap::{Parser, Subcommand, ValueEnum};
 use leapo_core::{
@@ -9,8 +14,10 @@ use leapo_core::{
 };
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
-    batch::{BatchReport, run_batch},
+    batch::{BatchReport, run_batch_observed},
     closed_loop::{LoopConfig, PlannerPreset, Recovery, RunRecord, run_closed_loop},
+    mcap_log::{LogSummary, write_run_file},
+    plot::{BatchPlotData, ScenarioPlotOptions, write_batch_plots, write_scenario_svg},
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::{Scenario, builtin_names, builtin_toml},
 };
@@ -122,6 +129,18 @@ enum Command {
         /// Also write the whole run record (every step) as JSON to FILE.
         #[arg(long, value_name = "FILE")]
         record: Option<String>,
+        /// Where to write the run's MCAP log (default `out/<scenario>.mcap`).
+        #[arg(long, value_name = "PATH", conflicts_with = "no_mcap")]
+        mcap: Option<PathBuf>,
+        /// Write no MCAP log.
+        #[arg(long)]
+        no_mcap: bool,
+        /// Where to write the run's picture (default `out/<scenario>.svg`).
+        #[arg(long, value_name = "PATH", conflicts_with = "no_plot")]
+        plot: Option<PathBuf>,
+        /// Draw no picture.
+        #[arg(long)]
+        no_plot: bool,
     },
     /// Many seeds of several scenarios in closed loop, in parallel.
     Batch {
@@ -139,6 +158,10 @@ enum Command {
         /// Print one JSON object instead of a table.
         #[arg(long)]
         json: bool,
+        /// Write summary plots (prediction RMSE and coverage by horizon step, planner-time
+        /// histogram) as SVG files into DIR.
+        #[arg(long, value_name = "DIR")]
+        plots: Option<PathBuf>,
     },
     /// Built-in scenarios.
     Scenario {
@@ -193,9 +216,36 @@ fn run(cli: Cli) -> Result<(), SimError> {
             options,
             json,
             record,
+            mcap,
+            no_mcap,
+            plot,
+            no_plot,
         } => {
             let scenario = Scenario::load(config.as_deref().unwrap_or(&scenario))?;
-            let run = run_closed_loop(&scenario, &options.config(seed)?)?;
+            let loop_config = options.config(seed)?;
+            let shape = loop_config.planner.shape;
+            let start = Instant::now();
+            let run = run_closed_loop(&scenario, &loop_config)?;
+            let run_time = start.elapsed();
+            let out = |ext: &str| Path::new("out").join(format!("{}.{ext}", scenario.name));
+            let log = if no_mcap {
+                None
+            } else {
+                let path = mcap.unwrap_or_else(|| out("mcap"));
+                Some((write_run_file(&path, &run, &shape)?, path))
+            };
+            let picture = if no_plot {
+                None
+            } else {
+                let path = plot.unwrap_or_else(|| out("svg"));
+                let start = Instant::now();
+                let options = ScenarioPlotOptions {
+                    shape,
+                    ..ScenarioPlotOptions::default()
+                };
+                write_scenario_svg(&path, &run, &options)?;
+                Some((path, start.elapsed()))
+            };
             if let Some(path) = record {
                 let text = serde_json::to_string(&run).expect("run record serialises");
                 std::fs::write(&path, text).map_err(|e| SimError::InvalidOption {
@@ -210,6 +260,13 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 );
             } else {
                 print_run(&run);
+                println!("  run time: {:.1} ms", ms(run_time));
+                if let Some((summary, path)) = &log {
+                    print_log(path, summary, run_time);
+                }
+                if let Some((path, time)) = &picture {
+                    println!("  picture: {} ({:.1} ms)", path.display(), ms(*time));
+                }
             }
             Ok(())
         }
@@ -219,6 +276,7 @@ fn run(cli: Cli) -> Result<(), SimError> {
             threads,
             options,
             json,
+            plots,
         } => {
             let scenarios: Vec<Scenario> = scenario
                 .iter()
@@ -232,11 +290,36 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 .expect("valid template")
                 .progress_chars("=> "),
             );
-            let report = run_batch(&scenarios, &options.config(0)?, seeds, threads, &|| {
-                bar.inc(1)
-            });
+            let loop_config = options.config(0)?;
+            let plot_data = Mutex::new(BatchPlotData::new(
+                loop_config.predictor.name(),
+                loop_config.confidence,
+            ));
+            let collect = |record: &RunRecord| {
+                if plots.is_some() {
+                    plot_data
+                        .lock()
+                        .expect("no worker panics holding the lock")
+                        .add_run(record);
+                }
+            };
+            let report = run_batch_observed(
+                &scenarios,
+                &loop_config,
+                seeds,
+                threads,
+                &|| bar.inc(1),
+                &collect,
+            );
             bar.finish_and_clear();
             let report = report?;
+            let written = match &plots {
+                Some(dir) => {
+                    let data = plot_data.into_inner().expect("workers finished");
+                    write_batch_plots(dir, &data)?
+                }
+                None => Vec::new(),
+            };
             if json {
                 println!(
                     "{}",
@@ -244,6 +327,9 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 );
             } else {
                 print_batch(&report);
+                for path in &written {
+                    println!("  plot: {}", path.display());
+                }
             }
             Ok(())
         }
@@ -374,6 +460,22 @@ fn print_run(run: &RunRecord) {
     println!(
         "  fallbacks: {}, recovery periods: {}",
         m.fallbacks, m.recoveries
+    );
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+fn print_log(path: &Path, s: &LogSummary, run_time: Duration) {
+    println!(
+        "  log: {} ({} messages on {} channels, {:.1} KB), written in {:.1} ms = {:.2}% of the run's time",
+        path.display(),
+        s.messages,
+        s.channels,
+        s.bytes as f64 / 1e3,
+        ms(s.write_time),
+        100.0 * s.write_time.as_secs_f64() / run_time.as_secs_f64().max(1e-12)
     );
 }
 
