@@ -19,7 +19,7 @@ cargo test --release -j "$jobs"
 echo "== python: build and install leapo into .venv-test"
 python3 -m venv .venv-test
 py=.venv-test/bin/python
-"$py" -m pip install --quiet --disable-pip-version-check pytest numpy
+"$py" -m pip install --quiet --disable-pip-version-check pytest numpy mcap jsonschema
 CARGO_BUILD_JOBS="$jobs" "$py" -m pip install --quiet --disable-pip-version-check ./crates/leapo-py
 echo "== pytest"
 "$py" -m pytest crates/leapo-py/tests -q
