@@ -209,17 +209,23 @@ fn draw_by_step<'a>(
         .flat_map(|(_, v)| v.iter().flatten().copied())
         .chain(target)
         .fold(0.0_f64, f64::max);
-    let y_max = if target.is_some() {
-        1.0
-    } else {
-        (1.1 * y_max).max(1e-3)
+    let y_min = series
+        .iter()
+        .flat_map(|(_, v)| v.iter().flatten().copied())
+        .chain(target)
+        .fold(f64::INFINITY, f64::min);
+    // Coverage: from a little below the lowest value to 1, so that the gap to γ shows.
+    let (y_min, y_max) = match target {
+        Some(_) if y_min.is_finite() => (((y_min - 0.05) * 20.0).floor().max(0.0) / 20.0, 1.0),
+        Some(_) => (0.0, 1.0),
+        None => (0.0, (1.1 * y_max).max(1e-3)),
     };
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 16))
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(55)
-        .build_cartesian_2d(0.5..(h as f64 + 0.5), 0.0..y_max)?;
+        .build_cartesian_2d(0.5..(h as f64 + 0.5), y_min..y_max)?;
     chart
         .configure_mesh()
         .max_light_lines(0)
@@ -282,23 +288,21 @@ fn draw_histogram<'a>(
         .scenarios
         .values()
         .flat_map(|s| s.plan_ms.iter().copied())
-        .filter(|v| v.is_finite())
+        .filter(|v| v.is_finite() && *v > 0.0)
         .collect();
     all.sort_by(f64::total_cmp);
-    // Bins up to the 99.5th percentile; slower periods go in the last bin.
-    let top = all
-        .get(((all.len() as f64 * 0.995) as usize).min(all.len().saturating_sub(1)))
-        .copied()
-        .unwrap_or(1.0)
-        .max(1e-3);
-    let width = top / BINS as f64;
+    // Log-spaced bins from the fastest to the slowest period: planner times have a long tail.
+    let lo = all.first().copied().unwrap_or(0.1).max(1e-3) * 0.9;
+    let hi = all.last().copied().unwrap_or(1.0).max(lo * 2.0) * 1.1;
+    let ratio = (hi / lo).ln() / BINS as f64;
+    let edge = |b: usize| lo * (ratio * b as f64).exp();
     let counts: Vec<(String, Vec<usize>)> = data
         .scenarios
         .iter()
         .map(|(name, s)| {
             let mut c = vec![0usize; BINS];
-            for &v in s.plan_ms.iter().filter(|v| v.is_finite()) {
-                c[((v / width) as usize).min(BINS - 1)] += 1;
+            for &v in s.plan_ms.iter().filter(|v| v.is_finite() && **v > 0.0) {
+                c[(((v / lo).ln() / ratio) as usize).min(BINS - 1)] += 1;
             }
             (name.clone(), c)
         })
@@ -310,24 +314,26 @@ fn draw_histogram<'a>(
         .unwrap_or(1)
         .max(1) as f64
         * 1.1;
+    let median = all.get(all.len() / 2).copied().unwrap_or(0.0);
     let mut chart = ChartBuilder::on(root)
         .caption(
             format!(
-                "planner time per period ({} periods; last bin: >= {:.1} ms)",
+                "planner time per period ({} periods, median {median:.2} ms, max {:.1} ms)",
                 all.len(),
-                top - width
+                all.last().copied().unwrap_or(0.0)
             ),
             ("sans-serif", 16),
         )
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(55)
-        .build_cartesian_2d(0.0..top, 0.0..y_max)?;
+        .build_cartesian_2d((lo..hi).log_scale(), 0.0..y_max)?;
     chart
         .configure_mesh()
         .max_light_lines(0)
-        .x_desc("planner time [ms]")
+        .x_desc("planner time [ms] (log scale)")
         .y_desc("periods")
+        .y_label_formatter(&|y| format!("{y:.0}"))
         .draw()?;
     for (n, (name, c)) in counts.iter().enumerate() {
         let col = color(n);
@@ -337,8 +343,10 @@ fn draw_histogram<'a>(
                     .enumerate()
                     .filter(|&(_, &v)| v > 0)
                     .map(|(b, &v)| {
-                        let x = b as f64 * width;
-                        Rectangle::new([(x, v as f64), (x + width, 0.0)], col.mix(0.45).filled())
+                        Rectangle::new(
+                            [(edge(b), v as f64), (edge(b + 1), 0.0)],
+                            col.mix(0.45).filled(),
+                        )
                     }),
             )?
             .label(name.as_str())
