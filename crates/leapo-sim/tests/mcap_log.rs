@@ -196,3 +196,36 @@ fn an_unwritable_log_path_is_a_typed_error() {
     assert_eq!(summary.bytes, std::fs::metadata(&path).unwrap().len());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn run_command_writes_the_log_and_the_picture() {
+    let dir = std::env::temp_dir().join(format!("leapo-run-cli-{}", std::process::id()));
+    let (log, svg) = (dir.join("logs").join("s.mcap"), dir.join("s.svg"));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["run", "sine", "--mcap"])
+        .arg(&log)
+        .arg("--plot")
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    // The summary names the log, its size and the time writing it took against the run's.
+    assert!(
+        stdout.contains("log: ") && stdout.contains("% of the run's time"),
+        "{stdout}"
+    );
+    // A 70-step run's log is well under 1 MB.
+    let size = std::fs::metadata(&log).unwrap().len();
+    assert!(0 < size && size < 1_000_000, "{size} bytes");
+    let summary = mcap::Summary::read(&std::fs::read(&log).unwrap())
+        .unwrap()
+        .unwrap();
+    assert_eq!(summary.stats.unwrap().message_count, 5 * 71 + 4 * 70);
+    roxmltree::Document::parse(&std::fs::read_to_string(&svg).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+}
