@@ -29,7 +29,7 @@ const DIVERGENCE_LOSS: f64 = 1e6;
 /// `min_scale` so a standing obstacle gives s > 0. Before the first
 /// update, predictions use the RMS of the displacements they are given.
 ///
-/// The network sees the displacements in a [`Representation`] chosen in the
+/// The network sees the displacements in a [`Representation`](super::representation::Representation) chosen in the
 /// settings (see there for what each does and what it measured).
 #[derive(Debug, Clone)]
 pub struct OnlineGru {
