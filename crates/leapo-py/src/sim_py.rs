@@ -19,13 +19,10 @@ use pyo3::{
 
 use crate::{
     convert::{to_json, to_python, type_name},
-    errors::{invalid_input, sim_error},
+    errors::{invalid_input, raise_class, sim_error},
     planner_py::PlanPy,
     predictor_py::PredictionPy,
 };
-
-/// The message for `mcap=PATH` until the MCAP writer is part of this build.
-const NO_MCAP: &str = "MCAP logging is not available in this build (mcap must be None)";
 
 /// A scenario from a built-in name, a path to a TOML file (str ending in `.toml`, or any
 /// `os.PathLike`) or a mapping with the TOML file's fields.
@@ -155,13 +152,8 @@ pub fn simulate(
     recovery: bool,
     confidence: f64,
     rk4_substeps: i64,
-    mcap: Option<&Bound<'_, PyAny>>,
+    mcap: Option<std::path::PathBuf>,
 ) -> PyResult<SimulationResultPy> {
-    if let Some(path) = mcap
-        && !path.is_none()
-    {
-        return Err(invalid_input(py, format!("{NO_MCAP}, got {path}")));
-    }
     let scenario = scenario_from(py, scenario)?;
     let seed = u64::try_from(seed)
         .map_err(|_| invalid_input(py, format!("seed must be >= 0, got {seed}")))?;
@@ -186,6 +178,11 @@ pub fn simulate(
             record.map(|r| (r, (start, monotonic_seconds())))
         })
         .map_err(|e| sim_error(py, e))?;
+    if let Some(path) = mcap {
+        let shape = config.planner.shape;
+        py.detach(|| leapo_sim::mcap_log::write_run_file(&path, &record, &shape))
+            .map_err(|e| raise_class(py, "LeapoError", e.to_string()))?;
+    }
     Ok(SimulationResultPy { record, interval })
 }
 
@@ -369,7 +366,7 @@ impl SimulationResultPy {
     /// The whole run record (every step) as JSON: what `leapo-sim run --record FILE` writes.
     fn to_json(&self, py: Python<'_>) -> PyResult<String> {
         serde_json::to_string(&self.record)
-            .map_err(|e| crate::errors::raise_class(py, "SolverError", e.to_string()))
+            .map_err(|e| raise_class(py, "SolverError", e.to_string()))
     }
 
     /// Scenario name.

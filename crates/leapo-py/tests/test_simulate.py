@@ -143,7 +143,6 @@ def test_numpy_values_in_the_dict():
         ({"confidence": 1.5}, r"confidence must be in \(0, 1\)"),
         ({"confidence": float("nan")}, "confidence"),
         ({"rk4_substeps": 0}, "rk4_substeps"),
-        ({"mcap": "run.mcap"}, "MCAP logging is not available in this build"),
     ],
 )
 def test_bad_arguments(kwargs, message):
@@ -253,3 +252,18 @@ def test_two_threads_simulate_at_the_same_time():
     first = leapo.simulate(CIRCLE, predictor="cv")
     second = leapo.simulate(CIRCLE, predictor="cv")
     assert first.run_interval[1] <= second.run_interval[0]
+
+
+def test_simulate_writes_an_mcap_log(tmp_path):
+    from mcap.reader import make_reader
+
+    path = tmp_path / "logs" / "circle.mcap"
+    r = leapo.simulate("circle", seed=0, mcap=path)
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        topics = {c.topic for c in reader.get_summary().channels.values()}
+        poses = sum(1 for _ in reader.iter_messages(topics=["/robot/pose"]))
+    assert {"/robot/pose", "/robot/plan", "/obstacles/prediction", "/planner/stats"} <= topics
+    assert poses == len(r)
+    with pytest.raises(leapo.LeapoError):
+        leapo.simulate("circle", seed=0, mcap="/proc/forbidden/x.mcap")

@@ -208,8 +208,8 @@ def simulate(
     default; ``horizon`` and ``dt`` are the run's). ``recovery=False`` applies the planner's
     first input whatever its status.
 
-    ``mcap``: only None is accepted in this build; a path raises ``InvalidInputError``
-    ("MCAP logging is not available in this build") until the MCAP writer is wired in.
+    ``mcap``: a path to write the run's MCAP log to (Foxglove schemas, as ``leapo-sim run``
+    writes); a file that cannot be written raises ``LeapoError``.
 
     Raises ``InvalidInputError`` for an unknown scenario or predictor name, a bad dict key or
     value, a horizon < 1, a negative seed, or a scenario that starts in a collision.
