@@ -11,8 +11,8 @@ use std::{
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    SimError,
-    closed_loop::{LoopConfig, Percentiles, RunRecord, run_closed_loop},
+    Percentiles, SimError,
+    closed_loop::{LoopConfig, RunRecord, run_closed_loop},
     scenario::Scenario,
 };
 

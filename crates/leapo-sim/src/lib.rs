@@ -9,6 +9,7 @@ pub mod collision;
 mod error;
 pub mod mcap_log;
 mod oracle;
+mod percentiles;
 pub mod plot;
 pub mod predict_eval;
 mod predictor_kind;
@@ -18,5 +19,6 @@ pub mod tracks;
 
 pub use error::SimError;
 pub use oracle::OraclePredictor;
+pub use percentiles::Percentiles;
 pub use predictor_kind::{PredictorConfig, PredictorKind, SimPredictor};
 pub use tracking::TrackedObstacle;

@@ -20,7 +20,7 @@ use leapo_core::{
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-pub use metrics::{Percentiles, RunMetrics};
+pub use metrics::RunMetrics;
 pub use record::{ObstacleStep, RunRecord, StepRecord};
 pub use recovery::Recovery;
 

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use nalgebra::Vector2;
 
-pub use report::{PredictEvalReport, TimingSummary};
+pub use report::PredictEvalReport;
 
 use crate::{
     PredictorConfig, SimError, TrackedObstacle,

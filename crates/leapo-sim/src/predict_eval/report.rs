@@ -5,35 +5,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::TABLE_STEPS;
-use crate::{PredictorConfig, scenario::Scenario};
-
-/// Median and 99th percentile of a set of durations.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct TimingSummary {
-    /// Median.
-    pub median: f64,
-    /// 99th percentile (nearest rank).
-    pub p99: f64,
-}
-
-impl TimingSummary {
-    /// Summarises `values` (NaN-free); zeros when empty.
-    pub fn of(mut values: Vec<f64>) -> Self {
-        if values.is_empty() {
-            return Self {
-                median: 0.0,
-                p99: 0.0,
-            };
-        }
-        values.sort_by(f64::total_cmp);
-        let rank =
-            |q: f64| values[((q * values.len() as f64).ceil() as usize).clamp(1, values.len()) - 1];
-        Self {
-            median: rank(0.5),
-            p99: rank(0.99),
-        }
-    }
-}
+use crate::{Percentiles, PredictorConfig, scenario::Scenario};
 
 /// What `leapo-sim predict-eval --json` prints.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -66,7 +38,7 @@ pub struct PredictEvalReport {
     /// Predictions scored.
     pub predictions: usize,
     /// One predictor update plus prediction, µs.
-    pub update_us: TimingSummary,
+    pub update_us: Percentiles,
 }
 
 fn mean(values: &[f64]) -> Option<f64> {
@@ -119,7 +91,7 @@ impl PredictEvalReport {
             coverage: mean(&coverage_by_step).unwrap_or(0.0),
             coverage_by_step,
             predictions,
-            update_us: TimingSummary::of(update_us),
+            update_us: Percentiles::of(update_us),
         }
     }
 }
