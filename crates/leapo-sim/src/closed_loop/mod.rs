@@ -201,19 +201,20 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
                 prediction,
             });
         }
-        let reference_now = scenario.reference.at(t);
+        let mut record = StepRecord {
+            step: k,
+            time: t,
+            state,
+            reference: scenario.reference.at(t),
+            obstacles,
+            planned_obstacles,
+            plan: None,
+            input: None,
+            recovery: false,
+        };
         if k == scenario.steps {
-            steps.push(StepRecord {
-                step: k,
-                time: t,
-                state,
-                reference: reference_now,
-                obstacles,
-                planned_obstacles,
-                plan: None,
-                input: None,
-                recovery: false,
-            });
+            // The final state: no plan is made from it.
+            steps.push(record);
             break;
         }
         let reference: Vec<Vector2<f64>> = (1..=h)
@@ -229,17 +230,10 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
             planner.reset();
         }
         let next = model.step_rk4(&state, &input, dt, config.rk4_substeps);
-        steps.push(StepRecord {
-            step: k,
-            time: t,
-            state,
-            reference: reference_now,
-            obstacles,
-            planned_obstacles,
-            plan: Some(plan),
-            input: Some(input),
-            recovery: recovered,
-        });
+        record.plan = Some(plan);
+        record.input = Some(input);
+        record.recovery = recovered;
+        steps.push(record);
         state = next;
     }
     let metrics = RunMetrics::of(&steps);
