@@ -3,6 +3,9 @@
 README's pedestrian table (markdown). Usage, from the repository root:
 
     cargo build --release -p leapo-sim && python3 scripts/tracks-table.py
+
+Means do not depend on the scene calibration (it only rescales boxes), so each row shows the
+coverage of the predictor's own boxes and of the scene-conformal ones side by side.
 """
 import json
 import os
@@ -11,35 +14,50 @@ import subprocess
 BIN = "target/release/leapo-sim"
 DATA = os.path.join("..", "shared", "data", "ethucy")
 SCENES = ["biwi_hotel.txt", "crowds_zara01.txt", "students001.txt"]
+# Strict 8 + 12 constant velocity, as published elsewhere (ADE / FDE, m).
+PUBLISHED_CV = {"biwi_hotel": "0.32 / 0.61", "crowds_zara01": "0.43 / 0.95",
+                "students001": "0.46 / 1.02"}
+RECOMMENDED = ("gp", "with_cv")
 
 
-def run(predictor, protocol, scene_calibration):
+def run(predictor, protocol, combination, calibration):
     args = [BIN, "eval-tracks", "--json", "--predictor", predictor, "--protocol", protocol,
-            "--scene-calibration", scene_calibration]
+            "--scene-combination", combination.replace("_", "-"),
+            "--scene-calibration", calibration]
     for s in SCENES:
         args += ["--input", os.path.join(DATA, s)]
     return json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
 
 
-def cell(scores):
-    return (f"{scores['ade']:.3f} / {scores['fde']:.3f} | {scores['coverage']:.3f} | "
-            f"{scores['nll']:.2f}")
-
-
 def main():
     if not os.path.isdir(DATA):
         raise SystemExit(f"no data at {DATA}: this table needs ../shared/data/ethucy")
-    print("| scene | protocol | predictor | scene calibration | ADE / FDE [m] | coverage | NLL |")
-    print("|---|---|---|---|---|---|---|")
+    print("| scene | protocol | predictor | ADE / FDE [m] | coverage, own boxes | "
+          "coverage, scene conformal | NLL, scene conformal | published CV |")
+    print("|---|---|---|---|---|---|---|---|")
     for protocol in ["strict", "online"]:
-        for predictor in ["gru", "gp"]:
-            for cal in ["none", "conformal"]:
-                r = run(predictor, protocol, cal)
-                for f, c in zip(r["files"], r["cv"]["files"]):
-                    scene = os.path.basename(f["path"]).removesuffix(".txt")
-                    print(f"| {scene} | {protocol} | {predictor} | {cal} | {cell(f)} |")
-                    if predictor == "gru":
-                        print(f"| {scene} | {protocol} | cv | {cal} | {cell(c)} |")
+        rows = {}
+        for predictor in ["gp", "gru"]:
+            for combination in ["none", "with_cv"]:
+                own = run(predictor, protocol, combination, "none")
+                conf = run(predictor, protocol, combination, "conformal")
+                name = predictor if combination == "none" else f"{predictor} + cv (scene)"
+                if (predictor, combination) == RECOMMENDED:
+                    name = f"**{name}**"
+                pairs = [(name, own["files"], conf["files"])]
+                if predictor == "gp" and combination == "none":
+                    pairs.insert(0, ("cv", own["cv"]["files"], conf["cv"]["files"]))
+                for label, fo, fc in pairs:
+                    for o, c in zip(fo, fc):
+                        scene = os.path.basename(o["path"]).removesuffix(".txt")
+                        published = PUBLISHED_CV[scene] if label == "cv" and protocol == "strict" \
+                            else ""
+                        rows.setdefault(scene, []).append(
+                            f"| {scene} | {protocol} | {label} | {o['ade']:.3f} / {o['fde']:.3f} | "
+                            f"{o['coverage']:.3f} | {c['coverage']:.3f} | {c['nll']:.2f} | "
+                            f"{published} |")
+        for scene in rows:
+            print("\n".join(rows[scene]))
 
 
 if __name__ == "__main__":

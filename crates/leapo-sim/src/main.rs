@@ -21,8 +21,8 @@ use leapo_sim::{
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::{Scenario, builtin_names, builtin_toml},
     tracks::{
-        Preset, Protocol, SceneCalibration, SettingsOverrides, TracksConfig, TracksError,
-        eval_tracks,
+        Preset, Protocol, SceneCalibration, SceneCombination, SettingsOverrides, TracksConfig,
+        TracksError, eval_tracks,
     },
 };
 
@@ -58,6 +58,15 @@ enum SceneCalibrationArg {
     /// Rolling split-conformal factor per step over the scene's realised predictions
     /// (window 500, from 20 scores on).
     Conformal,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SceneCombinationArg {
+    /// The predictor's own mean.
+    None,
+    /// The predictor's mean and constant velocity's, weighted per step by online least squares
+    /// over the scene's realised predictions (½ until 20 per step).
+    WithCv,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -253,6 +262,11 @@ enum Command {
         /// fields, e.g. `gru_min_points = 5`, `[predictor.gp.initial]`) and `[cv]`.
         #[arg(long)]
         settings: Option<PathBuf>,
+        /// Scene-level combination of the predictor's mean with constant velocity's, weighted
+        /// by the realised predictions of every pedestrian so far (causal; before the scene
+        /// calibration).
+        #[arg(long, value_enum, default_value = "none")]
+        scene_combination: SceneCombinationArg,
         /// Scene-level calibration of both predictors' boxes from the realised predictions of
         /// every pedestrian so far (causal).
         #[arg(long, value_enum, default_value = "none")]
@@ -307,6 +321,7 @@ fn run(cli: Cli) -> Result<(), SimError> {
             calibration: calibration_arg,
             propagation: propagation_arg,
             settings,
+            scene_combination,
             scene_calibration,
             seed,
             threads,
@@ -337,6 +352,10 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 threads: threads
                     .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
                 overrides,
+                scene_combination: match scene_combination {
+                    SceneCombinationArg::None => SceneCombination::None,
+                    SceneCombinationArg::WithCv => SceneCombination::WITH_CV,
+                },
                 scene_calibration: match scene_calibration {
                     SceneCalibrationArg::None => SceneCalibration::None,
                     SceneCalibrationArg::Conformal => SceneCalibration::CONFORMAL,

@@ -60,6 +60,42 @@ fn score(r: &WindowRecord, i: usize) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// A realised step: (frame it was realised at, step index i, track, window).
+pub(super) type Realisation = (f64, usize, usize, usize);
+
+/// The windows of one scene in prediction order (frame, then track, then position:
+/// deterministic), and every step's realisation in frame order: step i of a prediction made at
+/// frame f is realised at frame f + (i + 1) · `frame_step`.
+pub(super) fn prediction_order(
+    tracks: &[Vec<WindowRecord>],
+    frame_step: f64,
+) -> (Vec<(usize, usize)>, Vec<Realisation>) {
+    let mut order: Vec<(usize, usize)> = tracks
+        .iter()
+        .enumerate()
+        .flat_map(|(t, w)| (0..w.len()).map(move |k| (t, k)))
+        .collect();
+    order.sort_by(|a, b| {
+        tracks[a.0][a.1]
+            .frame
+            .total_cmp(&tracks[b.0][b.1].frame)
+            .then(a.cmp(b))
+    });
+    let mut realised: Vec<Realisation> = order
+        .iter()
+        .flat_map(|&(t, k)| {
+            let f = tracks[t][k].frame;
+            let h = tracks[t][k].errors.len();
+            (0..h).map(move |i| (f + (i + 1) as f64 * frame_step, i, t, k))
+        })
+        .collect();
+    realised.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then((a.1, a.2, a.3).cmp(&(b.1, b.2, b.3)))
+    });
+    (order, realised)
+}
+
 /// Calibrates the windows of one scene in place. `tracks` holds the windows of each track;
 /// `frame_step` is the scene's frame step, so that step i of a prediction made at frame f is
 /// realised at frame f + i · `frame_step`.
@@ -73,35 +109,13 @@ pub fn calibrate_scene(
         return;
     };
     let z = box_quantile(confidence);
-    // Every window in prediction order (frame, then track, then position: deterministic).
-    let mut order: Vec<(usize, usize)> = tracks
-        .iter()
-        .enumerate()
-        .flat_map(|(t, w)| (0..w.len()).map(move |k| (t, k)))
-        .collect();
-    order.sort_by(|a, b| {
-        tracks[a.0][a.1]
-            .frame
-            .total_cmp(&tracks[b.0][b.1].frame)
-            .then(a.cmp(b))
-    });
+    // Scores use the model's variance, which calibration leaves untouched until the window
+    // itself is calibrated below (a window is calibrated when it is made, before any of its
+    // steps is realised).
+    let (order, realised) = prediction_order(tracks, frame_step);
     let Some(h) = order.first().map(|&(t, k)| tracks[t][k].errors.len()) else {
         return;
     };
-    // Realisations (frame, step, window) in frame order; scores use the model's variance,
-    // which calibration leaves untouched until the window itself is calibrated below (a window
-    // is calibrated when it is made, before any of its steps is realised).
-    let mut realised: Vec<(f64, usize, usize, usize)> = order
-        .iter()
-        .flat_map(|&(t, k)| {
-            let f = tracks[t][k].frame;
-            (0..h).map(move |i| (f + (i + 1) as f64 * frame_step, i, t, k))
-        })
-        .collect();
-    realised.sort_by(|a, b| {
-        a.0.total_cmp(&b.0)
-            .then((a.1, a.2, a.3).cmp(&(b.1, b.2, b.3)))
-    });
     let model_scores: Vec<Vec<Vec<f64>>> = tracks
         .iter()
         .map(|w| {

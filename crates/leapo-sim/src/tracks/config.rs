@@ -9,7 +9,9 @@ use leapo_core::{
 };
 use serde::{Deserialize, Serialize};
 
-use super::{SceneCalibration, TracksError, pedestrian_cv_settings, pedestrian_settings};
+use super::{
+    SceneCalibration, SceneCombination, TracksError, pedestrian_cv_settings, pedestrian_settings,
+};
 use crate::PredictorKind;
 
 /// What the predictor is allowed to see at a window.
@@ -81,6 +83,9 @@ pub struct TracksConfig {
     pub threads: usize,
     /// Overrides merged over the preset (see [`SettingsOverrides`]).
     pub overrides: SettingsOverrides,
+    /// Scene-level combination of the predictor's mean with constant velocity's (before the
+    /// scene calibration).
+    pub scene_combination: SceneCombination,
     /// Scene-level calibration of both predictors' boxes.
     pub scene_calibration: SceneCalibration,
 }
@@ -174,6 +179,7 @@ impl TracksConfig {
             seed: 0,
             threads: 1,
             overrides: SettingsOverrides::default(),
+            scene_combination: SceneCombination::None,
             scene_calibration: SceneCalibration::None,
         }
     }
@@ -206,6 +212,9 @@ impl TracksConfig {
                 "--scene-calibration",
                 format!("needs 1 <= min_scores <= window, got {min_scores} and {window}"),
             );
+        }
+        if let SceneCombination::WithCv { min_realised: 0 } = self.scene_combination {
+            return bad("--scene-combination", "min_realised must be >= 1".into());
         }
         if self.threads == 0 {
             return bad("--threads", "must be at least 1".into());

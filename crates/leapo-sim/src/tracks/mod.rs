@@ -8,6 +8,7 @@
 //! gathers them per file and overall.
 
 mod calibrate;
+mod combine;
 mod config;
 mod error;
 mod evaluate;
@@ -20,6 +21,7 @@ mod split;
 use std::path::PathBuf;
 
 pub use calibrate::{SceneCalibration, calibrate_scene};
+pub use combine::{SceneCombination, combine_scene};
 pub use config::{PredictorFactory, Preset, Protocol, SettingsOverrides, TracksConfig};
 pub use error::TracksError;
 pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
@@ -44,10 +46,14 @@ pub struct FileRecords {
     pub records: Vec<Vec<WindowRecord>>,
     /// Constant velocity's windows, per track.
     pub cv_records: Vec<Vec<WindowRecord>>,
+    /// The scene combination's weights w_1..w_H at the scene's last prediction (empty without
+    /// a combination).
+    pub combination_weights: Vec<f64>,
 }
 
 /// Reads every input and predicts every window, the evaluated predictor and constant velocity,
-/// then applies `config.scene_calibration` to both, scene by scene.
+/// then, scene by scene, combines the predictor's windows with constant velocity's
+/// (`config.scene_combination`) and applies `config.scene_calibration` to both.
 ///
 /// # Errors
 /// [`TracksError`]: a bad option, an unreadable or malformed file (naming the file and line), a
@@ -104,6 +110,7 @@ pub fn predict_files(
             scene,
             records: Vec::new(),
             cv_records: Vec::new(),
+            combination_weights: Vec::new(),
         })
         .collect();
     for ((f, _), result) in jobs.iter().zip(results) {
@@ -113,6 +120,13 @@ pub fn predict_files(
     }
     for f in &mut files {
         if let Some(step) = f.scene.frame_step {
+            f.combination_weights = combine_scene(
+                &mut f.records,
+                &f.cv_records,
+                step,
+                config.confidence,
+                config.scene_combination,
+            );
             for records in [&mut f.records, &mut f.cv_records] {
                 calibrate_scene(records, step, config.confidence, config.scene_calibration);
             }
@@ -126,13 +140,18 @@ pub fn predict_files(
 /// # Errors
 /// As [`TracksConfig::factory`].
 pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksReport, TracksError> {
-    let scores = |pick: fn(&FileRecords) -> &Vec<Vec<WindowRecord>>| {
+    let scores = |pick: fn(&FileRecords) -> &Vec<Vec<WindowRecord>>, combined: bool| {
         let per_file: Vec<FileScores> = files
             .iter()
             .map(|f| FileScores {
                 path: f.path.clone(),
                 frame_step: f.scene.frame_step,
                 tracks: f.scene.tracks.len(),
+                combination_weights: if combined {
+                    f.combination_weights.clone()
+                } else {
+                    Vec::new()
+                },
                 scores: TrackScores::of(pick(f).iter().flatten(), config.pred),
             })
             .collect();
@@ -145,7 +164,7 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
             files: per_file,
         }
     };
-    let main = scores(|f| &f.records);
+    let main = scores(|f| &f.records, true);
     let settings = config.predictor_settings(MeanFunction::Gru)?;
     Ok(TracksReport {
         predictor: config.kind.name().into(),
@@ -157,10 +176,11 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
         preset: config.preset.name().into(),
         calibration: calibration_name(&settings.calibration).into(),
         propagation: propagation_name(&settings.propagation).into(),
+        scene_combination: config.scene_combination.name().into(),
         scene_calibration: config.scene_calibration.name().into(),
         overall: main.overall,
         files: main.files,
-        cv: scores(|f| &f.cv_records),
+        cv: scores(|f| &f.cv_records, false),
     })
 }
 

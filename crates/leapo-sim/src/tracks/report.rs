@@ -16,6 +16,9 @@ pub struct FileScores {
     pub frame_step: Option<f64>,
     /// Pedestrians (tracks) in the file.
     pub tracks: usize,
+    /// The scene combination's weights of the predictor's mean, steps 1..pred, at the scene's
+    /// last prediction (empty without a combination, and for constant velocity itself).
+    pub combination_weights: Vec<f64>,
     /// Its scores.
     #[serde(flatten)]
     pub scores: TrackScores,
@@ -51,6 +54,9 @@ pub struct TracksReport {
     pub calibration: String,
     /// Variance propagation of the GP-based predictor: `independent` or `joint`.
     pub propagation: String,
+    /// Scene-level combination of the predictor's mean with constant velocity's: `none` or
+    /// `with_cv`.
+    pub scene_combination: String,
     /// Scene-level calibration applied to both predictors: `none` or `conformal`.
     pub scene_calibration: String,
     /// Over every window of every file.
@@ -87,7 +93,7 @@ impl TracksReport {
         let mut s = String::new();
         let _ = writeln!(
             s,
-            "eval-tracks: predictor {}, protocol {}, {} + {} steps of {} s, confidence {}, preset {}, calibration {}, propagation {}, scene calibration {}",
+            "eval-tracks: predictor {}, protocol {}, {} + {} steps of {} s, confidence {}, preset {}, calibration {}, propagation {}, scene combination {}, scene calibration {}",
             self.predictor,
             self.protocol,
             self.obs,
@@ -97,6 +103,7 @@ impl TracksReport {
             self.preset,
             self.calibration,
             self.propagation,
+            self.scene_combination,
             self.scene_calibration
         );
         let _ = writeln!(s);

@@ -1,6 +1,7 @@
 //! `eval-tracks`: files, tracks, windows, scores (mirrors `src/tracks/`).
 
 mod calibrate;
+mod combine;
 mod ethucy;
 mod evaluate;
 mod read;
