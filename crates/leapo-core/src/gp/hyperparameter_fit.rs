@@ -1,8 +1,8 @@
 //! Bounded maximum-likelihood fit of the hyperparameters, warm-started from the last fit.
 
 use super::{
-    GpError, GpHyperparameters, GpPosterior, GpSettings, PriorMean,
-    negative_log_marginal_likelihood,
+    GpError, GpHyperparameters, GpPosterior, GpSettings, PriorMean, conditioning::Conditioning,
+    posterior::check_data,
 };
 
 /// What one fit did.
@@ -22,13 +22,30 @@ pub struct GpFitReport {
 }
 
 /// Fits one axis' GP at every new measurement, warm-starting from its previous fit.
+///
+/// It keeps its buffers between fits, so a fit allocates nothing once they have grown to the data
+/// size, and it keeps the factor of the last fit's covariance and of the fallback start's: on a
+/// uniform time grid the covariance depends only on the hyperparameters and the number of points,
+/// so while the window slides (or holds still) re-evaluating those points costs O(n²) instead of a
+/// new Cholesky factorisation.
 #[derive(Debug, Clone)]
 pub struct GpFitter {
     settings: GpSettings,
     last: Option<GpHyperparameters>,
+    /// The last fit in log space: exactly the point whose factor `current` holds.
+    last_log: Option<[f64; 3]>,
     /// The quasi-Newton inverse-Hessian estimate at the last fit: the NLL surface moves little
     /// between measurements, so the next fit starts with its curvature as well as its position.
     last_inverse_hessian: Option<[[f64; 3]; 3]>,
+    /// The GP at the search's current point (after a fit: at the fitted point).
+    current: Conditioning,
+    /// The GP at a line-search candidate.
+    trial: Conditioning,
+    /// The GP at the fallback start, for the check whether it beats the warm-started fit.
+    fallback: Conditioning,
+    /// The warm-started fit's point while the fallback search runs.
+    kept: Conditioning,
+    posterior: GpPosterior,
 }
 
 struct Minimum {
@@ -37,6 +54,26 @@ struct Minimum {
     iterations: usize,
     converged: bool,
     inverse_hessian: [[f64; 3]; 3],
+}
+
+/// The data of one fit.
+#[derive(Clone, Copy)]
+struct Data<'a> {
+    times: &'a [f64],
+    targets: &'a [f64],
+    prior: PriorMean<'a>,
+}
+
+impl Data<'_> {
+    /// NLL at log-space point `x`, conditioning `c` there.
+    fn nll(&self, c: &mut Conditioning, x: &[f64; 3]) -> Result<f64, GpError> {
+        c.evaluate(
+            self.times,
+            self.targets,
+            self.prior,
+            &GpHyperparameters::from_log(x),
+        )
+    }
 }
 
 impl GpFitter {
@@ -49,7 +86,13 @@ impl GpFitter {
         Ok(Self {
             settings,
             last: None,
+            last_log: None,
             last_inverse_hessian: None,
+            current: Conditioning::default(),
+            trial: Conditioning::default(),
+            fallback: Conditioning::default(),
+            kept: Conditioning::default(),
+            posterior: GpPosterior::prior(settings.initial),
         })
     }
 
@@ -63,13 +106,44 @@ impl GpFitter {
         self.last.as_ref()
     }
 
-    /// Forgets the warm start.
+    /// Forgets the warm start (and the factors kept with it).
     pub fn reset(&mut self) {
         self.last = None;
+        self.last_log = None;
         self.last_inverse_hessian = None;
+        for c in [
+            &mut self.current,
+            &mut self.trial,
+            &mut self.fallback,
+            &mut self.kept,
+        ] {
+            c.forget();
+        }
     }
 
     /// Fits the hyperparameters to `(times, targets)` and returns the conditioned posterior.
+    ///
+    /// As [`Self::fit_in_place`], with the posterior returned as a copy.
+    ///
+    /// # Errors
+    /// As [`Self::fit_in_place`].
+    pub fn fit(
+        &mut self,
+        times: &[f64],
+        targets: &[f64],
+        prior: PriorMean<'_>,
+    ) -> Result<(GpPosterior, GpFitReport), GpError> {
+        let report = self.fit_in_place(times, targets, prior)?;
+        Ok((self.posterior.clone(), report))
+    }
+
+    /// The posterior of the last successful fit ([`GpPosterior::is_empty`] before any).
+    pub fn posterior(&self) -> &GpPosterior {
+        &self.posterior
+    }
+
+    /// Fits the hyperparameters to `(times, targets)` and conditions [`Self::posterior`] on the
+    /// data, in the fitter's own buffers.
     ///
     /// Starts from the last fit (or [`GpSettings::initial`]); when that fit did not converge, or
     /// the fallback start has a lower NLL than the fit reached, it also fits from the fallback
@@ -77,154 +151,189 @@ impl GpFitter {
     /// [`GpSettings::min_points_to_fit`] points it keeps the start.
     ///
     /// # Errors
-    /// As [`negative_log_marginal_likelihood`].
-    pub fn fit(
+    /// As [`super::negative_log_marginal_likelihood`]; the posterior is then unspecified.
+    pub fn fit_in_place(
         &mut self,
         times: &[f64],
         targets: &[f64],
         prior: PriorMean<'_>,
-    ) -> Result<(GpPosterior, GpFitReport), GpError> {
-        let start = self.last.unwrap_or(self.settings.initial);
+    ) -> Result<GpFitReport, GpError> {
+        check_data(times, targets, prior)?;
+        let data = Data {
+            times,
+            targets,
+            prior,
+        };
+        let (lo, hi) = (
+            self.settings.bounds.lower.to_log(),
+            self.settings.bounds.upper.to_log(),
+        );
+        let project =
+            |x: [f64; 3]| -> [f64; 3] { std::array::from_fn(|i| x[i].clamp(lo[i], hi[i])) };
+        let start = project(
+            self.last_log
+                .unwrap_or_else(|| self.settings.initial.to_log()),
+        );
         if times.len() < self.settings.min_points_to_fit {
-            let posterior = GpPosterior::new(times, targets, prior, start)?;
-            let report = GpFitReport {
-                hyperparameters: start,
-                nll: posterior.nll(),
+            let h = self.last.unwrap_or(self.settings.initial);
+            let nll = self.current.evaluate(times, targets, prior, &h)?;
+            self.posterior.assign(&self.current, times, h);
+            return Ok(GpFitReport {
+                hyperparameters: h,
+                nll,
                 iterations: 0,
                 converged: false,
                 used_fallback: false,
-            };
-            return Ok((posterior, report));
+            });
         }
-        let objective = |x: &[f64; 3]| {
-            negative_log_marginal_likelihood(times, targets, prior, &GpHyperparameters::from_log(x))
-        };
         let warm_curvature = self.last_inverse_hessian.unwrap_or_else(identity);
-        let mut best = self.minimize(
-            &objective,
-            self.settings.bounds.clamp(start).to_log(),
+        let mut best = minimize(
+            &self.settings,
+            &data,
+            &mut self.current,
+            &mut self.trial,
+            start,
             warm_curvature,
         )?;
         let mut used_fallback = false;
         if self.last.is_some() {
-            let fallback = self.settings.bounds.clamp(self.settings.initial).to_log();
-            if !best.converged || objective(&fallback)?.nll < best.f {
+            let fallback = project(self.settings.initial.to_log());
+            if !best.converged || data.nll(&mut self.fallback, &fallback)? < best.f {
                 used_fallback = true;
-                let other = self.minimize(&objective, fallback, identity())?;
+                std::mem::swap(&mut self.kept, &mut self.current);
+                // The search starts where the check left its factor.
+                std::mem::swap(&mut self.current, &mut self.fallback);
+                let other = minimize(
+                    &self.settings,
+                    &data,
+                    &mut self.current,
+                    &mut self.trial,
+                    fallback,
+                    identity(),
+                )?;
                 let iterations = best.iterations + other.iterations;
                 if other.f < best.f {
                     best = other;
+                } else {
+                    std::mem::swap(&mut self.kept, &mut self.current);
                 }
                 best.iterations = iterations;
             }
         }
         let hyperparameters = GpHyperparameters::from_log(&best.x);
         self.last = Some(hyperparameters);
+        self.last_log = Some(best.x);
         self.last_inverse_hessian = Some(best.inverse_hessian);
-        let posterior = GpPosterior::new(times, targets, prior, hyperparameters)?;
-        let report = GpFitReport {
+        self.posterior.assign(&self.current, times, hyperparameters);
+        Ok(GpFitReport {
             hyperparameters,
-            nll: posterior.nll(),
+            nll: self.current.nll(),
             iterations: best.iterations,
             converged: best.converged,
             used_fallback,
-        };
-        Ok((posterior, report))
-    }
-
-    /// Projected BFGS in log space with an Armijo backtracking line search on the box.
-    fn minimize(
-        &self,
-        objective: &impl Fn(&[f64; 3]) -> Result<super::NllEvaluation, GpError>,
-        x0: [f64; 3],
-        inverse_hessian: [[f64; 3]; 3],
-    ) -> Result<Minimum, GpError> {
-        // Largest step per coordinate in log space: a factor e² per iteration.
-        const MAX_STEP: f64 = 2.0;
-        let lo = self.settings.bounds.lower.to_log();
-        let hi = self.settings.bounds.upper.to_log();
-        let project = |x: [f64; 3]| std::array::from_fn(|i| x[i].clamp(lo[i], hi[i]));
-        let mut x = project(x0);
-        let first = objective(&x)?;
-        let (mut f, mut g) = (first.nll, first.gradient);
-        let mut inv_hessian = inverse_hessian;
-        for iteration in 0..self.settings.max_iterations {
-            // A coordinate at a bound whose gradient pushes outwards is held there.
-            let free: [bool; 3] = std::array::from_fn(|i| {
-                !((x[i] <= lo[i] && g[i] > 0.0) || (x[i] >= hi[i] && g[i] < 0.0))
-            });
-            let projected_gradient = (0..3)
-                .filter(|&i| free[i])
-                .map(|i| g[i].abs())
-                .fold(0.0, f64::max);
-            if projected_gradient < self.settings.gradient_tolerance {
-                return Ok(Minimum {
-                    x,
-                    f,
-                    iterations: iteration,
-                    converged: true,
-                    inverse_hessian: inv_hessian,
-                });
-            }
-            let mut d = descent_direction(&inv_hessian, &g, &free);
-            if (0..3).map(|i| d[i] * g[i]).sum::<f64>() >= 0.0 {
-                inv_hessian = identity();
-                d = descent_direction(&inv_hessian, &g, &free);
-            }
-            let longest = d.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            if longest > MAX_STEP {
-                d.iter_mut().for_each(|v| *v *= MAX_STEP / longest);
-            }
-            let mut step = 1.0;
-            let mut accepted = None;
-            for _ in 0..30 {
-                let candidate: [f64; 3] = project(std::array::from_fn(|i| x[i] + step * d[i]));
-                let decrease: f64 = (0..3).map(|i| g[i] * (candidate[i] - x[i])).sum();
-                if decrease < 0.0 {
-                    let e = objective(&candidate)?;
-                    if e.nll.is_finite() && e.nll <= f + 1e-4 * decrease {
-                        accepted = Some((candidate, e));
-                        break;
-                    }
-                }
-                step *= 0.5;
-            }
-            let Some((x_new, e)) = accepted else {
-                return Ok(Minimum {
-                    x,
-                    f,
-                    iterations: iteration,
-                    converged: false,
-                    inverse_hessian: identity(),
-                });
-            };
-            let s: [f64; 3] = std::array::from_fn(|i| x_new[i] - x[i]);
-            let y: [f64; 3] = std::array::from_fn(|i| e.gradient[i] - g[i]);
-            bfgs_update(&mut inv_hessian, &s, &y);
-            let decrease = f - e.nll;
-            x = x_new;
-            f = e.nll;
-            g = e.gradient;
-            // A flat direction (ℓ once σ_f² sits at its lower bound, say) keeps the gradient test
-            // from ever firing while the NLL no longer moves: that is converged too.
-            if decrease <= FUNCTION_TOLERANCE * f.abs().max(1.0) {
-                return Ok(Minimum {
-                    x,
-                    f,
-                    iterations: iteration + 1,
-                    converged: true,
-                    inverse_hessian: inv_hessian,
-                });
-            }
-        }
-        Ok(Minimum {
-            x,
-            f,
-            iterations: self.settings.max_iterations,
-            converged: false,
-            inverse_hessian: inv_hessian,
         })
     }
+}
+
+/// Projected BFGS in log space with an Armijo backtracking line search on the box, from `x0`.
+///
+/// `current` holds the GP at the iterate (on return: at the minimum found) and `trial` at each
+/// candidate; the gradient (the O(n³) part beyond the factor) is formed only at accepted points.
+fn minimize(
+    settings: &GpSettings,
+    data: &Data<'_>,
+    current: &mut Conditioning,
+    trial: &mut Conditioning,
+    x0: [f64; 3],
+    inverse_hessian: [[f64; 3]; 3],
+) -> Result<Minimum, GpError> {
+    // Largest step per coordinate in log space: a factor e² per iteration.
+    const MAX_STEP: f64 = 2.0;
+    let lo = settings.bounds.lower.to_log();
+    let hi = settings.bounds.upper.to_log();
+    let project = |x: [f64; 3]| std::array::from_fn(|i| x[i].clamp(lo[i], hi[i]));
+    let mut x = project(x0);
+    let mut f = data.nll(current, &x)?;
+    let mut g = current.gradient();
+    let mut inv_hessian = inverse_hessian;
+    for iteration in 0..settings.max_iterations {
+        // A coordinate at a bound whose gradient pushes outwards is held there.
+        let free: [bool; 3] = std::array::from_fn(|i| {
+            !((x[i] <= lo[i] && g[i] > 0.0) || (x[i] >= hi[i] && g[i] < 0.0))
+        });
+        let projected_gradient = (0..3)
+            .filter(|&i| free[i])
+            .map(|i| g[i].abs())
+            .fold(0.0, f64::max);
+        if projected_gradient < settings.gradient_tolerance {
+            return Ok(Minimum {
+                x,
+                f,
+                iterations: iteration,
+                converged: true,
+                inverse_hessian: inv_hessian,
+            });
+        }
+        let mut d = descent_direction(&inv_hessian, &g, &free);
+        if (0..3).map(|i| d[i] * g[i]).sum::<f64>() >= 0.0 {
+            inv_hessian = identity();
+            d = descent_direction(&inv_hessian, &g, &free);
+        }
+        let longest = d.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        if longest > MAX_STEP {
+            d.iter_mut().for_each(|v| *v *= MAX_STEP / longest);
+        }
+        let mut step = 1.0;
+        let mut accepted = None;
+        for _ in 0..30 {
+            let candidate: [f64; 3] = project(std::array::from_fn(|i| x[i] + step * d[i]));
+            let decrease: f64 = (0..3).map(|i| g[i] * (candidate[i] - x[i])).sum();
+            if decrease < 0.0 {
+                let nll = data.nll(trial, &candidate)?;
+                if nll.is_finite() && nll <= f + 1e-4 * decrease {
+                    accepted = Some((candidate, nll));
+                    break;
+                }
+            }
+            step *= 0.5;
+        }
+        let Some((x_new, f_new)) = accepted else {
+            return Ok(Minimum {
+                x,
+                f,
+                iterations: iteration,
+                converged: false,
+                inverse_hessian: identity(),
+            });
+        };
+        std::mem::swap(current, trial);
+        let g_new = current.gradient();
+        let s: [f64; 3] = std::array::from_fn(|i| x_new[i] - x[i]);
+        let y: [f64; 3] = std::array::from_fn(|i| g_new[i] - g[i]);
+        bfgs_update(&mut inv_hessian, &s, &y);
+        let decrease = f - f_new;
+        x = x_new;
+        f = f_new;
+        g = g_new;
+        // A flat direction (ℓ once σ_f² sits at its lower bound, say) keeps the gradient test
+        // from ever firing while the NLL no longer moves: that is converged too.
+        if decrease <= FUNCTION_TOLERANCE * f.abs().max(1.0) {
+            return Ok(Minimum {
+                x,
+                f,
+                iterations: iteration + 1,
+                converged: true,
+                inverse_hessian: inv_hessian,
+            });
+        }
+    }
+    Ok(Minimum {
+        x,
+        f,
+        iterations: settings.max_iterations,
+        converged: false,
+        inverse_hessian: inv_hessian,
+    })
 }
 
 /// Relative NLL decrease per iteration below which the fit counts as converged.

@@ -4,6 +4,7 @@
 //! measurement by minimising NLL = ½ rᵀK⁻¹r + ½ log det K + n/2 log 2π, r = z − μ(t),
 //! K = K_tt + σ²I (the paper's (10), with its signs corrected), in log space within bounds.
 
+mod conditioning;
 mod error;
 mod hyperparameter_fit;
 mod hyperparameters;

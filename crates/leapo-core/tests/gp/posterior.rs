@@ -65,6 +65,27 @@ fn nll_gradient_matches_finite_differences() {
     }
 }
 
+/// On a uniform grid the gradient takes the Toeplitz path (no explicit inverse).
+#[test]
+fn nll_gradient_matches_finite_differences_on_a_uniform_grid() {
+    let t: Vec<f64> = (0..40).map(|i| 2.0 + 0.1 * i as f64).collect();
+    let y: Vec<f64> = t
+        .iter()
+        .enumerate()
+        .map(|(i, t)| 3.0 * (1.3 * t).sin() + 0.4 * ((7 * i) % 5) as f64)
+        .collect();
+    let given: Vec<f64> = t.iter().map(|t| 0.5 * t).collect();
+    for h in [
+        hyper(2.0, 0.7, 0.3),
+        hyper(0.1, 3.0, 0.01),
+        hyper(10.0, 0.2, 1.5),
+    ] {
+        check_gradient(PriorMean::FittedConstant, &t, &y, h);
+        check_gradient(PriorMean::FittedLinear, &t, &y, h);
+        check_gradient(PriorMean::Given(&given), &t, &y, h);
+    }
+}
+
 #[test]
 fn nll_matches_the_dense_formula() {
     let (t, y) = sample_data(12);
