@@ -40,7 +40,14 @@ fn allocations_per_period() -> (usize, usize, usize) {
     (prediction_allocations, total - before_plan, total)
 }
 
+// The counts are global, and the test harness allocates when another test finishes: one test
+// function measures everything, so that nothing else runs meanwhile.
 #[test]
+fn allocations_are_bounded() {
+    steady_state_period_allocations_are_bounded();
+    predictor_update_with_a_full_window_allocates_nothing();
+}
+
 fn steady_state_period_allocations_are_bounded() {
     let (predictor, planner, total) = allocations_per_period();
     eprintln!(
@@ -48,9 +55,31 @@ fn steady_state_period_allocations_are_bounded() {
     );
     // The same inputs allocate the same: a changed count is a changed code path.
     assert_eq!(allocations_per_period(), (predictor, planner, total));
-    // Regression bound (measured when written; see the README's performance section).
+    // Regression bounds (measured when written; see the README's performance section). At
+    // this step the predictor's window is still growing and a few of its buffers grow with it.
     assert!(
-        total <= 600,
-        "{total} allocations per period (446 when written)"
+        predictor <= 20,
+        "{predictor} allocations in the predictor update (13 when written)"
     );
+    assert!(
+        total <= 220,
+        "{total} allocations per period (195 when written)"
+    );
+}
+
+/// Once its window is full the predictor's update reuses its buffers: no allocation at all.
+fn predictor_update_with_a_full_window_allocates_nothing() {
+    let settings = PredictorSettings::default();
+    let full = settings.window + 1;
+    let obs = circle_observations(0, full + 20);
+    let mut predictor = ObstaclePredictor::new(settings).expect("valid");
+    for (k, &(t, x)) in obs.iter().enumerate() {
+        let region = Region::new(GLOBAL);
+        predictor.observe(t, x).expect("finite");
+        let allocations = region.change().allocations;
+        assert!(
+            k <= full || allocations == 0,
+            "observation {k}: {allocations} allocations"
+        );
+    }
 }

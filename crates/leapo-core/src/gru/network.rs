@@ -547,7 +547,8 @@ impl GruNetwork {
 }
 
 /// Running state for inference (no history kept).
-struct StepState {
+#[derive(Debug, Clone)]
+pub(crate) struct StepState {
     hp: Vec<f64>,
     h: Vec<f64>,
     r: Vec<f64>,
@@ -559,7 +560,7 @@ struct StepState {
 }
 
 impl StepState {
-    fn new(hs: usize, ds: usize) -> Self {
+    pub(crate) fn new(hs: usize, ds: usize) -> Self {
         Self {
             hp: vec![0.0; hs],
             h: vec![0.0; hs],
@@ -572,8 +573,13 @@ impl StepState {
         }
     }
 
+    /// Back to h_{−1} = 0.
+    pub(crate) fn reset(&mut self) {
+        self.hp.fill(0.0);
+    }
+
     /// Feeds x_k, returns y_k.
-    fn advance(&mut self, net: &GruNetwork, x: [f64; 2]) -> [f64; 2] {
+    pub(crate) fn advance(&mut self, net: &GruNetwork, x: [f64; 2]) -> [f64; 2] {
         net.cell(
             x,
             &self.hp,

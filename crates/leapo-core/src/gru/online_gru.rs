@@ -5,7 +5,7 @@ use nalgebra::Vector2;
 
 use super::adam::Adam;
 use super::error::GruError;
-use super::network::{BpttWorkspace, GruNetwork};
+use super::network::{BpttWorkspace, GruNetwork, StepState};
 use super::representation::Encoding;
 use super::settings::GruSettings;
 
@@ -42,6 +42,9 @@ pub struct OnlineGru {
     grad: Vec<f64>,
     inputs: Vec<Vector2<f64>>,
     targets: Vec<Vector2<f64>>,
+    /// The window in the network's representation.
+    encoded: Vec<Vector2<f64>>,
+    inference: StepState,
     scale: Option<f64>,
     last_loss: Option<f64>,
     recoveries: usize,
@@ -61,6 +64,7 @@ impl OnlineGru {
         )?;
         let n = network.num_params();
         let adam = Adam::new(n, settings.learning_rate, settings.gradient_clip)?;
+        let inference = StepState::new(settings.hidden, settings.dense);
         Ok(Self {
             initial_params: network.params().to_vec(),
             last_good: network.params().to_vec(),
@@ -71,6 +75,8 @@ impl OnlineGru {
             grad: vec![0.0; n],
             inputs: Vec::new(),
             targets: Vec::new(),
+            encoded: Vec::new(),
+            inference,
             scale: None,
             last_loss: None,
             recoveries: 0,
@@ -128,11 +134,12 @@ impl OnlineGru {
             None => window,
         };
         self.scale = Some(s);
-        let encoded = self.encoding(displacements, s).encode(displacements);
+        self.encoding(displacements, s)
+            .encode_into(displacements, &mut self.encoded);
         self.inputs.clear();
-        self.inputs.extend_from_slice(&encoded[..n - 1]);
+        self.inputs.extend_from_slice(&self.encoded[..n - 1]);
         self.targets.clear();
-        self.targets.extend_from_slice(&encoded[1..]);
+        self.targets.extend_from_slice(&self.encoded[1..]);
 
         for _ in 0..self.settings.epochs_per_update {
             let loss = self.network.loss_and_gradient_in(
@@ -165,19 +172,9 @@ impl OnlineGru {
         &self,
         displacements: &[Vector2<f64>],
     ) -> Result<Vec<Vector2<f64>>, GruError> {
-        check_finite(displacements)?;
-        let Some((_, history)) = displacements.split_last() else {
-            return Ok(Vec::new());
-        };
-        let encoding = self.encoding(displacements, self.scale_for(displacements));
-        let inputs = encoding.encode(history);
-        Ok(self
-            .network
-            .forward(&inputs)
-            .iter()
-            .zip(history)
-            .map(|(y, previous)| encoding.decode_next(previous, y))
-            .collect())
+        let mut one_step = Vec::new();
+        self.predict_with_fresh_buffers(displacements, 0, &mut one_step, &mut Vec::new())?;
+        Ok(one_step)
     }
 
     /// Predicts the next `steps` displacements z_n..z_{n+steps−1} (metres
@@ -190,22 +187,58 @@ impl OnlineGru {
         displacements: &[Vector2<f64>],
         steps: usize,
     ) -> Result<Vec<Vector2<f64>>, GruError> {
+        let mut future = Vec::new();
+        self.predict_with_fresh_buffers(displacements, steps, &mut Vec::new(), &mut future)?;
+        Ok(future)
+    }
+
+    /// [`Self::one_step_predictions`] into `one_step` and [`Self::rollout`] into `future` (both
+    /// cleared first) from one pass of the network over the window, in the trainer's own buffers.
+    ///
+    /// Fails with [`GruError::NonFiniteInput`] if a displacement is not finite.
+    pub fn predict_into(
+        &mut self,
+        displacements: &[Vector2<f64>],
+        steps: usize,
+        one_step: &mut Vec<Vector2<f64>>,
+        future: &mut Vec<Vector2<f64>>,
+    ) -> Result<(), GruError> {
         check_finite(displacements)?;
-        let Some(&last) = displacements.last() else {
-            return Ok(Vec::new());
-        };
         let encoding = self.encoding(displacements, self.scale_for(displacements));
-        let history = encoding.encode(displacements);
-        let mut previous = last;
-        Ok(self
-            .network
-            .rollout(&history, steps)
-            .iter()
-            .map(|y| {
-                previous = encoding.decode_next(&previous, y);
-                previous
-            })
-            .collect())
+        predict(
+            &self.network,
+            &encoding,
+            &mut self.inference,
+            &mut self.encoded,
+            displacements,
+            steps,
+            one_step,
+            future,
+        );
+        Ok(())
+    }
+
+    fn predict_with_fresh_buffers(
+        &self,
+        displacements: &[Vector2<f64>],
+        steps: usize,
+        one_step: &mut Vec<Vector2<f64>>,
+        future: &mut Vec<Vector2<f64>>,
+    ) -> Result<(), GruError> {
+        check_finite(displacements)?;
+        let encoding = self.encoding(displacements, self.scale_for(displacements));
+        let mut state = StepState::new(self.network.hidden(), self.network.dense());
+        predict(
+            &self.network,
+            &encoding,
+            &mut state,
+            &mut Vec::new(),
+            displacements,
+            steps,
+            one_step,
+            future,
+        );
+        Ok(())
     }
 
     /// Re-initialises the parameters from the seed and forgets the
@@ -234,6 +267,42 @@ impl OnlineGru {
     fn scale_for(&self, displacements: &[Vector2<f64>]) -> f64 {
         self.scale
             .unwrap_or_else(|| rms(displacements).max(self.settings.min_scale))
+    }
+}
+
+/// Runs `network` over the window once: the outputs after z_0..z_{n−2} are the one-step
+/// predictions, and the output after z_{n−1}, fed back `steps − 1` times, the rollout.
+fn predict(
+    network: &GruNetwork,
+    encoding: &Encoding,
+    state: &mut StepState,
+    encoded: &mut Vec<Vector2<f64>>,
+    displacements: &[Vector2<f64>],
+    steps: usize,
+    one_step: &mut Vec<Vector2<f64>>,
+    future: &mut Vec<Vector2<f64>>,
+) {
+    one_step.clear();
+    future.clear();
+    let Some(&last) = displacements.last() else {
+        return;
+    };
+    encoding.encode_into(displacements, encoded);
+    state.reset();
+    let mut y = [0.0; 2];
+    for (k, x) in encoded.iter().enumerate() {
+        y = state.advance(network, [x.x, x.y]);
+        if k + 1 < displacements.len() {
+            one_step.push(encoding.decode_next(&displacements[k], &Vector2::new(y[0], y[1])));
+        }
+    }
+    let mut previous = last;
+    for i in 0..steps {
+        previous = encoding.decode_next(&previous, &Vector2::new(y[0], y[1]));
+        future.push(previous);
+        if i + 1 < steps {
+            y = state.advance(network, y);
+        }
     }
 }
 

@@ -71,32 +71,30 @@ impl Encoding {
         }
     }
 
-    /// The network's inputs for the sequence `z`.
-    pub(crate) fn encode(&self, z: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
+    /// The network's inputs for the sequence `z`, into `out` (cleared first).
+    pub(crate) fn encode_into(&self, z: &[Vector2<f64>], out: &mut Vec<Vector2<f64>>) {
+        out.clear();
         match self.representation {
-            Representation::Cartesian | Representation::HeadingFrame => z
-                .iter()
-                .map(|z| {
+            Representation::Cartesian | Representation::HeadingFrame => {
+                out.extend(z.iter().map(|z| {
                     Vector2::new(
                         self.cos * z.x + self.sin * z.y,
                         self.cos * z.y - self.sin * z.x,
                     ) / self.scale
-                })
-                .collect(),
+                }))
+            }
             Representation::SpeedTurn => {
                 // Below a hundredth of the scale the direction is noise: no turn is read there.
                 let moving = |z: &Vector2<f64>| z.norm() > 0.01 * self.scale;
-                (0..z.len())
-                    .map(|k| {
-                        let turn = match k.checked_sub(1) {
-                            Some(j) if moving(&z[k]) && moving(&z[j]) => {
-                                wrap(z[k].y.atan2(z[k].x) - z[j].y.atan2(z[j].x)) / TURN_SCALE
-                            }
-                            _ => 0.0,
-                        };
-                        Vector2::new(z[k].norm() / self.scale, turn)
-                    })
-                    .collect()
+                out.extend((0..z.len()).map(|k| {
+                    let turn = match k.checked_sub(1) {
+                        Some(j) if moving(&z[k]) && moving(&z[j]) => {
+                            wrap(z[k].y.atan2(z[k].x) - z[j].y.atan2(z[j].x)) / TURN_SCALE
+                        }
+                        _ => 0.0,
+                    };
+                    Vector2::new(z[k].norm() / self.scale, turn)
+                }))
             }
         }
     }

@@ -64,27 +64,27 @@ impl MissStatistics {
             .then(|| buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64)
     }
 
-    /// `model` (variances of steps 1..H) raised to the [`Calibration::MissFloor`] floor.
-    pub(crate) fn floor(&self, model: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
-        (1..=model.len())
-            .map(|i| {
-                let nearest = (1..=i)
-                    .rev()
-                    .find_map(|j| self.mean_squared(j).map(|m| (j, m)));
-                let Some((j, misses)) = nearest else {
-                    return model[i - 1];
+    /// The model's variances of steps 1..H raised, in place, to the [`Calibration::MissFloor`]
+    /// floor.
+    pub(crate) fn floor(&self, variance: &mut [Vector2<f64>]) {
+        // Step i reads the model variance of steps j <= i, so going down leaves those unraised.
+        for i in (1..=variance.len()).rev() {
+            let nearest = (1..=i)
+                .rev()
+                .find_map(|j| self.mean_squared(j).map(|m| (j, m)));
+            let Some((j, misses)) = nearest else {
+                continue;
+            };
+            let (vi, vj) = (variance[i - 1], variance[j - 1]);
+            variance[i - 1] = Vector2::from_fn(|a, _| {
+                let floor = if j == i || vj[a] <= 0.0 {
+                    misses[a]
+                } else {
+                    misses[a] * vi[a] / vj[a]
                 };
-                Vector2::from_fn(|a, _| {
-                    let (vi, vj) = (model[i - 1][a], model[j - 1][a]);
-                    let floor = if j == i || vj <= 0.0 {
-                        misses[a]
-                    } else {
-                        misses[a] * vi / vj
-                    };
-                    vi.max(floor)
-                })
-            })
-            .collect()
+                vi[a].max(floor)
+            });
+        }
     }
 
     pub(crate) fn clear(&mut self) {
@@ -104,12 +104,17 @@ mod tests {
             Vector2::new(2.0, 2.0),
             Vector2::new(4.0, 4.0),
         ];
+        let floored = |m: &MissStatistics| {
+            let mut v = model;
+            m.floor(&mut v);
+            v
+        };
         // No misses yet: the model.
-        assert_eq!(m.floor(&model), model.to_vec());
+        assert_eq!(floored(&m), model);
         for _ in 0..MIN_MISSES {
             m.record(1, Vector2::new(3.0, 0.5));
         }
-        let f = m.floor(&model);
+        let f = floored(&m);
         // Step 1: its own mean squared miss on x (9 > 1); y keeps the larger model variance.
         assert_eq!(f[0], Vector2::new(9.0, 1.0));
         // Steps 2 and 3 borrow step 1's ratio 9 / 1 on x.
@@ -119,6 +124,6 @@ mod tests {
         for _ in 0..10 {
             m.record(1, Vector2::zeros());
         }
-        assert_eq!(m.floor(&model), model.to_vec());
+        assert_eq!(floored(&m), model);
     }
 }

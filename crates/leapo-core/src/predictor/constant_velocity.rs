@@ -132,7 +132,7 @@ impl Predictor for ConstantVelocityPredictor {
         self.pending
             .realize(time, position, |i, miss| misses.record(i, miss));
         if let Some(mean) = self.mean_now() {
-            self.pending.push(time, mean);
+            self.pending.push(time, &mean);
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 //! The LEAP-O predictor: per-axis GPs whose prior mean is a GRU trained online.
 
-use nalgebra::{DVector, Vector2};
+use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
@@ -8,7 +8,7 @@ use super::{
     PredictorSettings, calibration::MissStatistics, pending_predictions::PendingPredictions,
 };
 use crate::{
-    gp::{GpFitReport, GpFitter, GpHyperparameters, GpPosterior, PriorMean},
+    gp::{GpFitReport, GpFitter, GpHyperparameters, PriorMean},
     gru::OnlineGru,
 };
 
@@ -41,12 +41,29 @@ pub struct PredictorStats {
     pub gru_loss: Option<f64>,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 struct FittedModel {
-    posteriors: [GpPosterior; 2],
-    /// Velocity prior mean at the future step times (the GRU rollout); `None` for a constant.
-    future_prior: Option<Vec<Vector2<f64>>>,
+    /// Whether the residual GPs (about the GRU's mean, whose rollout is
+    /// [`Workspace::future_velocity`]) hold the posteriors, rather than the constant-mean ones.
+    gru: bool,
     stats: PredictorStats,
+}
+
+/// Buffers of one update, kept between updates so that the steady state allocates nothing.
+#[derive(Debug, Clone, Default)]
+struct Workspace {
+    targets: Vec<f64>,
+    prior: Vec<f64>,
+    smoothed_axis: Vec<f64>,
+    /// GP-smoothed displacements, the GRU's input.
+    smoothed: Vec<Vector2<f64>>,
+    one_step: Vec<Vector2<f64>>,
+    /// The GRU's rollout as velocities: the prior mean at the future step times.
+    future_velocity: Vec<Vector2<f64>>,
+    step_times: Vec<f64>,
+    velocity_mean: Vec<f64>,
+    covariance: Vec<f64>,
+    whitened: Vec<f64>,
 }
 
 /// One obstacle's LEAP-O predictor (paper Algorithm 1, lines 3-9).
@@ -64,6 +81,7 @@ pub struct ObstaclePredictor {
     /// GPs of the residual about the GRU's mean, x and y.
     residual_fitters: [GpFitter; 2],
     gru: OnlineGru,
+    workspace: Workspace,
     fitted: Option<FittedModel>,
     /// The calibrated prediction after the latest observation.
     current: Option<Prediction>,
@@ -84,6 +102,7 @@ impl ObstaclePredictor {
             constant_fitters: [fitter.clone(), fitter.clone()],
             residual_fitters: [fitter.clone(), fitter],
             gru: OnlineGru::new(settings.gru.clone())?,
+            workspace: Workspace::default(),
             fitted: None,
             current: None,
             calibration: match settings.calibration {
@@ -112,37 +131,54 @@ impl ObstaclePredictor {
         self.fitted.as_ref().map(|f| &f.stats)
     }
 
-    /// The model's prediction (before calibration) after observing `p_last` at `t_last`: the
-    /// posterior at the H future step times, propagated into positions (11).
+    /// The model's prediction (before calibration) after observing `p_last` at `t_last`, into
+    /// `out`: the posterior at the H future step times, propagated into positions (11).
     fn model_prediction(
-        &self,
+        &mut self,
         fitted: &FittedModel,
         t_last: f64,
         p_last: Vector2<f64>,
-    ) -> Prediction {
+        out: &mut Prediction,
+    ) {
         let (h, dt) = (self.settings.horizon, self.settings.dt);
+        let ws = &mut self.workspace;
         // Displacement i (i = 1..H) starts at t + (i − 1)τ.
-        let step_times: Vec<f64> = (0..h).map(|i| t_last + i as f64 * dt).collect();
-        let mut mean = vec![p_last; h];
-        let mut variance = vec![Vector2::zeros(); h];
-        for (axis, posterior) in fitted.posteriors.iter().enumerate() {
-            let mut velocity_mean = posterior.mean(&step_times);
-            if let Some(prior) = &fitted.future_prior {
-                velocity_mean += DVector::from_iterator(h, prior.iter().map(|v| v[axis]));
+        ws.step_times.clear();
+        ws.step_times.extend((0..h).map(|i| t_last + i as f64 * dt));
+        out.times.clear();
+        out.times.extend((1..=h).map(|i| t_last + i as f64 * dt));
+        out.mean.clear();
+        out.mean.resize(h, p_last);
+        out.variance.clear();
+        out.variance.resize(h, Vector2::zeros());
+        let fitters = if fitted.gru {
+            &self.residual_fitters
+        } else {
+            &self.constant_fitters
+        };
+        for (axis, fitter) in fitters.iter().enumerate() {
+            let posterior = fitter.posterior();
+            ws.velocity_mean.resize(h, 0.0);
+            posterior.mean_into(&ws.step_times, &mut ws.velocity_mean);
+            if fitted.gru {
+                for (m, prior) in ws.velocity_mean.iter_mut().zip(&ws.future_velocity) {
+                    *m += prior[axis];
+                }
             }
-            let covariance = posterior.covariance(&step_times);
+            ws.covariance.resize(h * h, 0.0);
+            posterior.covariance_into(&ws.step_times, &mut ws.whitened, &mut ws.covariance);
             let noise = posterior.hyperparameters().noise_variance;
-            let (m, v) =
-                self.settings
-                    .propagation
-                    .propagate_axis(&velocity_mean, &covariance, noise, dt);
-            for i in 0..h {
-                mean[i][axis] += m[i];
-                variance[i][axis] = v[i];
-            }
+            self.settings.propagation.propagate_axis_with(
+                &ws.velocity_mean,
+                &ws.covariance,
+                noise,
+                dt,
+                |i, m, v| {
+                    out.mean[i][axis] += m;
+                    out.variance[i][axis] = v;
+                },
+            );
         }
-        let times = (1..=h).map(|i| t_last + i as f64 * dt).collect();
-        Prediction::new(times, mean, variance, &self.settings.confidence)
     }
 
     fn refit(&mut self) -> Result<FittedModel, PredictorError> {
@@ -150,57 +186,68 @@ impl ObstaclePredictor {
         let displacements = self.window.displacements();
         let times = self.window.times();
         let n = displacements.len();
-        let axis_targets = |axis: usize, from: usize| -> Vec<f64> {
-            displacements[from..].iter().map(|d| d[axis] / dt).collect()
+        let ws = &mut self.workspace;
+        let axis_targets = |targets: &mut Vec<f64>, axis: usize, from: usize| {
+            targets.clear();
+            targets.extend(displacements[from..].iter().map(|d| d[axis] / dt));
         };
         // The GP with the prescribed (constant) mean: the prediction until n0, and the smoother
         // whose posterior mean µ(t|D) the GRU reads afterwards (the paper's RNN input).
-        let mut constant = Vec::with_capacity(2);
-        for axis in 0..2 {
-            let targets = axis_targets(axis, 0);
-            constant.push(self.constant_fitters[axis].fit(
-                times,
-                &targets,
-                PriorMean::FittedConstant,
-            )?);
+        let mut reports = [None; 2];
+        for (axis, fitter) in self.constant_fitters.iter_mut().enumerate() {
+            axis_targets(&mut ws.targets, axis, 0);
+            reports[axis] =
+                Some(fitter.fit_in_place(times, &ws.targets, PriorMean::FittedConstant)?);
         }
         let use_gru = self.settings.mean == MeanFunction::Gru && n >= self.settings.gru_min_points;
         if !use_gru {
-            let [(px, rx), (py, ry)]: [(GpPosterior, GpFitReport); 2] = constant
-                .try_into()
-                .map_err(|_| PredictorError::ModelUnavailable)?;
+            let [Some(rx), Some(ry)] = reports else {
+                return Err(PredictorError::ModelUnavailable);
+            };
             let mean_source = if n == 0 {
                 MeanSource::Prior
             } else {
                 MeanSource::Constant
             };
             return Ok(FittedModel {
+                gru: false,
                 stats: PredictorStats::new(mean_source, n, [&rx, &ry], None),
-                posteriors: [px, py],
-                future_prior: None,
             });
         }
-        let smoothed_x = constant[0].0.mean(times);
-        let smoothed_y = constant[1].0.mean(times);
-        let smoothed: Vec<Vector2<f64>> = (0..n)
-            .map(|k| Vector2::new(smoothed_x[k], smoothed_y[k]) * dt)
-            .collect();
-        self.gru.update(&smoothed)?;
+        ws.smoothed.clear();
+        ws.smoothed.resize(n, Vector2::zeros());
+        for (axis, fitter) in self.constant_fitters.iter().enumerate() {
+            ws.smoothed_axis.resize(n, 0.0);
+            fitter.posterior().mean_into(times, &mut ws.smoothed_axis);
+            for (z, v) in ws.smoothed.iter_mut().zip(&ws.smoothed_axis) {
+                z[axis] = v * dt;
+            }
+        }
+        self.gru.update(&ws.smoothed)?;
         // One-step predictions of displacements 1..n−1: the GP's prior mean at those times; the
         // first displacement has no history to be predicted from.
-        let one_step = self.gru.one_step_predictions(&smoothed)?;
-        let future = self.gru.rollout(&smoothed, self.settings.horizon)?;
-        let mut fit_residual = |axis: usize| -> Result<(GpPosterior, GpFitReport), PredictorError> {
-            let prior: Vec<f64> = one_step.iter().map(|d| d[axis] / dt).collect();
-            let targets = axis_targets(axis, 1);
-            Ok(self.residual_fitters[axis].fit(&times[1..], &targets, PriorMean::Given(&prior))?)
+        self.gru.predict_into(
+            &ws.smoothed,
+            self.settings.horizon,
+            &mut ws.one_step,
+            &mut ws.future_velocity,
+        )?;
+        for (axis, fitter) in self.residual_fitters.iter_mut().enumerate() {
+            ws.prior.clear();
+            ws.prior.extend(ws.one_step.iter().map(|d| d[axis] / dt));
+            axis_targets(&mut ws.targets, axis, 1);
+            reports[axis] =
+                Some(fitter.fit_in_place(&times[1..], &ws.targets, PriorMean::Given(&ws.prior))?);
+        }
+        for v in &mut ws.future_velocity {
+            *v /= dt;
+        }
+        let [Some(rx), Some(ry)] = reports else {
+            return Err(PredictorError::ModelUnavailable);
         };
-        let (px, rx) = fit_residual(0)?;
-        let (py, ry) = fit_residual(1)?;
         Ok(FittedModel {
+            gru: true,
             stats: PredictorStats::new(MeanSource::Gru, n - 1, [&rx, &ry], self.gru.last_loss()),
-            posteriors: [px, py],
-            future_prior: Some(future.iter().map(|d| d / dt).collect()),
         })
     }
 }
@@ -229,19 +276,24 @@ impl Predictor for ObstaclePredictor {
         if let Some((pending, misses)) = &mut self.calibration {
             pending.realize(time, position, |i, miss| misses.record(i, miss));
         }
-        // A failed refit leaves no stale model behind: predict() reports the failure.
+        // A failed refit leaves no stale model behind: predict() reports the failure. The last
+        // prediction's buffers are reused for the new one.
         self.fitted = None;
-        self.current = None;
+        let mut prediction = self.current.take().unwrap_or_else(|| {
+            Prediction::new(
+                Vec::new(),
+                Vec::new(),
+                Vec::new(),
+                &self.settings.confidence,
+            )
+        });
         let fitted = self.refit()?;
-        let model = self.model_prediction(&fitted, time, position);
-        let prediction = match &mut self.calibration {
-            None => model,
-            Some((pending, misses)) => {
-                let variance = misses.floor(&model.variance);
-                pending.push(time, model.mean.clone());
-                Prediction::new(model.times, model.mean, variance, &self.settings.confidence)
-            }
-        };
+        self.model_prediction(&fitted, time, position, &mut prediction);
+        if let Some((pending, misses)) = &mut self.calibration {
+            misses.floor(&mut prediction.variance);
+            pending.push(time, &prediction.mean);
+        }
+        prediction.inflate_variance(&self.settings.confidence);
         self.fitted = Some(fitted);
         self.current = Some(prediction);
         Ok(())

@@ -12,6 +12,8 @@ pub(crate) struct PendingPredictions {
     horizon: usize,
     /// (time made, mean of steps 1..H), oldest first.
     pending: VecDeque<(f64, Vec<Vector2<f64>>)>,
+    /// Buffers of predictions that are over, for the next ones.
+    spare: Vec<Vec<Vector2<f64>>>,
 }
 
 impl PendingPredictions {
@@ -20,12 +22,16 @@ impl PendingPredictions {
             dt,
             horizon,
             pending: VecDeque::with_capacity(horizon + 1),
+            spare: Vec::with_capacity(horizon + 1),
         }
     }
 
-    /// Keeps a prediction made at `time`.
-    pub(crate) fn push(&mut self, time: f64, mean: Vec<Vector2<f64>>) {
-        self.pending.push_back((time, mean));
+    /// Keeps (a copy of) a prediction made at `time`.
+    pub(crate) fn push(&mut self, time: f64, mean: &[Vector2<f64>]) {
+        let mut kept = self.spare.pop().unwrap_or_default();
+        kept.clear();
+        kept.extend_from_slice(mean);
+        self.pending.push_back((time, kept));
     }
 
     /// Scores every kept prediction that predicted `time` (within a quarter step):
@@ -44,11 +50,19 @@ impl PendingPredictions {
                 score(i, position - mean[i - 1]);
             }
         }
+        // Observation times increase, so the predictions that are over are the oldest.
         let over = (self.horizon as f64 + 0.5) * self.dt;
-        self.pending.retain(|(made, _)| time - made < over);
+        while let Some((made, _)) = self.pending.front()
+            && time - made >= over
+        {
+            if let Some((_, mean)) = self.pending.pop_front() {
+                self.spare.push(mean);
+            }
+        }
     }
 
     pub(crate) fn clear(&mut self) {
-        self.pending.clear();
+        self.spare
+            .extend(self.pending.drain(..).map(|(_, mean)| mean));
     }
 }

@@ -26,21 +26,25 @@ impl Prediction {
         variance: Vec<Vector2<f64>>,
         confidence: &ConfidenceSchedule,
     ) -> Self {
-        let h = variance.len();
-        let half_widths = variance
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                let g = confidence.at(i + 1, h);
-                Vector2::new(box_half_width(v.x, g), box_half_width(v.y, g))
-            })
-            .collect();
-        Self {
+        let mut prediction = Self {
             times,
             mean,
             variance,
-            half_widths,
-        }
+            half_widths: Vec::new(),
+        };
+        prediction.inflate_variance(confidence);
+        prediction
+    }
+
+    /// Recomputes the half-widths from the variances, in place.
+    pub(crate) fn inflate_variance(&mut self, confidence: &ConfidenceSchedule) {
+        let h = self.variance.len();
+        self.half_widths.clear();
+        self.half_widths
+            .extend(self.variance.iter().enumerate().map(|(i, v)| {
+                let g = confidence.at(i + 1, h);
+                Vector2::new(box_half_width(v.x, g), box_half_width(v.y, g))
+            }));
     }
 
     /// The horizon H.

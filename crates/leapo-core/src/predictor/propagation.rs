@@ -30,24 +30,47 @@ impl Propagation {
         dt: f64,
     ) -> (Vec<f64>, Vec<f64>) {
         let h = velocity_mean.len();
-        let dt2 = dt * dt;
         let mut mean = Vec::with_capacity(h);
         let mut variance = Vec::with_capacity(h);
+        self.propagate_axis_with(
+            velocity_mean.as_slice(),
+            velocity_covariance.as_slice(),
+            noise_variance,
+            dt,
+            |_, m, v| {
+                mean.push(m);
+                variance.push(v);
+            },
+        );
+        (mean, variance)
+    }
+
+    /// [`Self::propagate_axis`] on slices (the covariance H×H, symmetric), handing step i's
+    /// mean displacement and variance to `emit(i, mean, variance)` for i = 0..H−1 in order.
+    pub(crate) fn propagate_axis_with(
+        &self,
+        velocity_mean: &[f64],
+        velocity_covariance: &[f64],
+        noise_variance: f64,
+        dt: f64,
+        mut emit: impl FnMut(usize, f64, f64),
+    ) {
+        let h = velocity_mean.len();
+        let covariance = |i: usize, j: usize| velocity_covariance[i + j * h];
+        let dt2 = dt * dt;
         let (mut m, mut v) = (0.0, 0.0);
         for i in 0..h {
             m += velocity_mean[i] * dt;
             v += match self {
-                Self::Independent => velocity_covariance[(i, i)] + noise_variance,
+                Self::Independent => covariance(i, i) + noise_variance,
                 // 1ᵀΣ_{1..i+1}1 − 1ᵀΣ_{1..i}1 = Σ_ii + 2 Σ_{j<i} Σ_ij.
                 Self::Joint => {
-                    let cross: f64 = (0..i).map(|j| velocity_covariance[(i, j)]).sum();
-                    velocity_covariance[(i, i)] + 2.0 * cross + noise_variance
+                    let cross: f64 = (0..i).map(|j| covariance(i, j)).sum();
+                    covariance(i, i) + 2.0 * cross + noise_variance
                 }
             } * dt2;
-            mean.push(m);
             // A sum of covariance terms can round below zero; a variance cannot.
-            variance.push(if v < 0.0 { 0.0 } else { v });
+            emit(i, m, if v < 0.0 { 0.0 } else { v });
         }
-        (mean, variance)
     }
 }

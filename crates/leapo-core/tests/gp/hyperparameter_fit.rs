@@ -1,5 +1,6 @@
 use leapo_core::gp::{
-    GpFitter, GpHyperparameters, GpSettings, PriorMean, negative_log_marginal_likelihood,
+    GpFitter, GpHyperparameters, GpPosterior, GpSettings, PriorMean,
+    negative_log_marginal_likelihood,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -115,4 +116,53 @@ fn invalid_settings_name_the_field() {
     s.initial.noise_variance = -1.0;
     let err = GpFitter::new(s).unwrap_err().to_string();
     assert!(err.contains("initial.noise_variance"), "{err}");
+}
+
+/// The fitter keeps its buffers and the factors of the points it revisits between fits (on a
+/// uniform grid also while the window slides); the posterior it keeps is the one a fresh
+/// computation at the fitted hyperparameters gives.
+#[test]
+fn reused_buffers_and_factors_give_the_fresh_posterior() {
+    let (t, y) = noisy_signal(70, 1.0, 11);
+    let given: Vec<f64> = t.iter().map(|t| 0.2 * t).collect();
+    for prior in [
+        PriorMean::FittedConstant,
+        PriorMean::FittedLinear,
+        PriorMean::Given(&given),
+    ] {
+        let mut fitter = GpFitter::new(GpSettings::default()).unwrap();
+        // A growing window, then a sliding one.
+        for end in 5..=70_usize {
+            let start = end.saturating_sub(40);
+            let (tt, yy) = (&t[start..end], &y[start..end]);
+            let prior_here = match prior {
+                PriorMean::Given(m) => PriorMean::Given(&m[start..end]),
+                other => other,
+            };
+            let report = fitter.fit_in_place(tt, yy, prior_here).unwrap();
+            let fresh = GpPosterior::new(tt, yy, prior_here, report.hyperparameters).unwrap();
+            let kept = fitter.posterior();
+            let scale = fresh.nll().abs().max(1.0);
+            assert!(
+                (report.nll - fresh.nll()).abs() <= 1e-9 * scale,
+                "end {end}: {} vs {}",
+                report.nll,
+                fresh.nll()
+            );
+            assert_eq!(kept.len(), tt.len());
+            let test: Vec<f64> = (0..8).map(|i| tt[tt.len() - 1] + 0.1 * i as f64).collect();
+            let (m0, m1) = (kept.mean(&test), fresh.mean(&test));
+            let (c0, c1) = (kept.covariance(&test), fresh.covariance(&test));
+            let sf2 = report.hyperparameters.signal_variance;
+            for i in 0..test.len() {
+                assert!(
+                    (m0[i] - m1[i]).abs() <= 1e-8 * (1.0 + m1[i].abs()),
+                    "end {end}"
+                );
+                for j in 0..test.len() {
+                    assert!((c0[(i, j)] - c1[(i, j)]).abs() <= 1e-8 * sf2, "end {end}");
+                }
+            }
+        }
+    }
 }

@@ -298,3 +298,32 @@ fn settings_validation_names_the_field() {
     .to_string();
     assert!(message.contains("hidden"));
 }
+
+/// The predictor's path (one pass, the trainer's own buffers, reused) gives exactly what the
+/// separate allocating calls give, for every representation.
+#[test]
+fn predict_into_matches_one_step_predictions_and_rollout() {
+    for representation in [
+        Representation::Cartesian,
+        Representation::HeadingFrame,
+        Representation::SpeedTurn,
+    ] {
+        let mut gru = OnlineGru::new(GruSettings {
+            representation,
+            ..GruSettings::default()
+        })
+        .expect("valid settings");
+        let data = arc(40);
+        let (mut one_step, mut future) = (Vec::new(), Vec::new());
+        for end in [40, 25, 2, 1, 0, 30] {
+            let window = &data[..end];
+            if end >= 2 {
+                gru.update(window).expect("finite data");
+            }
+            gru.predict_into(window, 8, &mut one_step, &mut future)
+                .expect("finite data");
+            assert_eq!(one_step, gru.one_step_predictions(window).expect("finite"));
+            assert_eq!(future, gru.rollout(window, 8).expect("finite"));
+        }
+    }
+}
