@@ -66,8 +66,11 @@ pub(crate) struct Conditioning {
     has_inverse: bool,
     residual: Vec<f64>,
     alpha: Vec<f64>,
-    /// K⁻¹1, t − t_last and K⁻¹(t − t_last), for the generalised least squares of a fitted mean.
+    /// K⁻¹1, t − t_last and K⁻¹(t − t_last), for the generalised least squares of a fitted mean;
+    /// the first two are also K⁻¹e_0 and its reversal for the Toeplitz gradient.
     scratch: [Vec<f64>; 3],
+    /// q v_q for those two, q = 0..n−1.
+    lag_weighted: [Vec<f64>; 2],
     fitted_mean: FittedMean,
     nll: f64,
 }
@@ -135,6 +138,10 @@ impl Conditioning {
     /// L, by rows with stride n.
     pub(crate) fn lower(&self) -> &[f64] {
         &self.lower
+    }
+
+    pub(crate) fn residual(&self) -> &[f64] {
+        &self.residual
     }
 
     pub(crate) fn alpha(&self) -> &[f64] {
@@ -369,15 +376,20 @@ impl Conditioning {
         Self::solve(&self.lower, x);
         b.clear();
         b.extend((0..n).map(|q| if q == 0 { 0.0 } else { x[n - q] }));
-        let weighted_lag_sum = |v: &[f64], m: usize| -> f64 {
-            (0..n - m)
-                .map(|q| (n - m - q) as f64 * v[q] * v[q + m])
-                .sum()
+        // Σ_q (n − m − q) v_q v_{q+m} = (n − m) Σ_q v_q v_{q+m} − Σ_q (q v_q) v_{q+m}: two
+        // contiguous dot products.
+        let [qx, qb] = &mut self.lag_weighted;
+        for (v, qv) in [(&*x, &mut *qx), (&*b, &mut *qb)] {
+            qv.clear();
+            qv.extend(v.iter().enumerate().map(|(q, v)| q as f64 * v));
+        }
+        let weighted_lag_sum = |v: &[f64], qv: &[f64], m: usize| -> f64 {
+            (n - m) as f64 * dot(&v[..n - m], &v[m..]) - dot(&qv[..n - m], &v[m..])
         };
         let alpha = &self.alpha;
         let mut gradient = [0.0; 3];
         for m in 0..n {
-            let s = (weighted_lag_sum(x, m) - weighted_lag_sum(b, m)) / x[0];
+            let s = (weighted_lag_sum(x, qx, m) - weighted_lag_sum(b, qb, m)) / x[0];
             let a = dot(&alpha[m..], &alpha[..n - m]);
             let c = if m == 0 { 0.5 } else { 1.0 };
             let (k, dk) = self.lags[m];

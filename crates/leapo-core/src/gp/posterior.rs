@@ -38,6 +38,8 @@ pub struct GpPosterior {
     times: Vec<f64>,
     /// The Cholesky factor L of K_tt + σ²I, by rows with stride n.
     lower: Vec<f64>,
+    /// r = z − m(t) at the training times, m the fitted or given prior mean.
+    residual: Vec<f64>,
     alpha: Vec<f64>,
     fitted_mean: FittedMean,
     nll: f64,
@@ -129,6 +131,7 @@ impl GpPosterior {
             hyperparameters,
             times: Vec::new(),
             lower: Vec::new(),
+            residual: Vec::new(),
             alpha: Vec::new(),
             fitted_mean: FittedMean::default(),
             nll: 0.0,
@@ -150,6 +153,8 @@ impl GpPosterior {
         self.lower.clear();
         self.lower
             .extend_from_slice(&c.lower()[..times.len() * times.len()]);
+        self.residual.clear();
+        self.residual.extend_from_slice(c.residual());
         self.alpha.clear();
         self.alpha.extend_from_slice(c.alpha());
         self.fitted_mean = c.fitted_mean();
@@ -208,6 +213,20 @@ impl GpPosterior {
         }
     }
 
+    /// [`Self::mean`] at the training times, into `out`, in O(n): there K_tt α = r − (σ² + jitter) α,
+    /// as (K_tt + (σ² + jitter) I) α = r, so no kernel value is needed.
+    pub(crate) fn mean_at_training_times_into(&self, out: &mut [f64]) {
+        let diagonal = self.hyperparameters.noise_variance + self.jitter;
+        for (((m, &t), r), a) in out
+            .iter_mut()
+            .zip(&self.times)
+            .zip(&self.residual)
+            .zip(&self.alpha)
+        {
+            *m = self.fitted_mean.at(t) + (r - diagonal * a);
+        }
+    }
+
     /// Posterior variance (9) of the latent function at `test_times` (no noise), clamped at 0.
     pub fn variance(&self, test_times: &[f64]) -> DVector<f64> {
         let prior = self.hyperparameters.signal_variance;
@@ -261,6 +280,49 @@ impl GpPosterior {
             let start = v.len();
             v.extend(self.times.iter().map(|&t| k.eval(t, h)));
             forward_solve(&self.lower, &mut v[start..]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_at_training_times_is_the_mean_there() {
+        let times: Vec<f64> = (0..40)
+            .map(|i| 0.1 * i as f64 + 0.01 * (i % 3) as f64)
+            .collect();
+        let targets: Vec<f64> = times
+            .iter()
+            .enumerate()
+            .map(|(i, t)| 3.0 * (1.3 * t).sin() + 0.4 * ((7 * i) % 5) as f64)
+            .collect();
+        let given: Vec<f64> = times.iter().map(|t| 0.5 * t).collect();
+        for h in [(2.0, 0.7, 0.3), (25.0, 1.0, 1.0), (1e3, 3.0, 1e-4)] {
+            let h = GpHyperparameters {
+                signal_variance: h.0,
+                length_scale: h.1,
+                noise_variance: h.2,
+            };
+            for prior in [
+                PriorMean::FittedConstant,
+                PriorMean::FittedLinear,
+                PriorMean::Given(&given),
+            ] {
+                let p = GpPosterior::new(&times, &targets, prior, h).unwrap();
+                let expected = p.mean(&times);
+                let mut got = vec![0.0; times.len()];
+                p.mean_at_training_times_into(&mut got);
+                // Both forms are exact up to the rounding of α, which K_tt amplifies: allow a
+                // few ulps of Σ_j |k_ij α_j|.
+                let alpha = p.alpha.iter().fold(0.0_f64, |m, a| m.max(a.abs()));
+                let tolerance =
+                    64.0 * f64::EPSILON * times.len() as f64 * h.signal_variance * alpha + 1e-12;
+                for (g, e) in got.iter().zip(expected.iter()) {
+                    assert!((g - e).abs() <= tolerance, "{h:?}: {g} vs {e}");
+                }
+            }
         }
     }
 }

@@ -218,7 +218,9 @@ impl ObstaclePredictor {
         ws.smoothed.resize(n, Vector2::zeros());
         for (axis, fitter) in self.constant_fitters.iter().enumerate() {
             ws.smoothed_axis.resize(n, 0.0);
-            fitter.posterior().mean_into(times, &mut ws.smoothed_axis);
+            fitter
+                .posterior()
+                .mean_at_training_times_into(&mut ws.smoothed_axis);
             for (z, v) in ws.smoothed.iter_mut().zip(&ws.smoothed_axis) {
                 z[axis] = v * dt;
             }
