@@ -189,13 +189,42 @@ impl Conditioning {
         if self.key.is_some_and(|k| k.matches(&key)) {
             return Ok(());
         }
+        // The factor of the same kernel on the same uniform grid with fewer points (the window
+        // has grown since) is the leading block of this one, row for row: only the new rows need
+        // computing. Not after jitter, which a fresh factor might not need.
+        let shared_rows = match self.key {
+            Some(old)
+                if old.n < key.n
+                    && self.jitter == 0.0
+                    && old.matches(&FactorKey { n: old.n, ..key }) =>
+            {
+                old.n
+            }
+            _ => 0,
+        };
         // A failure below leaves buffers that belong to no key.
         self.key = None;
         self.has_inverse = false;
         self.kernel_matrices(times, h, key.step);
+        if shared_rows > 0 {
+            self.restride_lower(shared_rows, key.n);
+            if self.cholesky_rows(key.n, shared_rows, h.noise_variance) {
+                self.key = Some(key);
+                return Ok(());
+            }
+        }
         self.cholesky_with_jitter(key.n, h.noise_variance)?;
         self.key = Some(key);
         Ok(())
+    }
+
+    /// Moves the `rows` rows of L from stride `rows` to stride `n` (> `rows`).
+    fn restride_lower(&mut self, rows: usize, n: usize) {
+        self.lower.resize(n * n, 0.0);
+        // Backwards, so that no row is overwritten before it has moved.
+        for i in (0..rows).rev() {
+            self.lower.copy_within(i * rows..i * rows + i + 1, i * n);
+        }
     }
 
     /// K_tt and ∂K_tt/∂log ℓ; on a uniform grid each lag's value is computed once.
@@ -253,8 +282,14 @@ impl Conditioning {
     /// Row-by-row (Cholesky–Banachiewicz) factor of `kernel` + `diagonal` I into `lower`; false
     /// when a pivot is not positive. Every entry is one contiguous dot product of two rows.
     fn cholesky(&mut self, n: usize, diagonal: f64) -> bool {
-        let mut log_det_half = 0.0;
-        for i in 0..n {
+        self.cholesky_rows(n, 0, diagonal)
+    }
+
+    /// [`Self::cholesky`] from row `from` on, rows before it being already in place (each row
+    /// depends only on the rows above it).
+    fn cholesky_rows(&mut self, n: usize, from: usize, diagonal: f64) -> bool {
+        let mut log_det_half = if from == 0 { 0.0 } else { self.log_det_half };
+        for i in from..n {
             let (done, rest) = self.lower.split_at_mut(i * n);
             let row_i = &mut rest[..n];
             for j in 0..i {
@@ -460,6 +495,36 @@ impl Conditioning {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A factor extended from a smaller window on the same grid is the fresh factor, bit for bit.
+    #[test]
+    fn extended_factor_is_the_fresh_one() {
+        let times: Vec<f64> = (0..40).map(|i| 1.0 + 0.1 * i as f64).collect();
+        let targets: Vec<f64> = times.iter().map(|t| (2.0 * t).sin()).collect();
+        let h = GpHyperparameters {
+            signal_variance: 3.0,
+            length_scale: 0.8,
+            noise_variance: 0.2,
+        };
+        let mut grown = Conditioning::default();
+        for n in [5, 6, 20, 40] {
+            let nll = grown
+                .evaluate(&times[..n], &targets[..n], PriorMean::FittedConstant, &h)
+                .unwrap();
+            let mut fresh = Conditioning::default();
+            let expected = fresh
+                .evaluate(&times[..n], &targets[..n], PriorMean::FittedConstant, &h)
+                .unwrap();
+            assert_eq!(nll, expected, "n {n}");
+            for i in 0..n {
+                assert_eq!(
+                    grown.lower()[i * n..i * n + i + 1],
+                    fresh.lower()[i * n..i * n + i + 1],
+                    "n {n}, row {i}"
+                );
+            }
+        }
+    }
 
     /// The O(n²) Toeplitz gradient agrees with the one from the explicit inverse, from
     /// well-conditioned to nearly singular covariances (long length scale, tiny noise). Both
