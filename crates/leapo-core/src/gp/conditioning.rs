@@ -279,30 +279,36 @@ impl Conditioning {
         })
     }
 
-    /// Row-by-row (Cholesky–Banachiewicz) factor of `kernel` + `diagonal` I into `lower`; false
-    /// when a pivot is not positive. Every entry is one contiguous dot product of two rows.
+    /// Cholesky factor of `kernel` + `diagonal` I into `lower` (by rows); false when a pivot is
+    /// not positive. Entry (i, j) is (k_ij − L_i,<j · L_j,<j) / L_jj, one contiguous dot product
+    /// of two rows; the entries are computed column by column, so that the dot products and
+    /// divisions of one column are independent of each other (row by row, each entry would wait
+    /// for the division before it).
     fn cholesky(&mut self, n: usize, diagonal: f64) -> bool {
         self.cholesky_rows(n, 0, diagonal)
     }
 
-    /// [`Self::cholesky`] from row `from` on, rows before it being already in place (each row
+    /// [`Self::cholesky`] of rows `from`.., rows before it being already in place (each row
     /// depends only on the rows above it).
     fn cholesky_rows(&mut self, n: usize, from: usize, diagonal: f64) -> bool {
         let mut log_det_half = if from == 0 { 0.0 } else { self.log_det_half };
-        for i in from..n {
-            let (done, rest) = self.lower.split_at_mut(i * n);
-            let row_i = &mut rest[..n];
-            for j in 0..i {
-                let row_j = &done[j * n..j * n + j + 1];
+        for j in 0..n {
+            let (head, tail) = self.lower.split_at_mut((j + 1) * n);
+            let row_j = &mut head[j * n..j * n + j + 1];
+            if j >= from {
+                let pivot = self.kernel[j * n + j] + diagonal - dot(&row_j[..j], &row_j[..j]);
+                if !(pivot > 0.0 && pivot.is_finite()) {
+                    return false;
+                }
+                row_j[j] = pivot.sqrt();
+                log_det_half += row_j[j].ln();
+            }
+            let row_j = &*row_j;
+            for i in (j + 1).max(from)..n {
+                let row_i = &mut tail[(i - j - 1) * n..(i - j - 1) * n + j + 1];
                 let s = self.kernel[i * n + j] - dot(&row_i[..j], &row_j[..j]);
                 row_i[j] = s / row_j[j];
             }
-            let pivot = self.kernel[i * n + i] + diagonal - dot(&row_i[..i], &row_i[..i]);
-            if !(pivot > 0.0 && pivot.is_finite()) {
-                return false;
-            }
-            row_i[i] = pivot.sqrt();
-            log_det_half += row_i[i].ln();
         }
         self.log_det_half = log_det_half;
         true
