@@ -169,11 +169,13 @@ impl Planner {
         if self.solvers.len() <= n {
             self.solvers.resize_with(n + 1, || None);
         }
+        let total = cfg.scp.max_total_iterations;
         let mut run = scp::run(
             &problem,
             start.clone(),
             duals,
             self.radius,
+            cfg.scp.max_iterations.min(total),
             &mut self.solvers[n],
             t0,
         );
@@ -186,12 +188,17 @@ impl Planner {
             && iterate.max_violation > cfg.scp.tol_violation
         {
             for side in [1.0, -1.0] {
+                let left = total - iterations;
+                if left == 0 {
+                    break;
+                }
                 let alt = problem.iterate(problem.swerve_inputs(side));
                 let restart = scp::run(
                     &problem,
                     alt,
                     vec![Default::default(); h],
                     self.radius.max(cfg.scp.trust_init),
+                    cfg.scp.restart_iterations.min(left),
                     &mut self.solvers[n],
                     t0,
                 );

@@ -35,12 +35,14 @@ fn scaled_step(layout: &Layout, a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Runs the SCP from `start`. `cache` holds the solver for this layout (built on first use).
+/// Runs the SCP from `start`, at most `max_iterations` subproblems. `cache` holds the solver
+/// for this layout (built on first use).
 pub(crate) fn run(
     problem: &Problem<'_>,
     start: Iterate,
     mut dyn_duals: DynDuals,
     mut radius: f64,
+    max_iterations: usize,
     cache: &mut Option<Subproblem>,
     t0: Instant,
 ) -> ScpRun {
@@ -53,7 +55,7 @@ pub(crate) fn run(
     let mut iterations = 0usize;
     let mut status = ScpStatus::MaxIterations;
     let mut failure = None;
-    while iterations < s.max_iterations {
+    while iterations < max_iterations {
         if iterations > 0 && budget.is_some_and(|b| t0.elapsed() >= b) {
             status = ScpStatus::TimeBudget;
             if accepted == 0 {

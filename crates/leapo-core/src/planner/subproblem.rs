@@ -273,6 +273,7 @@ fn settings(s: &ScpSettings) -> DefaultSettings<f64> {
         tol_gap_abs: s.solver_tolerance,
         tol_gap_rel: s.solver_tolerance,
         tol_feas: s.solver_tolerance,
+        iterative_refinement_enable: s.solver_refinement,
         ..DefaultSettings::default()
     }
 }

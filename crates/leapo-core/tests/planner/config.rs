@@ -34,6 +34,9 @@ fn validate_names_the_bad_field() {
     c.scp.trust_min = 0.0;
     assert_eq!(field_of(c), Some("scp.trust_min"));
     let mut c = d;
+    c.scp.max_total_iterations = 0;
+    assert_eq!(field_of(c), Some("scp.max_total_iterations"));
+    let mut c = d;
     c.scp.trust_init = 100.0;
     assert_eq!(field_of(c), Some("scp.trust_init"));
     let mut c = d;

@@ -80,3 +80,36 @@ fn two_converging_obstacles_give_flagged_least_violating_plans() {
         "the pincer should make some periods infeasible"
     );
 }
+
+#[test]
+fn restarts_share_the_per_plan_subproblem_budget() {
+    let mut cfg = PlannerConfig::default();
+    let h = cfg.horizon;
+    // Each SCP run may use 4 subproblems, restarts included; the plan gets 6 in all, so an
+    // infeasible first run leaves only 2 for the swerves.
+    cfg.scp.max_iterations = 4;
+    cfg.scp.restart_iterations = 4;
+    cfg.scp.max_total_iterations = 6;
+    let mut capped = Planner::new(cfg).unwrap();
+    cfg.scp.max_total_iterations = 100;
+    let mut free = Planner::new(cfg).unwrap();
+    let s = RobotState::new(0.0, 2.0, 0.0, 6.0);
+    let (mut beyond_cap, mut at_cap) = (false, false);
+    for k in 0..12 {
+        let obs = pincer(h, k);
+        let r = reference(0.0, k, h);
+        let plan = capped.plan(&s, &r, &obs).unwrap();
+        assert!(plan.iterations <= 6, "period {k}: {}", plan.iterations);
+        at_cap |= plan.iterations == 6 && !plan.ok();
+        beyond_cap |= free.plan(&s, &r, &obs).unwrap().iterations > 6;
+        assert!(dynamics_error(&cfg, &s, &plan) < 1e-9);
+    }
+    assert!(
+        beyond_cap,
+        "without the cap some period should restart past 6"
+    );
+    assert!(
+        at_cap,
+        "with the cap some infeasible period should use all 6"
+    );
+}
