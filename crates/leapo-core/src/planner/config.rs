@@ -112,8 +112,9 @@ pub struct ScpSettings {
     pub slack_penalty: f64,
     /// Smallest ratio of actual to predicted merit decrease for a step to be accepted (default 0.1).
     pub accept_ratio: f64,
-    /// Stop when the predicted decrease is below tol_decrease x (1 + |merit|) (default 1e-3;
-    /// measured: 1e-4 costs 50% more iterations for under 1 cm of tracking).
+    /// Stop when the predicted decrease, or the actual decrease of an accepted step, is below
+    /// tol_decrease x (1 + |merit|) (default 1e-3; measured: 1e-4 costs 50% more iterations for
+    /// under 1 cm of tracking).
     pub tol_decrease: f64,
     /// Stop after an accepted step whose scaled size is below this (default 1e-2: 2 mrad of
     /// steering, 1 cm/s² of acceleration).
