@@ -1,7 +1,7 @@
 use leapo_core::planner::ScpStatus;
 use leapo_sim::{
     PredictorKind, SimError,
-    closed_loop::{LoopConfig, PlannerPreset, Recovery, run_closed_loop},
+    closed_loop::{LoopConfig, PlannerPreset, Recovery, RunMetrics, run_closed_loop},
     scenario::Scenario,
 };
 
@@ -83,21 +83,36 @@ fn issue_3_converging_obstacles_do_not_collide() {
     }
 }
 
+/// Runs `name` with `seed` with and without the recovery mode: without it the run collides,
+/// with it the run does not, and the recovery mode acted.
+fn recovery_avoids_a_collision(name: &str, seed: u64) -> (RunMetrics, RunMetrics) {
+    let scenario = Scenario::builtin(name).unwrap();
+    let mut off = untimed(seed);
+    off.recovery = Recovery::Off;
+    let without = run_closed_loop(&scenario, &off).unwrap().metrics;
+    assert!(without.collision_steps > 0, "{name} {seed}: {without:?}");
+    assert_eq!(without.recoveries, 0);
+    let with = run_closed_loop(&scenario, &untimed(seed)).unwrap().metrics;
+    assert_eq!(with.collision_steps, 0, "{name} {seed}: {with:?}");
+    assert!(with.recoveries > 0);
+    (without, with)
+}
+
 /// Issue 3: the recovery mode is what gets sine seed 19 through. Without it the planner's
 /// least-violating plans turn the robot into the obstacle's upward drift for 30 periods and it
 /// collides; with it the robot passes below the obstacle.
 #[test]
 fn issue_3_recovery_avoids_the_sine_collision() {
-    let scenario = Scenario::builtin("sine").unwrap();
-    let mut off = untimed(19);
-    off.recovery = Recovery::Off;
-    let without = run_closed_loop(&scenario, &off).unwrap().metrics;
-    assert!(without.collision_steps > 0, "{without:?}");
-    assert_eq!(without.recoveries, 0);
-    let with = run_closed_loop(&scenario, &untimed(19)).unwrap().metrics;
-    assert_eq!(with.collision_steps, 0, "{with:?}");
-    assert!(with.recoveries > 0);
+    let (without, with) = recovery_avoids_a_collision("sine", 19);
     assert!(with.tracking_error_mean < without.tracking_error_mean);
+}
+
+/// Issue 3: two obstacles converging at H = 8, where the planner alone collides (seed 42: its
+/// least-violating plans end 0.29 m inside a disc) and the recovery mode keeps 2 m clearance.
+#[test]
+fn issue_3_recovery_avoids_the_converging_collision() {
+    let (_, with) = recovery_avoids_a_collision("converging", 42);
+    assert!(with.min_clearance > 0.5, "{with:?}");
 }
 
 #[test]
