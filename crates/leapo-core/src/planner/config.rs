@@ -249,7 +249,10 @@ pub struct PlannerConfig {
     /// R_d used instead of `input_rate_weight` when there is no obstacle (default `None`: the
     /// same). The reference NLP smooths steering only when it has no obstacle.
     pub input_rate_weight_no_obstacle: Option<[f64; 2]>,
-    /// Risk cost ℓ(α) and the range of α (default: hinge, w = 10, α_d = 2 m, α_min = 0.5 m).
+    /// Risk cost ℓ(α) and the range of α (default: hinge, w = 10, α_d = 2 m, α_min = 0.5 m;
+    /// chosen in closed loop over 7 scenarios x 100 seeds against α_d = 1 m, α_d = 3 m, w = 100
+    /// and α_min = 1 m: the fewest runs with a collision (1, against 1-4), then the least
+    /// tracking error).
     pub risk: RiskCost,
     /// SCP settings.
     pub scp: ScpSettings,
