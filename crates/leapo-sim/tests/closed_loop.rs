@@ -107,11 +107,13 @@ fn issue_3_recovery_avoids_the_sine_collision() {
     assert!(with.tracking_error_mean < without.tracking_error_mean);
 }
 
-/// Issue 3: two obstacles converging at H = 8, where the planner alone collides (seed 42: its
-/// least-violating plans end 0.29 m inside a disc) and the recovery mode keeps 2 m clearance.
+/// Issue 3: two obstacles closing in at H = 8 (scenario 3: the circling obstacle and one
+/// coming down across the path), where the planner alone collides (seed 89: its least-violating
+/// plans end 0.28 m inside a disc; seed 48 too) and the recovery mode keeps 1.4 m clearance.
+/// (On `converging` no seed of 100 collides without recovery with this planner.)
 #[test]
-fn issue_3_recovery_avoids_the_converging_collision() {
-    let (_, with) = recovery_avoids_a_collision("converging", 42);
+fn issue_3_recovery_avoids_the_two_obstacle_collision() {
+    let (_, with) = recovery_avoids_a_collision("two", 89);
     assert!(with.min_clearance > 0.5, "{with:?}");
 }
 

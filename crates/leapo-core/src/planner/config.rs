@@ -99,9 +99,11 @@ pub struct ScpSettings {
     /// Most convex subproblems per swerve restart (default 15); 0 turns the restarts off.
     /// Restarts run only when the first run ends short of the margins.
     pub restart_iterations: usize,
-    /// Trust radius of the very first plan (default 1). The radius is dimensionless: a variable
-    /// may move by radius x its scale per iteration (x, y: 1 m; θ: 0.2 rad; v: 1 m/s;
-    /// β: 0.2 rad; e: 1 m/s²). Later plans start from the previous plan's final radius.
+    /// Trust radius of the very first plan (default 1). The radius is dimensionless: a speed or
+    /// input may move by radius x its scale per iteration (v: 1 m/s; β: 0.2 rad; e: 1 m/s²);
+    /// positions and headings follow through the dynamics, and a step's size is measured over
+    /// all of them (x, y: 1 m; θ: 0.2 rad). Later plans start from the previous plan's final
+    /// radius.
     pub trust_init: f64,
     /// Smallest trust radius; below it the SCP stops as stalled (default 1e-3).
     pub trust_min: f64,

@@ -3,7 +3,7 @@
 //! Variables: states s_1..s_H (4 each), inputs u_0..u_{H−1} (2 each), then per obstacle j and
 //! step i the block (λ_ij ∈ R⁴, μ_ij ∈ R⁴, α_ij, σ_ij) where σ_ij is the collision row's slack.
 //! Rows, in cone order: zero cone (dynamics, then the (17) equalities), nonnegative cone (box
-//! rows of every state and input, then per pair λ >= 0, μ >= 0, σ >= 0, the two α bounds and the
+//! rows of every speed and input, then per pair λ >= 0, μ >= 0, σ >= 0, the two α bounds and the
 //! collision row), then one 3-row second-order cone ||Eᵀμ|| <= 1 per pair.
 
 /// Variables per (obstacle, step) pair: λ (4), μ (4), α, σ.
@@ -61,7 +61,19 @@ impl Layout {
         4 * self.h + 2 * self.n_pairs()
     }
     pub fn n_nonneg(&self) -> usize {
-        2 * self.n_primal() + PAIR_NONNEG * self.n_pairs()
+        2 * self.n_boxed() + PAIR_NONNEG * self.n_pairs()
+    }
+    /// Number of primal variables with box rows: the speeds and the inputs.
+    pub fn n_boxed(&self) -> usize {
+        3 * self.h
+    }
+    /// The box index of primal variable v, if it has box rows.
+    pub fn boxed(&self, v: usize) -> Option<usize> {
+        if v < 4 * self.h {
+            (v % 4 == 3).then_some(v / 4)
+        } else {
+            Some(self.h + v - 4 * self.h)
+        }
     }
     pub fn n_rows(&self) -> usize {
         self.n_zero() + self.n_nonneg() + 3 * self.n_pairs()
@@ -74,17 +86,17 @@ impl Layout {
     pub fn eq_row(&self, p: usize, k: usize) -> usize {
         4 * self.h + 2 * p + k
     }
-    /// Upper box row of primal variable v (a state or input index).
-    pub fn box_upper_row(&self, v: usize) -> usize {
-        self.n_zero() + 2 * v
+    /// Upper box row of box index k (see [`Layout::boxed`]).
+    pub fn box_upper_row(&self, k: usize) -> usize {
+        self.n_zero() + 2 * k
     }
-    /// Lower box row of primal variable v.
-    pub fn box_lower_row(&self, v: usize) -> usize {
-        self.n_zero() + 2 * v + 1
+    /// Lower box row of box index k.
+    pub fn box_lower_row(&self, k: usize) -> usize {
+        self.n_zero() + 2 * k + 1
     }
     /// Nonnegative row k (0..12) of pair p.
     pub fn pair_row(&self, p: usize, k: usize) -> usize {
-        self.n_zero() + 2 * self.n_primal() + PAIR_NONNEG * p + k
+        self.n_zero() + 2 * self.n_boxed() + PAIR_NONNEG * p + k
     }
     /// Row k (0..3) of pair p's second-order cone.
     pub fn soc_row(&self, p: usize, k: usize) -> usize {

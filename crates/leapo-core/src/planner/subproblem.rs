@@ -2,7 +2,9 @@
 //!
 //! Around the current iterate: dynamics linearised; (17) linearised in (θ, μ); the bilinear
 //! μᵀE p of (18) linearised; ||Eᵀμ|| <= 1 kept as a second-order cone; a box trust region on
-//! states and inputs merged with their bounds; an L1-penalised slack on each collision row.
+//! speeds and inputs merged with their bounds (positions and headings follow the inputs through
+//! the dynamics rows; box rows on them too cost 11% of a subproblem's instructions and measured
+//! no better); an L1-penalised slack on each collision row.
 
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use nalgebra::{Matrix3, SymmetricEigen};
@@ -13,7 +15,8 @@ use super::problem::{Iterate, Problem};
 use super::sparse::{Pattern, Triplets, half_quadratic};
 
 /// Trust-region scale of each state component (x, y, θ, v) and input component (β, e): a
-/// radius of 1 lets x and y move 1 m, θ 0.2 rad, v 1 m/s, β 0.2 rad and e 1 m/s².
+/// radius of 1 lets v move 1 m/s, β 0.2 rad and e 1 m/s²; x and y (1 m) and θ (0.2 rad) have
+/// no box rows, their scales only measure a step's size.
 const STATE_SCALE: [f64; 4] = [1.0, 1.0, 0.2, 1.0];
 const INPUT_SCALE: [f64; 2] = [0.2, 1.0];
 
@@ -101,11 +104,9 @@ fn assemble(lin: &Linearisation<'_>, d: &mut Data) {
     // keeps the subproblem feasible even when rounding puts it a hair outside a bound).
     let m = model;
     for (v, &x) in xb.iter().enumerate().take(l.n_primal()) {
+        let Some(k) = l.boxed(v) else { continue };
         let (lo, hi) = if v < 4 * h {
-            match v % 4 {
-                3 => pb.v_bounds[v / 4],
-                _ => (f64::NEG_INFINITY, f64::INFINITY),
-            }
+            pb.v_bounds[v / 4]
         } else if (v - 4 * h) % 2 == 0 {
             (-m.steer_max, m.steer_max)
         } else {
@@ -114,10 +115,10 @@ fn assemble(lin: &Linearisation<'_>, d: &mut Data) {
         let step = lin.radius * scale(&l, v);
         let upper = hi.min(x + step).max(x);
         let lower = lo.max(x - step).min(x);
-        d.a.push(l.box_upper_row(v), v, 1.0);
-        d.b[l.box_upper_row(v)] = upper;
-        d.a.push(l.box_lower_row(v), v, -1.0);
-        d.b[l.box_lower_row(v)] = -lower;
+        d.a.push(l.box_upper_row(k), v, 1.0);
+        d.b[l.box_upper_row(k)] = upper;
+        d.a.push(l.box_lower_row(k), v, -1.0);
+        d.b[l.box_lower_row(k)] = -lower;
     }
 
     // Collision pairs.
