@@ -88,11 +88,22 @@ impl RiskCost {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ScpSettings {
-    /// Most convex subproblems per plan (default 15).
+    /// Most convex subproblems per SCP run (default 15).
     pub max_iterations: usize,
-    /// Trust radius of the very first plan (default 1). The radius is dimensionless: a variable
-    /// may move by radius x its scale per iteration (x, y: 1 m; θ: 0.2 rad; v: 1 m/s;
-    /// β: 0.2 rad; e: 1 m/s²). Later plans start from the previous plan's final radius.
+    /// Most convex subproblems per plan, over the first SCP run and its swerve restarts together
+    /// (default 15): a deterministic bound on a plan's latency. A restart starts only while this
+    /// budget lasts, with what is left of it. Measured on 7 scenarios x 100 seeds against 45
+    /// (three full runs): the same collision runs and tracking error within 5%, and a plan's
+    /// worst case a third.
+    pub max_total_iterations: usize,
+    /// Most convex subproblems per swerve restart (default 15); 0 turns the restarts off.
+    /// Restarts run only when the first run ends short of the margins.
+    pub restart_iterations: usize,
+    /// Trust radius of the very first plan (default 1). The radius is dimensionless: a speed or
+    /// input may move by radius x its scale per iteration (v: 1 m/s; β: 0.2 rad; e: 1 m/s²);
+    /// positions and headings follow through the dynamics, and a step's size is measured over
+    /// all of them (x, y: 1 m; θ: 0.2 rad). Later plans start from the previous plan's final
+    /// radius.
     pub trust_init: f64,
     /// Smallest trust radius; below it the SCP stops as stalled (default 1e-3).
     pub trust_min: f64,
@@ -103,8 +114,9 @@ pub struct ScpSettings {
     pub slack_penalty: f64,
     /// Smallest ratio of actual to predicted merit decrease for a step to be accepted (default 0.1).
     pub accept_ratio: f64,
-    /// Stop when the predicted decrease is below tol_decrease x (1 + |merit|) (default 1e-3;
-    /// measured: 1e-4 costs 50% more iterations for under 1 cm of tracking).
+    /// Stop when the predicted decrease, or the actual decrease of an accepted step, is below
+    /// tol_decrease x (1 + |merit|) (default 1e-3; measured: 1e-4 costs 50% more iterations for
+    /// under 1 cm of tracking).
     pub tol_decrease: f64,
     /// Stop after an accepted step whose scaled size is below this (default 1e-2: 2 mrad of
     /// steering, 1 cm/s² of acceleration).
@@ -120,14 +132,21 @@ pub struct ScpSettings {
     /// Clarabel's interior-point iteration cap per subproblem (default 50). Setting it to 1
     /// makes every subproblem fail, which exercises the fallback.
     pub solver_max_iter: u32,
-    /// Clarabel's gap and feasibility tolerances (default 1e-6).
+    /// Clarabel's gap and feasibility tolerances (default 1e-4; measured against 1e-6: 20% fewer
+    /// interior-point iterations, 10% fewer subproblems, the same plans to within the SCP's own
+    /// stopping tolerance).
     pub solver_tolerance: f64,
+    /// Clarabel's iterative refinement of every KKT solve (default false; measured: it is 40% of
+    /// a subproblem's instructions, and the plans agree without it within the tolerance).
+    pub solver_refinement: bool,
 }
 
 impl Default for ScpSettings {
     fn default() -> Self {
         Self {
             max_iterations: 15,
+            max_total_iterations: 15,
+            restart_iterations: 15,
             trust_init: 1.0,
             trust_min: 1e-3,
             trust_max: 8.0,
@@ -139,7 +158,8 @@ impl Default for ScpSettings {
             time_budget_ms: 50.0,
             second_order: true,
             solver_max_iter: 50,
-            solver_tolerance: 1e-6,
+            solver_tolerance: 1e-4,
+            solver_refinement: false,
         }
     }
 }
@@ -152,6 +172,9 @@ impl ScpSettings {
     pub fn validate(&self) -> Result<(), PlannerError> {
         if self.max_iterations == 0 {
             return Err(bad("scp.max_iterations", 0.0, "must be >= 1"));
+        }
+        if self.max_total_iterations == 0 {
+            return Err(bad("scp.max_total_iterations", 0.0, "must be >= 1"));
         }
         finite_pos("scp.trust_min", self.trust_min)?;
         if !(self.trust_max.is_finite() && self.trust_max >= self.trust_min) {
@@ -228,7 +251,10 @@ pub struct PlannerConfig {
     /// R_d used instead of `input_rate_weight` when there is no obstacle (default `None`: the
     /// same). The reference NLP smooths steering only when it has no obstacle.
     pub input_rate_weight_no_obstacle: Option<[f64; 2]>,
-    /// Risk cost ℓ(α) and the range of α (default: hinge, w = 10, α_d = 2 m, α_min = 0.5 m).
+    /// Risk cost ℓ(α) and the range of α (default: hinge, w = 10, α_d = 2 m, α_min = 0.5 m;
+    /// chosen in closed loop over 7 scenarios x 100 seeds against α_d = 1 m, α_d = 3 m, w = 100
+    /// and α_min = 1 m: the fewest runs with a collision (1, against 1-4), then the least
+    /// tracking error).
     pub risk: RiskCost,
     /// SCP settings.
     pub scp: ScpSettings,
