@@ -8,6 +8,7 @@
 //! This crate does no I/O, prints nothing and holds no global state.
 
 pub mod chance;
+mod dot_product;
 mod error;
 pub mod gp;
 pub mod gru;

@@ -108,10 +108,14 @@ def test_settings_change_the_run():
     assert (r.predictor, r.planner, r.horizon) == ("oracle", "reference", 6)
     assert r.plans[0].states.shape == (6, 4)
     assert not r.recovery.any()
-    custom = leapo.simulate(CIRCLE, planner={"scp": {"max_iterations": 3}})
+    custom = leapo.simulate(CIRCLE, planner={"scp": {"max_iterations": 3, "restart_iterations": 3}})
     assert custom.planner == "custom"
-    # At most max_iterations per SCP run; an infeasible end restarts it from two swerves.
+    # At most 3 subproblems in the first SCP run and in each of the two swerve restarts.
     assert max(p.iterations for p in custom.plans) <= 3 * 3
+    # And at most max_total_iterations per plan, restarts included.
+    capped = leapo.simulate(CIRCLE, planner={"scp": {"max_total_iterations": 4}})
+    assert max(p.iterations for p in capped.plans) <= 4
+    assert max(p.iterations for p in leapo.simulate(CIRCLE).plans) > 4
 
 
 def test_scenario_without_obstacles():

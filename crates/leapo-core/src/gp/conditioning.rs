@@ -7,6 +7,7 @@
 //! stored row by row, L⁻¹ and K⁻¹ column by column (lower triangles only).
 
 use super::{GpError, GpHyperparameters, PriorMean};
+use crate::dot_product::dot;
 
 const LN_2PI: f64 = 1.837_877_066_409_345_5;
 
@@ -73,25 +74,6 @@ pub(crate) struct Conditioning {
     lag_weighted: [Vec<f64>; 2],
     fitted_mean: FittedMean,
     nll: f64,
-}
-
-/// Σ aᵢbᵢ with four accumulators, so that the additions are not one serial chain and vectorise.
-#[inline]
-pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    let mut acc = [0.0; 4];
-    for (x, y) in ca.zip(cb) {
-        for i in 0..4 {
-            acc[i] += x[i] * y[i];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Solves L y = b in place, L lower triangular stored by rows with stride `b.len()`.

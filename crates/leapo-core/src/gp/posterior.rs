@@ -4,8 +4,9 @@ use nalgebra::{DMatrix, DVector};
 
 use super::{
     GpError, GpHyperparameters,
-    conditioning::{Conditioning, FittedMean, dot, forward_solve},
+    conditioning::{Conditioning, FittedMean, forward_solve},
 };
+use crate::dot_product::dot;
 
 /// The prior mean of the GP at the training times.
 #[derive(Debug, Clone, Copy)]

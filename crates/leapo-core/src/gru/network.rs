@@ -9,6 +9,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::error::GruError;
 use super::settings::MAX_WIDTH;
+use crate::dot_product::dot;
 
 /// Initial bias b_u of the update gate. Negative, so u_k = σ(b_u) ≈ 0.27 at
 /// the start: the hidden state starts as a slow running average, which
@@ -656,25 +657,6 @@ fn exp(x: f64) -> f64 {
     }
     let n_bits = v.to_bits().wrapping_sub(ROUND.to_bits());
     p * f64::from_bits(n_bits.wrapping_add(1023) << 52)
-}
-
-/// Dot product with four accumulators, so the additions are not one serial
-/// dependency chain and the loop vectorises.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    let mut acc = [0.0; 4];
-    for (x, y) in ca.zip(cb) {
-        for i in 0..4 {
-            acc[i] += x[i] * y[i];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// For one matrix row w_i and its output gradient δ_i: the weight gradient
