@@ -54,14 +54,23 @@ fn check_gradient(prior: PriorMean<'_>, times: &[f64], y: &[f64], h: GpHyperpara
 #[test]
 fn nll_gradient_matches_finite_differences() {
     let (t, y) = sample_data(25);
+    check_gradients(&t, &y, false);
+}
+
+/// The gradient check at three hyperparameter points, for a fitted constant and a given prior
+/// mean, and also a fitted line when `linear`.
+fn check_gradients(t: &[f64], y: &[f64], linear: bool) {
     let given: Vec<f64> = t.iter().map(|t| 0.5 * t).collect();
     for h in [
         hyper(2.0, 0.7, 0.3),
         hyper(0.1, 3.0, 0.01),
         hyper(10.0, 0.2, 1.5),
     ] {
-        check_gradient(PriorMean::FittedConstant, &t, &y, h);
-        check_gradient(PriorMean::Given(&given), &t, &y, h);
+        check_gradient(PriorMean::FittedConstant, t, y, h);
+        if linear {
+            check_gradient(PriorMean::FittedLinear, t, y, h);
+        }
+        check_gradient(PriorMean::Given(&given), t, y, h);
     }
 }
 
@@ -74,16 +83,7 @@ fn nll_gradient_matches_finite_differences_on_a_uniform_grid() {
         .enumerate()
         .map(|(i, t)| 3.0 * (1.3 * t).sin() + 0.4 * ((7 * i) % 5) as f64)
         .collect();
-    let given: Vec<f64> = t.iter().map(|t| 0.5 * t).collect();
-    for h in [
-        hyper(2.0, 0.7, 0.3),
-        hyper(0.1, 3.0, 0.01),
-        hyper(10.0, 0.2, 1.5),
-    ] {
-        check_gradient(PriorMean::FittedConstant, &t, &y, h);
-        check_gradient(PriorMean::FittedLinear, &t, &y, h);
-        check_gradient(PriorMean::Given(&given), &t, &y, h);
-    }
+    check_gradients(&t, &y, true);
 }
 
 #[test]
