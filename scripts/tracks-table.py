@@ -5,7 +5,8 @@ README's pedestrian table (markdown). Usage, from the repository root:
     cargo build --release -p leapo-sim && python3 scripts/tracks-table.py
 
 Means do not depend on the scene calibration (it only rescales boxes), so each row shows the
-coverage of the predictor's own boxes and of the scene-conformal ones side by side.
+coverage of the predictor's own boxes and of the scene-conformal ones side by side. "+ cv" is
+`--scene-combination with-cv`, "+ damping" `--scene-damping fitted` (both scene learners, causal).
 """
 import json
 import os
@@ -17,12 +18,16 @@ SCENES = ["biwi_hotel.txt", "crowds_zara01.txt", "students001.txt"]
 # Strict 8 + 12 constant velocity, as published elsewhere (ADE / FDE, m).
 PUBLISHED_CV = {"biwi_hotel": "0.32 / 0.61", "crowds_zara01": "0.43 / 0.95",
                 "students001": "0.46 / 1.02"}
-RECOMMENDED = ("gp", "with_cv")
+RECOMMENDED = ("gp", "with_cv", "fitted")
+# (predictor, scene combination, scene damping) per row, after constant velocity itself.
+VARIANTS = [("cv", "none", "fitted")] + [
+    (p, c, d) for p in ["gp", "gru"]
+    for c, d in [("none", "none"), ("with_cv", "none"), ("with_cv", "fitted")]]
 
 
-def run(predictor, protocol, combination, calibration):
+def run(predictor, protocol, combination, damping, calibration):
     args = [BIN, "eval-tracks", "--json", "--predictor", predictor, "--protocol", protocol,
-            "--scene-combination", combination.replace("_", "-"),
+            "--scene-combination", combination.replace("_", "-"), "--scene-damping", damping,
             "--scene-calibration", calibration]
     for s in SCENES:
         args += ["--input", os.path.join(DATA, s)]
@@ -37,25 +42,25 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     for protocol in ["strict", "online"]:
         rows = {}
-        for predictor in ["gp", "gru"]:
-            for combination in ["none", "with_cv"]:
-                own = run(predictor, protocol, combination, "none")
-                conf = run(predictor, protocol, combination, "conformal")
-                name = predictor if combination == "none" else f"{predictor} + cv (scene)"
-                if (predictor, combination) == RECOMMENDED:
-                    name = f"**{name}**"
-                pairs = [(name, own["files"], conf["files"])]
-                if predictor == "gp" and combination == "none":
-                    pairs.insert(0, ("cv", own["cv"]["files"], conf["cv"]["files"]))
-                for label, fo, fc in pairs:
-                    for o, c in zip(fo, fc):
-                        scene = os.path.basename(o["path"]).removesuffix(".txt")
-                        published = PUBLISHED_CV[scene] if label == "cv" and protocol == "strict" \
-                            else ""
-                        rows.setdefault(scene, []).append(
-                            f"| {scene} | {protocol} | {label} | {o['ade']:.3f} / {o['fde']:.3f} | "
-                            f"{o['coverage']:.3f} | {c['coverage']:.3f} | {c['nll']:.2f} | "
-                            f"{published} |")
+        for i, (predictor, combination, damping) in enumerate(VARIANTS):
+            own = run(predictor, protocol, combination, damping, "none")
+            conf = run(predictor, protocol, combination, damping, "conformal")
+            name = predictor + (" + cv" if combination == "with_cv" else "") + \
+                (" + damping" if damping == "fitted" else "")
+            if (predictor, combination, damping) == RECOMMENDED:
+                name = f"**{name}**"
+            pairs = [(name, own["files"], conf["files"])]
+            if i == 0:
+                pairs.insert(0, ("cv", own["cv"]["files"], conf["cv"]["files"]))
+            for label, fo, fc in pairs:
+                for o, c in zip(fo, fc):
+                    scene = os.path.basename(o["path"]).removesuffix(".txt")
+                    published = PUBLISHED_CV[scene] if label == "cv" and protocol == "strict" \
+                        else ""
+                    rows.setdefault(scene, []).append(
+                        f"| {scene} | {protocol} | {label} | {o['ade']:.3f} / {o['fde']:.3f} | "
+                        f"{o['coverage']:.3f} | {c['coverage']:.3f} | {c['nll']:.2f} | "
+                        f"{published} |")
         for scene in rows:
             print("\n".join(rows[scene]))
 

@@ -21,8 +21,8 @@ use leapo_sim::{
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::{Scenario, builtin_names, builtin_toml},
     tracks::{
-        Preset, Protocol, SceneCalibration, SceneCombination, SettingsOverrides, TracksConfig,
-        TracksError, eval_tracks,
+        Preset, Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
+        TracksConfig, TracksError, eval_tracks,
     },
 };
 
@@ -64,9 +64,19 @@ enum SceneCalibrationArg {
 enum SceneCombinationArg {
     /// The predictor's own mean.
     None,
-    /// The predictor's mean and constant velocity's, weighted per step by online least squares
-    /// over the scene's realised predictions (½ until 20 per step).
+    /// The predictor's mean and constant velocity's, weighted per step by the weight (of 0,
+    /// 0.05, ..., 1) with the least distance error over the scene's realised predictions
+    /// (½ until 50 per step).
     WithCv,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SceneDampingArg {
+    /// The displacements as predicted.
+    None,
+    /// The predicted displacement scaled per step by the factor (of 0.60, 0.61, ..., 1.10) with
+    /// the least distance error over the scene's realised predictions (1 until 50 per step).
+    Fitted,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -267,6 +277,11 @@ enum Command {
         /// calibration).
         #[arg(long, value_enum, default_value = "none")]
         scene_combination: SceneCombinationArg,
+        /// Scene-level damping of the predictor's displacements from the last observed
+        /// position, fitted to the realised predictions of every pedestrian so far (causal;
+        /// after the combination, before the scene calibration).
+        #[arg(long, value_enum, default_value = "none")]
+        scene_damping: SceneDampingArg,
         /// Scene-level calibration of both predictors' boxes from the realised predictions of
         /// every pedestrian so far (causal).
         #[arg(long, value_enum, default_value = "none")]
@@ -322,6 +337,7 @@ fn run(cli: Cli) -> Result<(), SimError> {
             propagation: propagation_arg,
             settings,
             scene_combination,
+            scene_damping,
             scene_calibration,
             seed,
             threads,
@@ -355,6 +371,10 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 scene_combination: match scene_combination {
                     SceneCombinationArg::None => SceneCombination::None,
                     SceneCombinationArg::WithCv => SceneCombination::WITH_CV,
+                },
+                scene_damping: match scene_damping {
+                    SceneDampingArg::None => SceneDamping::None,
+                    SceneDampingArg::Fitted => SceneDamping::FITTED,
                 },
                 scene_calibration: match scene_calibration {
                     SceneCalibrationArg::None => SceneCalibration::None,

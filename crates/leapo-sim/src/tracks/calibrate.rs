@@ -19,7 +19,10 @@ use std::collections::VecDeque;
 use leapo_core::chance::box_quantile;
 use serde::{Deserialize, Serialize};
 
-use super::{NLL_MIN_VARIANCE, WindowRecord};
+use super::{
+    NLL_MIN_VARIANCE, WindowRecord,
+    order::{SceneEvent, SceneOrder},
+};
 
 /// How the boxes of a scene's predictions are calibrated after the fact.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -60,42 +63,6 @@ fn score(r: &WindowRecord, i: usize) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// A realised step: (frame it was realised at, step index i, track, window).
-pub(super) type Realisation = (f64, usize, usize, usize);
-
-/// The windows of one scene in prediction order (frame, then track, then position:
-/// deterministic), and every step's realisation in frame order: step i of a prediction made at
-/// frame f is realised at frame f + (i + 1) · `frame_step`.
-pub(super) fn prediction_order(
-    tracks: &[Vec<WindowRecord>],
-    frame_step: f64,
-) -> (Vec<(usize, usize)>, Vec<Realisation>) {
-    let mut order: Vec<(usize, usize)> = tracks
-        .iter()
-        .enumerate()
-        .flat_map(|(t, w)| (0..w.len()).map(move |k| (t, k)))
-        .collect();
-    order.sort_by(|a, b| {
-        tracks[a.0][a.1]
-            .frame
-            .total_cmp(&tracks[b.0][b.1].frame)
-            .then(a.cmp(b))
-    });
-    let mut realised: Vec<Realisation> = order
-        .iter()
-        .flat_map(|&(t, k)| {
-            let f = tracks[t][k].frame;
-            let h = tracks[t][k].errors.len();
-            (0..h).map(move |i| (f + (i + 1) as f64 * frame_step, i, t, k))
-        })
-        .collect();
-    realised.sort_by(|a, b| {
-        a.0.total_cmp(&b.0)
-            .then((a.1, a.2, a.3).cmp(&(b.1, b.2, b.3)))
-    });
-    (order, realised)
-}
-
 /// Calibrates the windows of one scene in place. `tracks` holds the windows of each track;
 /// `frame_step` is the scene's frame step, so that step i of a prediction made at frame f is
 /// realised at frame f + i · `frame_step`.
@@ -112,10 +79,8 @@ pub fn calibrate_scene(
     // Scores use the model's variance, which calibration leaves untouched until the window
     // itself is calibrated below (a window is calibrated when it is made, before any of its
     // steps is realised).
-    let (order, realised) = prediction_order(tracks, frame_step);
-    let Some(h) = order.first().map(|&(t, k)| tracks[t][k].errors.len()) else {
-        return;
-    };
+    let order = SceneOrder::new(tracks, frame_step);
+    let h = order.horizon();
     let model_scores: Vec<Vec<Vec<f64>>> = tracks
         .iter()
         .map(|w| {
@@ -125,32 +90,39 @@ pub fn calibrate_scene(
         })
         .collect();
     let mut buffers: Vec<VecDeque<f64>> = vec![VecDeque::with_capacity(window + 1); h];
-    let mut next = 0;
     let mut sorted = Vec::with_capacity(window);
-    for &(t, k) in &order {
-        let f = tracks[t][k].frame;
-        while next < realised.len() && realised[next].0 <= f {
-            let (_, i, rt, rk) = realised[next];
-            buffers[i].push_back(model_scores[rt][rk][i]);
-            if buffers[i].len() > window {
-                buffers[i].pop_front();
+    for event in order.events() {
+        match event {
+            SceneEvent::Realised {
+                step: i,
+                track: t,
+                window: k,
+            } => {
+                buffers[i].push_back(model_scores[t][k][i]);
+                if buffers[i].len() > window {
+                    buffers[i].pop_front();
+                }
             }
-            next += 1;
-        }
-        let r = &mut tracks[t][k];
-        for i in 0..h {
-            let n = buffers[i].len();
-            if n < min_scores {
-                continue;
+            SceneEvent::Predicted {
+                track: t,
+                window: k,
+            } => {
+                let r = &mut tracks[t][k];
+                for i in 0..h {
+                    let n = buffers[i].len();
+                    if n < min_scores {
+                        continue;
+                    }
+                    sorted.clear();
+                    sorted.extend(buffers[i].iter().copied());
+                    sorted.sort_by(f64::total_cmp);
+                    let rank = ((confidence * (n + 1) as f64).ceil() as usize).clamp(1, n);
+                    let c = sorted[rank - 1];
+                    r.inside[i] = model_scores[t][k][i] <= c;
+                    let ratio = (c / z).powi(2);
+                    r.variance[i] = r.variance[i].map(|v| v.max(NLL_MIN_VARIANCE) * ratio);
+                }
             }
-            sorted.clear();
-            sorted.extend(buffers[i].iter().copied());
-            sorted.sort_by(f64::total_cmp);
-            let rank = ((confidence * (n + 1) as f64).ceil() as usize).clamp(1, n);
-            let c = sorted[rank - 1];
-            r.inside[i] = model_scores[t][k][i] <= c;
-            let ratio = (c / z).powi(2);
-            r.variance[i] = r.variance[i].map(|v| v.max(NLL_MIN_VARIANCE) * ratio);
         }
     }
 }

@@ -10,7 +10,8 @@ use leapo_core::{
 use serde::{Deserialize, Serialize};
 
 use super::{
-    SceneCalibration, SceneCombination, TracksError, pedestrian_cv_settings, pedestrian_settings,
+    SceneCalibration, SceneCombination, SceneDamping, TracksError, pedestrian_cv_settings,
+    pedestrian_settings,
 };
 use crate::PredictorKind;
 
@@ -86,6 +87,9 @@ pub struct TracksConfig {
     /// Scene-level combination of the predictor's mean with constant velocity's (before the
     /// scene calibration).
     pub scene_combination: SceneCombination,
+    /// Scene-level damping of the predictor's displacements (after the combination, before the
+    /// scene calibration).
+    pub scene_damping: SceneDamping,
     /// Scene-level calibration of both predictors' boxes.
     pub scene_calibration: SceneCalibration,
 }
@@ -180,6 +184,7 @@ impl TracksConfig {
             threads: 1,
             overrides: SettingsOverrides::default(),
             scene_combination: SceneCombination::None,
+            scene_damping: SceneDamping::None,
             scene_calibration: SceneCalibration::None,
         }
     }
@@ -215,6 +220,9 @@ impl TracksConfig {
         }
         if let SceneCombination::WithCv { min_realised: 0 } = self.scene_combination {
             return bad("--scene-combination", "min_realised must be >= 1".into());
+        }
+        if let SceneDamping::Fitted { min_realised: 0 } = self.scene_damping {
+            return bad("--scene-damping", "min_realised must be >= 1".into());
         }
         if self.threads == 0 {
             return bad("--threads", "must be at least 1".into());

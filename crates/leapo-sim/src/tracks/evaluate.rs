@@ -20,6 +20,8 @@ pub struct WindowRecord {
     pub frame: f64,
     /// True minus predicted position at steps 1..pred.
     pub errors: Vec<Vector2<f64>>,
+    /// Predicted position minus the last observed one at steps 1..pred.
+    pub displacement: Vec<Vector2<f64>>,
     /// Predicted per-axis variance at steps 1..pred.
     pub variance: Vec<Vector2<f64>>,
     /// Whether the true position lies in the predicted box, steps 1..pred.
@@ -27,6 +29,12 @@ pub struct WindowRecord {
     /// Wall time to produce the prediction, µs: strict, the `obs` observations and the
     /// prediction of a fresh predictor; online, the latest observation and the prediction.
     pub predict_us: f64,
+}
+
+/// Whether the box of per-axis half-widths z √v around the mean holds the truth, given the error
+/// e = truth − mean: what the scene learners recompute after moving a mean or a variance.
+pub(super) fn box_holds(e: Vector2<f64>, v: Vector2<f64>, z: f64) -> bool {
+    (0..2).all(|a| e[a].abs() <= z * v[a].max(0.0).sqrt())
 }
 
 fn record(track: &Track, end: usize, prediction: &Prediction, predict_us: f64) -> WindowRecord {
@@ -39,6 +47,11 @@ fn record(track: &Track, end: usize, prediction: &Prediction, predict_us: f64) -
             .iter()
             .zip(&prediction.mean)
             .map(|(p, m)| p - m)
+            .collect(),
+        displacement: prediction
+            .mean
+            .iter()
+            .map(|m| m - track.positions[end])
             .collect(),
         variance: prediction.variance.clone(),
         inside: future

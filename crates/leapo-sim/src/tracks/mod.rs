@@ -10,8 +10,11 @@
 mod calibrate;
 mod combine;
 mod config;
+mod damp;
 mod error;
 mod evaluate;
+mod leader;
+mod order;
 mod pedestrian;
 mod read;
 mod report;
@@ -23,6 +26,7 @@ use std::path::PathBuf;
 pub use calibrate::{SceneCalibration, calibrate_scene};
 pub use combine::{SceneCombination, combine_scene};
 pub use config::{PredictorFactory, Preset, Protocol, SettingsOverrides, TracksConfig};
+pub use damp::{SceneDamping, damp_scene};
 pub use error::TracksError;
 pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
 pub use pedestrian::{pedestrian_cv_settings, pedestrian_settings};
@@ -49,11 +53,15 @@ pub struct FileRecords {
     /// The scene combination's weights w_1..w_H at the scene's last prediction (empty without
     /// a combination).
     pub combination_weights: Vec<f64>,
+    /// The scene damping's factors α_1..α_H at the scene's last prediction (empty without
+    /// damping).
+    pub damping_factors: Vec<f64>,
 }
 
 /// Reads every input and predicts every window, the evaluated predictor and constant velocity,
 /// then, scene by scene, combines the predictor's windows with constant velocity's
-/// (`config.scene_combination`) and applies `config.scene_calibration` to both.
+/// (`config.scene_combination`), damps the predictor's displacements (`config.scene_damping`)
+/// and applies `config.scene_calibration` to both.
 ///
 /// # Errors
 /// [`TracksError`]: a bad option, an unreadable or malformed file (naming the file and line), a
@@ -111,6 +119,7 @@ pub fn predict_files(
             records: Vec::new(),
             cv_records: Vec::new(),
             combination_weights: Vec::new(),
+            damping_factors: Vec::new(),
         })
         .collect();
     for ((f, _), result) in jobs.iter().zip(results) {
@@ -126,6 +135,12 @@ pub fn predict_files(
                 step,
                 config.confidence,
                 config.scene_combination,
+            );
+            f.damping_factors = damp_scene(
+                &mut f.records,
+                step,
+                config.confidence,
+                config.scene_damping,
             );
             for records in [&mut f.records, &mut f.cv_records] {
                 calibrate_scene(records, step, config.confidence, config.scene_calibration);
@@ -149,6 +164,11 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
                 tracks: f.scene.tracks.len(),
                 combination_weights: if combined {
                     f.combination_weights.clone()
+                } else {
+                    Vec::new()
+                },
+                damping_factors: if combined {
+                    f.damping_factors.clone()
                 } else {
                     Vec::new()
                 },
@@ -177,6 +197,7 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
         calibration: calibration_name(&settings.calibration).into(),
         propagation: propagation_name(&settings.propagation).into(),
         scene_combination: config.scene_combination.name().into(),
+        scene_damping: config.scene_damping.name().into(),
         scene_calibration: config.scene_calibration.name().into(),
         overall: main.overall,
         files: main.files,

@@ -19,6 +19,9 @@ pub struct FileScores {
     /// The scene combination's weights of the predictor's mean, steps 1..pred, at the scene's
     /// last prediction (empty without a combination, and for constant velocity itself).
     pub combination_weights: Vec<f64>,
+    /// The scene damping's factors of the predictor's displacements, steps 1..pred, at the
+    /// scene's last prediction (empty without damping, and for constant velocity itself).
+    pub damping_factors: Vec<f64>,
     /// Its scores.
     #[serde(flatten)]
     pub scores: TrackScores,
@@ -57,6 +60,8 @@ pub struct TracksReport {
     /// Scene-level combination of the predictor's mean with constant velocity's: `none` or
     /// `with_cv`.
     pub scene_combination: String,
+    /// Scene-level damping of the predictor's displacements: `none` or `fitted`.
+    pub scene_damping: String,
     /// Scene-level calibration applied to both predictors: `none` or `conformal`.
     pub scene_calibration: String,
     /// Over every window of every file.
@@ -93,7 +98,7 @@ impl TracksReport {
         let mut s = String::new();
         let _ = writeln!(
             s,
-            "eval-tracks: predictor {}, protocol {}, {} + {} steps of {} s, confidence {}, preset {}, calibration {}, propagation {}, scene combination {}, scene calibration {}",
+            "eval-tracks: predictor {}, protocol {}, {} + {} steps of {} s, confidence {}, preset {}, calibration {}, propagation {}, scene combination {}, scene damping {}, scene calibration {}",
             self.predictor,
             self.protocol,
             self.obs,
@@ -104,6 +109,7 @@ impl TracksReport {
             self.calibration,
             self.propagation,
             self.scene_combination,
+            self.scene_damping,
             self.scene_calibration
         );
         let _ = writeln!(s);

@@ -4,25 +4,11 @@ use leapo_sim::{
 };
 use nalgebra::Vector2;
 
-use super::{lines, temp_file};
+use super::{H, STEP, lines, temp_file};
 
-const H: usize = 3;
-const STEP: f64 = 10.0;
-
-/// One track of windows made at frames 0, 10, 20, ... with the same error at every step.
+/// Windows with displacement (1, 0) at every step.
 fn windows(n: usize, error: Vector2<f64>, variance: f64) -> Vec<Vec<WindowRecord>> {
-    vec![
-        (0..n)
-            .map(|k| WindowRecord {
-                end: k,
-                frame: k as f64 * STEP,
-                errors: vec![error; H],
-                variance: vec![Vector2::repeat(variance); H],
-                inside: vec![true; H],
-                predict_us: 1.0,
-            })
-            .collect(),
-    ]
+    super::windows(n, error, Vector2::new(1.0, 0.0), variance)
 }
 
 #[test]
@@ -141,7 +127,7 @@ fn the_combination_is_about_as_good_as_the_better_predictor_on_each_scene() {
             "noisy {noisy}: gp {gp} cv {cv} combined {both}"
         );
         // Within 10 % of the better one: the cost of the first windows, mixed half and half
-        // before anything is realised. The two scenes favour different predictors, and the
+        // before a step has 20 realisations. The two scenes favour different predictors, and the
         // weights say so.
         let w = &combined.files[0].combination_weights;
         assert_eq!(w.len(), 12);

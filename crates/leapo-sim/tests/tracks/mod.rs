@@ -2,12 +2,44 @@
 
 mod calibrate;
 mod combine;
+mod damp;
 mod ethucy;
 mod evaluate;
 mod read;
 mod split;
 
 use std::path::PathBuf;
+
+use leapo_sim::tracks::WindowRecord;
+use nalgebra::Vector2;
+
+/// Horizon of the hand-made windows.
+pub const H: usize = 3;
+/// Frame step of the hand-made windows.
+pub const STEP: f64 = 10.0;
+
+/// One track of `n` windows made at frames 0, 10, 20, ..., each with the same error,
+/// displacement and variance at every step.
+pub fn windows(
+    n: usize,
+    error: Vector2<f64>,
+    displacement: Vector2<f64>,
+    variance: f64,
+) -> Vec<Vec<WindowRecord>> {
+    vec![
+        (0..n)
+            .map(|k| WindowRecord {
+                end: k,
+                frame: k as f64 * STEP,
+                errors: vec![error; H],
+                displacement: vec![displacement; H],
+                variance: vec![Vector2::repeat(variance); H],
+                inside: vec![true; H],
+                predict_us: 1.0,
+            })
+            .collect(),
+    ]
+}
 
 /// Writes `text` to a fresh file in the temp dir and returns its path.
 pub fn temp_file(name: &str, text: &str) -> PathBuf {

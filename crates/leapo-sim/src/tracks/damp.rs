@@ -1,0 +1,116 @@
+//! Scene-level online damping of the predicted displacements.
+//!
+//! When a pedestrian may turn, slow down or stop, the point forecast with the least expected
+//! distance error lies short of the straight extrapolation, the more so the further ahead and the
+//! more often people of the scene change course: a property of the scene, which its realised
+//! predictions show. Per horizon step i, the predicted displacement from the last observed
+//! position, d_i, is scaled by the factor α_i of the grid 0.60, 0.61, …, 1.10 whose damped
+//! predictions of the scene's realised step-i windows have the least summed distance error
+//! ([`super::leader::StepLeader`]; causal: a prediction made at frame f uses only the steps
+//! realised at frames ≤ f). Until step i has `min_realised` realisations, α_i = 1. The
+//! variance is kept: the box moves with its centre, and the scene calibration, applied after,
+//! rescales it.
+
+use leapo_core::chance::box_quantile;
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::{
+    WindowRecord,
+    evaluate::box_holds,
+    leader::{StepLeader, grid},
+    order::{SceneEvent, SceneOrder},
+};
+
+/// How a scene's predicted displacements are damped before scoring.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SceneDamping {
+    /// The displacements as predicted.
+    #[default]
+    None,
+    /// Per horizon step, the factor that the scene's realised predictions favour.
+    Fitted {
+        /// Realisations of a step before its factor is chosen (1 until then).
+        min_realised: usize,
+    },
+}
+
+impl SceneDamping {
+    /// `Fitted { min_realised: 50 }`.
+    pub const FITTED: Self = Self::Fitted { min_realised: 50 };
+
+    /// Its name in reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Fitted { .. } => "fitted",
+        }
+    }
+}
+
+/// Damps the displacements of one scene's windows (`records`, per track) in place: errors,
+/// displacements and box membership at `confidence`. Returns the factors α_1..α_H in force at
+/// the scene's last prediction (empty without windows or without damping).
+pub fn damp_scene(
+    records: &mut [Vec<WindowRecord>],
+    frame_step: f64,
+    confidence: f64,
+    damping: SceneDamping,
+) -> Vec<f64> {
+    let SceneDamping::Fitted { min_realised } = damping else {
+        return Vec::new();
+    };
+    let order = SceneOrder::new(records, frame_step);
+    let h = order.horizon();
+    if h == 0 {
+        return Vec::new();
+    }
+    // Undamped errors and displacements: what the leader learns from.
+    type Steps = Vec<(Vector2<f64>, Vector2<f64>)>;
+    let own: Vec<Vec<Steps>> = records
+        .iter()
+        .map(|w| {
+            w.iter()
+                .map(|r| {
+                    r.errors
+                        .iter()
+                        .copied()
+                        .zip(r.displacement.iter().copied())
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    let z = box_quantile(confidence);
+    let mut leader = StepLeader::new(grid(0.6, 1.1, 51), h, min_realised);
+    let factor = |leader: &StepLeader, i| leader.choice(i).unwrap_or(1.0);
+    for event in order.events() {
+        match event {
+            SceneEvent::Realised {
+                step: i,
+                track: t,
+                window: k,
+            } => {
+                // True minus damped mean: e + (1 − α) d.
+                let (e, d) = own[t][k][i];
+                leader.add(i, |a| (e + d * (1.0 - a)).norm());
+            }
+            SceneEvent::Predicted {
+                track: t,
+                window: k,
+            } => {
+                let r = &mut records[t][k];
+                for i in 0..h {
+                    let a = factor(&leader, i);
+                    let (e, d) = own[t][k][i];
+                    let e = e + d * (1.0 - a);
+                    r.errors[i] = e;
+                    r.displacement[i] = d * a;
+                    r.inside[i] = box_holds(e, r.variance[i], z);
+                }
+            }
+        }
+    }
+    (0..h).map(|i| factor(&leader, i)).collect()
+}

@@ -1,0 +1,87 @@
+//! The order in which a scene's predictions are made and realised: what the scene-level
+//! learners ([`super::combine_scene`], [`super::damp_scene`], [`super::calibrate_scene`]) walk
+//! through, so that each stays causal.
+
+use super::WindowRecord;
+
+/// A scene's windows in prediction order (frame, then track, then position: deterministic), and
+/// every step's realisation in frame order: step i (from 0) of a prediction made at frame f is
+/// realised at frame f + (i + 1) · `frame_step`.
+pub(super) struct SceneOrder {
+    /// (frame, track, window), sorted.
+    predictions: Vec<(f64, usize, usize)>,
+    /// (frame realised, step, track, window), sorted.
+    realisations: Vec<(f64, usize, usize, usize)>,
+    horizon: usize,
+}
+
+impl SceneOrder {
+    pub(super) fn new(tracks: &[Vec<WindowRecord>], frame_step: f64) -> Self {
+        let mut predictions: Vec<(f64, usize, usize)> = tracks
+            .iter()
+            .enumerate()
+            .flat_map(|(t, w)| w.iter().enumerate().map(move |(k, r)| (r.frame, t, k)))
+            .collect();
+        predictions.sort_by(|a, b| a.0.total_cmp(&b.0).then((a.1, a.2).cmp(&(b.1, b.2))));
+        let mut realisations: Vec<(f64, usize, usize, usize)> = predictions
+            .iter()
+            .flat_map(|&(f, t, k)| {
+                (0..tracks[t][k].errors.len())
+                    .map(move |i| (f + (i + 1) as f64 * frame_step, i, t, k))
+            })
+            .collect();
+        realisations.sort_by(|a, b| {
+            a.0.total_cmp(&b.0)
+                .then((a.1, a.2, a.3).cmp(&(b.1, b.2, b.3)))
+        });
+        let horizon = predictions
+            .first()
+            .map_or(0, |&(_, t, k)| tracks[t][k].errors.len());
+        Self {
+            predictions,
+            realisations,
+            horizon,
+        }
+    }
+
+    /// Steps per prediction (0 for a scene without windows).
+    pub(super) fn horizon(&self) -> usize {
+        self.horizon
+    }
+
+    /// The scene's events in causal order: before each prediction, the realisation of every
+    /// step realised at or before its frame.
+    pub(super) fn events(&self) -> impl Iterator<Item = SceneEvent> + '_ {
+        let mut next = 0;
+        self.predictions.iter().flat_map(move |&(f, t, k)| {
+            let start = next;
+            while self.realisations.get(next).is_some_and(|r| r.0 <= f) {
+                next += 1;
+            }
+            self.realisations[start..next]
+                .iter()
+                .map(|&(_, step, track, window)| SceneEvent::Realised {
+                    step,
+                    track,
+                    window,
+                })
+                .chain(std::iter::once(SceneEvent::Predicted {
+                    track: t,
+                    window: k,
+                }))
+        })
+    }
+}
+
+/// One event of [`SceneOrder::events`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum SceneEvent {
+    /// Step `step` (from 0) of window `window` of track `track` is realised.
+    Realised {
+        step: usize,
+        track: usize,
+        window: usize,
+    },
+    /// Window `window` of track `track` is predicted.
+    Predicted { track: usize, window: usize },
+}
