@@ -56,7 +56,7 @@ enum SceneCalibrationArg {
     /// The predictor's own boxes.
     None,
     /// Rolling split-conformal factor per step over the scene's realised predictions
-    /// (window 500, from 20 scores on).
+    /// (window 500, from 50 scores on).
     Conformal,
 }
 

@@ -41,10 +41,12 @@ pub enum SceneCalibration {
 }
 
 impl SceneCalibration {
-    /// `Conformal { window: 500, min_scores: 20 }`.
+    /// `Conformal { window: 500, min_scores: 50 }`. With 20, the first scores of a scene (from
+    /// its first few pedestrians only) set factors that shrank the next ones' boxes to a few
+    /// centimetres (hotel: NLL 5.2 against −0.1 with 50).
     pub const CONFORMAL: Self = Self::Conformal {
         window: 500,
-        min_scores: 20,
+        min_scores: 50,
     };
 
     /// Its name in reports.

@@ -40,7 +40,7 @@ pub enum SceneCombination {
 
 impl SceneCombination {
     /// `WithCv { min_realised: 50 }`.
-    pub const WITH_CV: Self = Self::WithCv { min_realised: 20 };
+    pub const WITH_CV: Self = Self::WithCv { min_realised: 50 };
 
     /// Its name in reports.
     pub fn name(&self) -> &'static str {

@@ -83,7 +83,7 @@ fn without_a_combination_nothing_changes() {
 /// then keep their speed (the last displacement wins) in separate scenes.
 fn scene(noisy: bool) -> String {
     let mut text = String::new();
-    for id in 0..80u32 {
+    for id in 0..160u32 {
         let phase = id as f64 * 1.3;
         let mut x = 0.0;
         let p: Vec<(f64, f64)> = (0..30)
@@ -127,7 +127,7 @@ fn the_combination_is_about_as_good_as_the_better_predictor_on_each_scene() {
             "noisy {noisy}: gp {gp} cv {cv} combined {both}"
         );
         // Within 10 % of the better one: the cost of the first windows, mixed half and half
-        // before a step has 20 realisations. The two scenes favour different predictors, and the
+        // before a step has 50 realisations. The two scenes favour different predictors, and the
         // weights say so.
         let w = &combined.files[0].combination_weights;
         assert_eq!(w.len(), 12);
