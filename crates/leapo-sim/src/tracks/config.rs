@@ -189,6 +189,18 @@ impl TracksConfig {
         }
     }
 
+    /// The recommended setting for pedestrians: [`Self::new`] with the GP predictor, combined
+    /// with constant velocity, damped and calibrated at scene level
+    /// ([`SceneCombination::WITH_CV`], [`SceneDamping::FITTED`], [`SceneCalibration::CONFORMAL`]).
+    pub fn recommended() -> Self {
+        Self {
+            scene_combination: SceneCombination::WITH_CV,
+            scene_damping: SceneDamping::FITTED,
+            scene_calibration: SceneCalibration::CONFORMAL,
+            ..Self::new(PredictorKind::Gp)
+        }
+    }
+
     /// Checks the options.
     ///
     /// # Errors

@@ -4,8 +4,9 @@
 //!
 //! The pieces, one per file: [`read_rows`] parses a file, [`split_tracks`] groups it into tracks
 //! and reads the frame step from the data, [`evaluate_track`] runs a predictor over a track's
-//! windows under a [`Protocol`], [`TrackScores`] scores the predictions, and [`TracksReport`]
-//! gathers them per file and overall.
+//! windows under a [`Protocol`], the scene learners ([`combine_scene`], [`damp_scene`],
+//! [`calibrate_scene`]) revise a scene's predictions from its realised ones, causally,
+//! [`TrackScores`] scores the predictions, and [`TracksReport`] gathers them per file and overall.
 
 mod calibrate;
 mod combine;

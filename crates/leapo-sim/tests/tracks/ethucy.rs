@@ -2,17 +2,26 @@ use std::path::PathBuf;
 
 use leapo_sim::{
     PredictorKind,
-    tracks::{TracksConfig, eval_tracks},
+    tracks::{Protocol, TracksConfig, eval_tracks},
 };
+
+fn scene(name: &str) -> Option<PathBuf> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/ethucy")
+        .join(name);
+    if path.exists() {
+        Some(path)
+    } else {
+        eprintln!("skipped: {} is absent", path.display());
+        None
+    }
+}
 
 #[test]
 fn ethucy_hotel_constant_velocity_matches_the_published_figures() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ethucy");
-    let path = dir.join("biwi_hotel.txt");
-    if !path.exists() {
-        eprintln!("skipped: {} is absent", path.display());
+    let Some(path) = scene("biwi_hotel.txt") else {
         return;
-    }
+    };
     let r = eval_tracks(&[path], &TracksConfig::new(PredictorKind::Cv)).unwrap();
     assert_eq!(r.files[0].frame_step, Some(10.0));
     assert_eq!(r.files[0].tracks, 389);
@@ -22,4 +31,27 @@ fn ethucy_hotel_constant_velocity_matches_the_published_figures() {
         (ade - 0.32).abs() < 0.005 && (fde - 0.61).abs() < 0.005,
         "{ade} {fde}"
     );
+}
+
+#[test]
+fn the_recommended_predictor_beats_constant_velocity_and_is_calibrated_on_every_scene() {
+    for name in ["biwi_hotel.txt", "crowds_zara01.txt", "students001.txt"] {
+        let Some(path) = scene(name) else {
+            return;
+        };
+        for protocol in [Protocol::Strict, Protocol::Online] {
+            let config = TracksConfig {
+                protocol,
+                threads: 2,
+                ..TracksConfig::recommended()
+            };
+            let r = eval_tracks(&[path.clone()], &config).unwrap();
+            let (o, cv) = (&r.overall, &r.cv.overall);
+            let at = format!("{name} {}", r.protocol);
+            assert!(o.ade.unwrap() <= cv.ade.unwrap(), "{at}: {o:?} {cv:?}");
+            assert!(o.fde.unwrap() <= cv.fde.unwrap(), "{at}: {o:?} {cv:?}");
+            let coverage = o.coverage.unwrap();
+            assert!((0.92..=0.98).contains(&coverage), "{at}: {coverage}");
+        }
+    }
 }
