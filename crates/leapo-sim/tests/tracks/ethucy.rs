@@ -45,7 +45,7 @@ fn the_recommended_predictor_beats_constant_velocity_and_is_calibrated_on_every_
                 threads: 2,
                 ..TracksConfig::recommended()
             };
-            let r = eval_tracks(&[path.clone()], &config).unwrap();
+            let r = eval_tracks(std::slice::from_ref(&path), &config).unwrap();
             let (o, cv) = (&r.overall, &r.cv.overall);
             let at = format!("{name} {}", r.protocol);
             assert!(o.ade.unwrap() <= cv.ade.unwrap(), "{at}: {o:?} {cv:?}");
