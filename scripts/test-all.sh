@@ -15,6 +15,10 @@ echo "== cargo doc"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -j "$jobs" --quiet
 echo "== cargo test (release: the GRU, GP and solver tests want optimised code)"
 cargo test --release -j "$jobs"
+# The harness hides a passing test's output: say here which data-reading tests skipped.
+if [ ! -d ../shared/data/ethucy ]; then
+    echo "note: ../shared/data/ethucy is absent: the ETH/UCY tests (tests/tracks/ethucy.rs) skipped"
+fi
 echo "== leapo-sim release binary (the Python agreement tests compare with it)"
 cargo build --release -p leapo-sim -j "$jobs"
 
@@ -24,4 +28,4 @@ py=.venv-test/bin/python
 "$py" -m pip install --quiet --disable-pip-version-check pytest numpy mypy mcap jsonschema
 CARGO_BUILD_JOBS="$jobs" "$py" -m pip install --quiet --disable-pip-version-check ./crates/leapo-py
 echo "== pytest (includes the stub check, python -m mypy.stubtest leapo)"
-"$py" -m pytest crates/leapo-py/tests -q
+"$py" -m pytest crates/leapo-py/tests -q -rs
