@@ -13,14 +13,13 @@
 //! w v_p + (1 − w) v_cv + w (1 − w) (m_p − m_cv)².
 
 use leapo_core::chance::box_quantile;
-use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
     WindowRecord,
     evaluate::box_holds,
     leader::{StepLeader, grid},
-    order::{SceneEvent, SceneOrder},
+    order::SceneOrder,
 };
 
 /// How a scene's predictions are combined with constant velocity's before scoring.
@@ -87,41 +86,24 @@ pub fn combine_scene(
     }
     // The original errors: a window's realisations feed the leader with the two predictors' own
     // errors, whatever weight it was itself combined with.
-    let own: Vec<Vec<Vec<Vector2<f64>>>> = records
-        .iter()
-        .map(|w| w.iter().map(|r| r.errors.clone()).collect())
-        .collect();
+    let own = records.to_vec();
     let z = box_quantile(confidence);
     let mut leader = StepLeader::new(grid(0.0, 1.0, 21), h, min_realised);
-    let weight = |leader: &StepLeader, i| leader.choice(i).unwrap_or(0.5);
-    for event in order.events() {
-        match event {
-            SceneEvent::Realised {
-                step: i,
-                track: t,
-                window: k,
-            } => {
-                let (e_p, e_cv) = (own[t][k][i], cv[t][k].errors[i]);
-                leader.add(i, |w| (e_p * w + e_cv * (1.0 - w)).norm());
-            }
-            SceneEvent::Predicted {
-                track: t,
-                window: k,
-            } => {
-                let (r, c) = (&mut records[t][k], &cv[t][k]);
-                for i in 0..h {
-                    let w = weight(&leader, i);
-                    let gap = c.errors[i] - r.errors[i];
-                    let e = r.errors[i] * w + c.errors[i] * (1.0 - w);
-                    let v = (r.variance[i] * w + c.variance[i] * (1.0 - w))
-                        + gap.component_mul(&gap) * (w * (1.0 - w));
-                    r.errors[i] = e;
-                    r.displacement[i] = r.displacement[i] * w + c.displacement[i] * (1.0 - w);
-                    r.variance[i] = v;
-                    r.inside[i] = box_holds(e, v, z);
-                }
-            }
-        }
-    }
-    (0..h).map(|i| weight(&leader, i)).collect()
+    leader.walk(
+        &order,
+        |t, k, i, w| (own[t][k].errors[i] * w + cv[t][k].errors[i] * (1.0 - w)).norm(),
+        |t, k, i, w| {
+            let w = w.unwrap_or(0.5);
+            let (r, c) = (&mut records[t][k], &cv[t][k]);
+            let gap = c.errors[i] - r.errors[i];
+            let e = r.errors[i] * w + c.errors[i] * (1.0 - w);
+            let v = (r.variance[i] * w + c.variance[i] * (1.0 - w))
+                + gap.component_mul(&gap) * (w * (1.0 - w));
+            r.errors[i] = e;
+            r.displacement[i] = r.displacement[i] * w + c.displacement[i] * (1.0 - w);
+            r.variance[i] = v;
+            r.inside[i] = box_holds(e, v, z);
+        },
+    );
+    (0..h).map(|i| leader.choice(i).unwrap_or(0.5)).collect()
 }

@@ -12,14 +12,13 @@
 //! rescales it.
 
 use leapo_core::chance::box_quantile;
-use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
     WindowRecord,
     evaluate::box_holds,
     leader::{StepLeader, grid},
-    order::{SceneEvent, SceneOrder},
+    order::SceneOrder,
 };
 
 /// How a scene's predicted displacements are damped before scoring.
@@ -67,50 +66,25 @@ pub fn damp_scene(
         return Vec::new();
     }
     // Undamped errors and displacements: what the leader learns from.
-    type Steps = Vec<(Vector2<f64>, Vector2<f64>)>;
-    let own: Vec<Vec<Steps>> = records
-        .iter()
-        .map(|w| {
-            w.iter()
-                .map(|r| {
-                    r.errors
-                        .iter()
-                        .copied()
-                        .zip(r.displacement.iter().copied())
-                        .collect()
-                })
-                .collect()
-        })
-        .collect();
+    let own = records.to_vec();
     let z = box_quantile(confidence);
     let mut leader = StepLeader::new(grid(0.6, 1.1, 51), h, min_realised);
-    let factor = |leader: &StepLeader, i| leader.choice(i).unwrap_or(1.0);
-    for event in order.events() {
-        match event {
-            SceneEvent::Realised {
-                step: i,
-                track: t,
-                window: k,
-            } => {
-                // True minus damped mean: e + (1 − α) d.
-                let (e, d) = own[t][k][i];
-                leader.add(i, |a| (e + d * (1.0 - a)).norm());
-            }
-            SceneEvent::Predicted {
-                track: t,
-                window: k,
-            } => {
-                let r = &mut records[t][k];
-                for i in 0..h {
-                    let a = factor(&leader, i);
-                    let (e, d) = own[t][k][i];
-                    let e = e + d * (1.0 - a);
-                    r.errors[i] = e;
-                    r.displacement[i] = d * a;
-                    r.inside[i] = box_holds(e, r.variance[i], z);
-                }
-            }
-        }
-    }
-    (0..h).map(|i| factor(&leader, i)).collect()
+    // True minus damped mean: e + (1 − α) d.
+    let damped = |t: usize, k: usize, i: usize, a: f64| {
+        let r: &WindowRecord = &own[t][k];
+        r.errors[i] + r.displacement[i] * (1.0 - a)
+    };
+    leader.walk(
+        &order,
+        |t, k, i, a| damped(t, k, i, a).norm(),
+        |t, k, i, a| {
+            let a = a.unwrap_or(1.0);
+            let e = damped(t, k, i, a);
+            let r = &mut records[t][k];
+            r.errors[i] = e;
+            r.displacement[i] = own[t][k].displacement[i] * a;
+            r.inside[i] = box_holds(e, r.variance[i], z);
+        },
+    );
+    (0..h).map(|i| leader.choice(i).unwrap_or(1.0)).collect()
 }

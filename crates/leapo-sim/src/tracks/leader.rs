@@ -1,5 +1,7 @@
 //! Follow-the-leader choice among a grid of candidate values, per horizon step.
 
+use super::order::{SceneEvent, SceneOrder};
+
 /// Per horizon step, the candidate value whose predictions of the step's realised windows have
 /// the least summed distance error so far (follow the leader). Distance rather than squared
 /// error: it is what ADE and FDE score, and one wild miss (a pedestrian who turns back) moves
@@ -25,7 +27,7 @@ impl StepLeader {
     }
 
     /// Adds one realisation of `step`: `cost(c)` is the distance error candidate c would have had.
-    pub(super) fn add(&mut self, step: usize, cost: impl Fn(f64) -> f64) {
+    fn add(&mut self, step: usize, cost: impl Fn(f64) -> f64) {
         let g = self.candidates.len();
         for (sum, &c) in self.costs[step * g..(step + 1) * g]
             .iter_mut()
@@ -45,6 +47,31 @@ impl StepLeader {
         let costs = &self.costs[step * g..(step + 1) * g];
         let best = (1..g).fold(0, |b, j| if costs[j] < costs[b] { j } else { b });
         Some(self.candidates[best])
+    }
+
+    /// Walks a scene causally: each realisation of step i of window k of track t adds
+    /// `cost(t, k, i, c)` for every candidate c; each prediction calls `apply(t, k, i, choice)`
+    /// for every step i with the choice in force at its frame.
+    pub(super) fn walk(
+        &mut self,
+        order: &SceneOrder,
+        cost: impl Fn(usize, usize, usize, f64) -> f64,
+        mut apply: impl FnMut(usize, usize, usize, Option<f64>),
+    ) {
+        for event in order.events() {
+            match event {
+                SceneEvent::Realised {
+                    step,
+                    track,
+                    window,
+                } => self.add(step, |c| cost(track, window, step, c)),
+                SceneEvent::Predicted { track, window } => {
+                    for step in 0..self.counts.len() {
+                        apply(track, window, step, self.choice(step));
+                    }
+                }
+            }
+        }
     }
 }
 
