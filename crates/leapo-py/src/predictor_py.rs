@@ -64,25 +64,25 @@ impl PredictionPy {
     /// Times of the predicted positions, shape (H,).
     #[getter]
     fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, &self.inner.times)
+        PyArray1::from_slice(py, self.inner.times())
     }
 
     /// Expected centres, shape (H, 2).
     #[getter]
     fn mean<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        rows(py, &self.inner.mean)
+        rows(py, self.inner.mean())
     }
 
     /// Per-axis variances of the centres, shape (H, 2).
     #[getter]
     fn var<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        rows(py, &self.inner.variance)
+        rows(py, self.inner.variance())
     }
 
     /// Box half-widths d_i of Prop. 5.1, shape (H, 2).
     #[getter]
     fn half_widths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        rows(py, &self.inner.half_widths)
+        rows(py, self.inner.half_widths())
     }
 
     fn __len__(&self) -> usize {
@@ -90,7 +90,7 @@ impl PredictionPy {
     }
 
     fn __repr__(&self) -> String {
-        match (self.inner.mean.first(), self.inner.mean.last()) {
+        match (self.inner.mean().first(), self.inner.mean().last()) {
             (Some(a), Some(b)) => format!(
                 "Prediction(horizon={}, first=({:.3}, {:.3}), last=({:.3}, {:.3}))",
                 self.inner.len(),

@@ -56,7 +56,7 @@ impl Predictor for OraclePredictor {
             variance.push(Vector2::repeat((i + 1) as f64 * step_variance));
         }
         let times = (1..=self.horizon).map(|i| t + i as f64 * self.dt).collect();
-        Ok(Prediction::new(times, mean, variance, &self.confidence))
+        Prediction::new(times, mean, variance, &self.confidence)
     }
 
     fn reset(&mut self) {

@@ -22,8 +22,8 @@ fn noise_free_oracle_predicts_the_motion_exactly() {
     let mut o = OraclePredictor::new(spec, 4, 0.5, ConfidenceSchedule::Constant(0.9));
     o.observe(1.0, Vector2::new(3.0, 3.0)).unwrap();
     let p = o.predict().unwrap();
-    assert_eq!(p.mean[3], Vector2::new(5.0, -1.0));
-    assert!(p.variance.iter().all(|v| *v == Vector2::zeros()));
+    assert_eq!(p.mean()[3], Vector2::new(5.0, -1.0));
+    assert!(p.variance().iter().all(|v| *v == Vector2::zeros()));
 }
 
 #[test]

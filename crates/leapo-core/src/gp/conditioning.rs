@@ -159,6 +159,11 @@ impl Conditioning {
     ) -> Result<f64, GpError> {
         self.factor(times, h)?;
         self.condition(times, targets, prior);
+        if !self.nll.is_finite() {
+            return Err(GpError::NotFinite {
+                quantity: "negative log likelihood",
+            });
+        }
         Ok(self.nll)
     }
 

@@ -17,6 +17,13 @@ pub enum GpError {
         /// What is wrong with it.
         reason: String,
     },
+    /// The likelihood or its gradient overflowed: the data or hyperparameters are too extreme to
+    /// evaluate (for example values near [`crate::gp::MAX_ABS_DATA`] with a tiny noise).
+    #[error("GP {quantity} is not finite for these data and hyperparameters")]
+    NotFinite {
+        /// What overflowed.
+        quantity: &'static str,
+    },
     /// The covariance matrix stayed indefinite even with the largest jitter.
     #[error("GP covariance is not positive definite (n = {n}, largest jitter tried {jitter:e})")]
     NotPositiveDefinite {

@@ -128,17 +128,28 @@ impl GpBounds {
     }
 
     /// Projects `h` into the box.
+    ///
+    /// Never panics: on bounds that fail [`Self::validate`] (inverted, NaN) each value is taken
+    /// to at least its lower and then to at most its upper bound, skipping a NaN bound.
     pub fn clamp(&self, h: GpHyperparameters) -> GpHyperparameters {
+        // `f64::clamp` panics on inverted or NaN bounds; max/min ignore a NaN operand.
+        let project = |v: f64, lo: f64, hi: f64| v.max(lo).min(hi);
         GpHyperparameters {
-            signal_variance: h
-                .signal_variance
-                .clamp(self.lower.signal_variance, self.upper.signal_variance),
-            length_scale: h
-                .length_scale
-                .clamp(self.lower.length_scale, self.upper.length_scale),
-            noise_variance: h
-                .noise_variance
-                .clamp(self.lower.noise_variance, self.upper.noise_variance),
+            signal_variance: project(
+                h.signal_variance,
+                self.lower.signal_variance,
+                self.upper.signal_variance,
+            ),
+            length_scale: project(
+                h.length_scale,
+                self.lower.length_scale,
+                self.upper.length_scale,
+            ),
+            noise_variance: project(
+                h.noise_variance,
+                self.lower.noise_variance,
+                self.upper.noise_variance,
+            ),
         }
     }
 }

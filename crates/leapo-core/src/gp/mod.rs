@@ -16,5 +16,7 @@ pub use error::GpError;
 pub use hyperparameter_fit::{GpFitReport, GpFitter};
 pub use hyperparameters::{GpBounds, GpHyperparameters};
 pub use kernel_squared_exponential::SquaredExponential;
-pub use posterior::{GpPosterior, NllEvaluation, PriorMean, negative_log_marginal_likelihood};
+pub use posterior::{
+    GpPosterior, MAX_ABS_DATA, NllEvaluation, PriorMean, negative_log_marginal_likelihood,
+};
 pub use settings::GpSettings;

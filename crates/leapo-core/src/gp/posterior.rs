@@ -47,6 +47,10 @@ pub struct GpPosterior {
     jitter: f64,
 }
 
+/// The largest |value| of a time, target or prior-mean value the GP accepts (10¹⁰⁰): beyond it,
+/// squares and products in the likelihood overflow.
+pub const MAX_ABS_DATA: f64 = 1e100;
+
 pub(crate) fn check_data(
     times: &[f64],
     targets: &[f64],
@@ -78,6 +82,14 @@ pub(crate) fn check_data(
                 reason: format!("{name} {i} is not finite ({})", values[i]),
             });
         }
+        if let Some(i) = values.iter().position(|v| v.abs() > MAX_ABS_DATA) {
+            return Err(GpError::InvalidData {
+                reason: format!(
+                    "{name} {i} ({}) is beyond ±{MAX_ABS_DATA:e}, the largest magnitude the GP accepts",
+                    values[i]
+                ),
+            });
+        }
     }
     Ok(())
 }
@@ -88,21 +100,27 @@ pub(crate) fn check_data(
 /// the profile likelihood (exact, by the envelope theorem).
 ///
 /// # Errors
-/// [`GpError::InvalidData`] for mismatched lengths or non-finite values;
-/// [`GpError::NotPositiveDefinite`] if even jitter cannot factor the covariance.
+/// [`GpError::InvalidSettings`] for hyperparameters that are not finite and > 0;
+/// [`GpError::InvalidData`] for mismatched lengths, non-finite values or values beyond
+/// [`MAX_ABS_DATA`]; [`GpError::NotPositiveDefinite`] if even jitter cannot factor the
+/// covariance; [`GpError::NotFinite`] if the result overflows.
 pub fn negative_log_marginal_likelihood(
     times: &[f64],
     targets: &[f64],
     prior: PriorMean<'_>,
     hyperparameters: &GpHyperparameters,
 ) -> Result<NllEvaluation, GpError> {
+    hyperparameters.validate("hyperparameters")?;
     check_data(times, targets, prior)?;
     let mut c = Conditioning::default();
     let nll = c.evaluate(times, targets, prior, hyperparameters)?;
-    Ok(NllEvaluation {
-        nll,
-        gradient: c.gradient(),
-    })
+    let gradient = c.gradient();
+    if !gradient.iter().all(|g| g.is_finite()) {
+        return Err(GpError::NotFinite {
+            quantity: "gradient of the negative log likelihood",
+        });
+    }
+    Ok(NllEvaluation { nll, gradient })
 }
 
 impl GpPosterior {

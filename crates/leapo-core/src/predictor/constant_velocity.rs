@@ -154,7 +154,7 @@ impl Predictor for ConstantVelocityPredictor {
             })
             .collect();
         let times = (1..=s.horizon).map(|i| t + i as f64 * s.dt).collect();
-        Ok(Prediction::new(times, mean, variance, &s.confidence))
+        Prediction::new(times, mean, variance, &s.confidence)
     }
 
     fn reset(&mut self) {

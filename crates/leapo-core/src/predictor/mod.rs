@@ -18,7 +18,7 @@ mod settings;
 pub use calibration::Calibration;
 pub use constant_velocity::{ConstantVelocityPredictor, ConstantVelocitySettings};
 pub use error::PredictorError;
-pub use observation_window::ObservationWindow;
+pub use observation_window::{MAX_ABS_POSITION, ObservationWindow};
 pub use obstacle_predictor::{MeanSource, ObstaclePredictor, PredictorStats};
 pub use prediction::Prediction;
 pub use predictor_trait::Predictor;

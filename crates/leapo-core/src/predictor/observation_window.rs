@@ -4,6 +4,10 @@ use nalgebra::Vector2;
 
 use super::PredictorError;
 
+/// The largest |x| or |y| of an observed position \[m\] (10⁹ m, far beyond any map): beyond it,
+/// displacements and their squares lose precision or overflow, and predictions would not be finite.
+pub const MAX_ABS_POSITION: f64 = 1e9;
+
 /// The obstacle's displacements since detection, capped at a window of the most recent ones.
 ///
 /// A displacement z_τ = p_{τ'} − p_τ is stored with the time τ of its start, rescaled to one
@@ -35,9 +39,18 @@ impl ObservationWindow {
     /// Adds an observation.
     ///
     /// # Errors
-    /// [`PredictorError::NonFinitePosition`], [`PredictorError::NonFiniteTime`] or
-    /// [`PredictorError::NonIncreasingTime`]; the window is unchanged then.
+    /// [`PredictorError::NonFinitePosition`], [`PredictorError::PositionOutOfRange`] (beyond
+    /// [`MAX_ABS_POSITION`]), [`PredictorError::NonFiniteTime`],
+    /// [`PredictorError::NonIncreasingTime`], [`PredictorError::UnrepresentableDisplacement`],
+    /// or [`PredictorError::InvalidSettings`] for a window made with a `dt` that is not finite
+    /// and > 0; the window is unchanged then.
     pub fn push(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(PredictorError::InvalidSettings {
+                field: "dt",
+                reason: format!("must be finite and > 0, got {}", self.dt),
+            });
+        }
         if !time.is_finite() {
             return Err(PredictorError::NonFiniteTime { time });
         }
@@ -47,13 +60,23 @@ impl ObservationWindow {
                 y: position.y,
             });
         }
+        if position.x.abs() > MAX_ABS_POSITION || position.y.abs() > MAX_ABS_POSITION {
+            return Err(PredictorError::PositionOutOfRange {
+                x: position.x,
+                y: position.y,
+                limit: MAX_ABS_POSITION,
+            });
+        }
         if let Some((t0, p0)) = self.last {
             if time <= t0 {
                 return Err(PredictorError::NonIncreasingTime { previous: t0, time });
             }
+            let displacement = (position - p0) * (self.dt / (time - t0));
+            if !(displacement.x.is_finite() && displacement.y.is_finite()) {
+                return Err(PredictorError::UnrepresentableDisplacement { previous: t0, time });
+            }
             self.times.push(t0);
-            self.displacements
-                .push((position - p0) * (self.dt / (time - t0)));
+            self.displacements.push(displacement);
             if self.times.len() > self.capacity {
                 self.times.remove(0);
                 self.displacements.remove(0);

@@ -281,21 +281,19 @@ impl Predictor for ObstaclePredictor {
         // A failed refit leaves no stale model behind: predict() reports the failure. The last
         // prediction's buffers are reused for the new one.
         self.fitted = None;
-        let mut prediction = self.current.take().unwrap_or_else(|| {
-            Prediction::new(
-                Vec::new(),
-                Vec::new(),
-                Vec::new(),
-                &self.settings.confidence,
-            )
-        });
+        let mut prediction = self.current.take().unwrap_or_else(Prediction::empty);
         let fitted = self.refit()?;
         self.model_prediction(&fitted, time, position, &mut prediction);
-        if let Some((pending, misses)) = &mut self.calibration {
+        if let Some((_, misses)) = &mut self.calibration {
             misses.floor(&mut prediction.variance);
-            pending.push(time, &prediction.mean);
         }
         prediction.inflate_variance(&self.settings.confidence);
+        // A degenerate fit must not hand out NaN (nor feed it to the calibration): no model
+        // until the next good observation.
+        prediction.check_finite()?;
+        if let Some((pending, _)) = &mut self.calibration {
+            pending.push(time, &prediction.mean);
+        }
         self.fitted = Some(fitted);
         self.current = Some(prediction);
         Ok(())

@@ -3,6 +3,8 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
+use super::PredictorError;
+
 /// How per-step displacement uncertainty accumulates into position uncertainty.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -22,14 +24,24 @@ impl Propagation {
     /// `velocity_mean` and `velocity_covariance` are the GP posterior of the latent velocity at
     /// the H future step times, `noise_variance` its noise σ², `dt` the step: one step's
     /// displacement is the velocity times `dt`.
+    ///
+    /// # Errors
+    /// [`PredictorError::CovarianceShape`] unless the covariance is H×H for a mean of length H.
     pub fn propagate_axis(
         &self,
         velocity_mean: &DVector<f64>,
         velocity_covariance: &DMatrix<f64>,
         noise_variance: f64,
         dt: f64,
-    ) -> (Vec<f64>, Vec<f64>) {
+    ) -> Result<(Vec<f64>, Vec<f64>), PredictorError> {
         let h = velocity_mean.len();
+        if velocity_covariance.shape() != (h, h) {
+            return Err(PredictorError::CovarianceShape {
+                expected: h,
+                rows: velocity_covariance.nrows(),
+                cols: velocity_covariance.ncols(),
+            });
+        }
         let mut mean = Vec::with_capacity(h);
         let mut variance = Vec::with_capacity(h);
         self.propagate_axis_with(
@@ -42,7 +54,7 @@ impl Propagation {
                 variance.push(v);
             },
         );
-        (mean, variance)
+        Ok((mean, variance))
     }
 
     /// [`Self::propagate_axis`] on slices (the covariance H×H, symmetric), handing step i's

@@ -176,10 +176,15 @@ impl BicycleModel {
     }
 
     /// The input clamped to the steering and acceleration bounds.
+    ///
+    /// Never panics: on a model that fails [`Self::validate`] (inverted or NaN bounds) each value
+    /// is taken to at least its lower and then to at most its upper bound, skipping a NaN bound.
     pub fn clamp_input(&self, input: &RobotInput) -> RobotInput {
+        // `f64::clamp` panics on inverted or NaN bounds; max/min ignore a NaN operand.
+        let project = |v: f64, lo: f64, hi: f64| v.max(lo).min(hi);
         RobotInput::new(
-            input.steer.clamp(-self.steer_max, self.steer_max),
-            input.accel.clamp(self.accel_min, self.accel_max),
+            project(input.steer, -self.steer_max, self.steer_max),
+            project(input.accel, self.accel_min, self.accel_max),
         )
     }
 

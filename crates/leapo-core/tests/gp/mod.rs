@@ -1,2 +1,3 @@
 mod hyperparameter_fit;
+mod no_panic;
 mod posterior;

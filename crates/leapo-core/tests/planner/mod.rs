@@ -44,3 +44,4 @@ pub fn within_bounds(cfg: &PlannerConfig, plan: &Plan, tol: f64) -> bool {
             .iter()
             .all(|s| s.v >= cfg.model.v_min - tol && s.v <= cfg.model.v_max + tol)
 }
+mod no_panic;

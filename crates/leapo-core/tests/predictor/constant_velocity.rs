@@ -7,8 +7,8 @@ fn extrapolates_the_last_displacement() {
     p.observe(0.0, Vector2::new(1.0, 1.0)).unwrap();
     p.observe(0.1, Vector2::new(1.5, 0.8)).unwrap();
     let pred = p.predict().unwrap();
-    assert!((pred.mean[0] - Vector2::new(2.0, 0.6)).norm() < 1e-12);
-    assert!((pred.mean[7] - Vector2::new(5.5, -0.8)).norm() < 1e-12);
+    assert!((pred.mean()[0] - Vector2::new(2.0, 0.6)).norm() < 1e-12);
+    assert!((pred.mean()[7] - Vector2::new(5.5, -0.8)).norm() < 1e-12);
 }
 
 #[test]
@@ -24,7 +24,7 @@ fn variance_is_learned_from_its_own_misses() {
     .unwrap();
     let before = {
         p.observe(0.0, Vector2::zeros()).unwrap();
-        p.predict().unwrap().variance[0].x
+        p.predict().unwrap().variance()[0].x
     };
     for k in 1..40 {
         let t = k as f64 * dt;
@@ -34,11 +34,11 @@ fn variance_is_learned_from_its_own_misses() {
     for i in 1..=8 {
         let miss = 0.5 * a * dt * dt * (i * (i + 1)) as f64;
         assert!(
-            (pred.variance[i - 1].x - miss * miss).abs() < 1e-9,
+            (pred.variance()[i - 1].x - miss * miss).abs() < 1e-9,
             "step {i}: {}",
-            pred.variance[i - 1].x
+            pred.variance()[i - 1].x
         );
-        assert!(pred.variance[i - 1].y.abs() < 1e-18);
+        assert!(pred.variance()[i - 1].y.abs() < 1e-18);
     }
     // Before any miss it uses the prior, (2 m/s · τ)² at step 1.
     assert!((before - 0.04).abs() < 1e-12);
@@ -53,8 +53,8 @@ fn a_standing_target_keeps_a_minimum_box() {
     let pred = p.predict().unwrap();
     for i in 1..=8 {
         let floor = (0.01 * i as f64).powi(2);
-        assert!((pred.variance[i - 1].x - floor).abs() < 1e-15, "step {i}");
-        assert!(pred.half_widths[i - 1].y > 0.0);
+        assert!((pred.variance()[i - 1].x - floor).abs() < 1e-15, "step {i}");
+        assert!(pred.half_widths()[i - 1].y > 0.0);
     }
 }
 

@@ -39,12 +39,12 @@ fn one_observation_predicts_standing_still_with_growing_boxes() {
     assert_eq!(pred.len(), 8);
     assert_eq!(p.stats().unwrap().mean_source, MeanSource::Prior);
     for i in 0..8 {
-        assert_eq!(pred.mean[i], circle(0));
-        assert!((pred.times[i] - 0.1 * (i + 1) as f64).abs() < 1e-12);
+        assert_eq!(pred.mean()[i], circle(0));
+        assert!((pred.times()[i] - 0.1 * (i + 1) as f64).abs() < 1e-12);
     }
     for i in 1..8 {
-        assert!(pred.variance[i].x > pred.variance[i - 1].x);
-        assert!(pred.half_widths[i].y > pred.half_widths[i - 1].y);
+        assert!(pred.variance()[i].x > pred.variance()[i - 1].x);
+        assert!(pred.half_widths()[i].y > pred.half_widths()[i - 1].y);
     }
 }
 
@@ -91,9 +91,9 @@ fn constant_mean_extrapolates_a_straight_line() {
     for i in 0..8 {
         let expected = Vector2::new(3.0, 4.0) + v * 0.1 * (19 + i + 1) as f64;
         assert!(
-            (pred.mean[i] - expected).norm() < 1e-6,
+            (pred.mean()[i] - expected).norm() < 1e-6,
             "step {i}: {} vs {expected}",
-            pred.mean[i]
+            pred.mean()[i]
         );
     }
 }
@@ -136,10 +136,10 @@ fn the_same_data_gives_the_same_prediction() {
     let b = fed(PredictorSettings::default(), 30).predict().unwrap();
     assert_eq!(a, b);
     assert!(
-        a.mean
+        a.mean()
             .iter()
-            .chain(&a.variance)
-            .chain(&a.half_widths)
+            .chain(a.variance())
+            .chain(a.half_widths())
             .all(|v| v.iter().all(|c| c.is_finite()))
     );
 }

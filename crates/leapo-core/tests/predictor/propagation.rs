@@ -14,8 +14,8 @@ proptest! {
     fn joint_is_the_variance_of_the_sum(h in 1usize..12, seed in 0u64..500, noise in 0.0f64..2.0, dt in 0.01f64..1.0) {
         let c = random_covariance(h, seed);
         let m = DVector::from_fn(h, |i, _| i as f64 - 2.0);
-        let (mean, var) = Propagation::Joint.propagate_axis(&m, &c, noise, dt);
-        let (mean_ind, var_ind) = Propagation::Independent.propagate_axis(&m, &c, noise, dt);
+        let (mean, var) = Propagation::Joint.propagate_axis(&m, &c, noise, dt).unwrap();
+        let (mean_ind, var_ind) = Propagation::Independent.propagate_axis(&m, &c, noise, dt).unwrap();
         prop_assert_eq!(&mean, &mean_ind);
         for i in 0..h {
             let block = c.view((0, 0), (i + 1, i + 1));
@@ -34,8 +34,10 @@ proptest! {
 fn positively_correlated_steps_widen_the_joint_variance() {
     let c = DMatrix::from_element(4, 4, 1.0);
     let m = DVector::zeros(4);
-    let (_, joint) = Propagation::Joint.propagate_axis(&m, &c, 0.0, 1.0);
-    let (_, independent) = Propagation::Independent.propagate_axis(&m, &c, 0.0, 1.0);
+    let (_, joint) = Propagation::Joint.propagate_axis(&m, &c, 0.0, 1.0).unwrap();
+    let (_, independent) = Propagation::Independent
+        .propagate_axis(&m, &c, 0.0, 1.0)
+        .unwrap();
     assert_eq!(joint, vec![1.0, 4.0, 9.0, 16.0]);
     assert_eq!(independent, vec![1.0, 2.0, 3.0, 4.0]);
 }

@@ -1,2 +1,3 @@
 mod bicycle;
+mod no_panic;
 mod shape;

@@ -303,8 +303,8 @@ fn predictions(stamp: Time, step: &StepRecord) -> SceneUpdate {
             continue;
         };
         let mut e = SceneEntity::new(stamp, WORLD_FRAME, id);
-        let h = p.mean.len().max(1) as f64;
-        for (i, (m, d)) in p.mean.iter().zip(&p.half_widths).enumerate() {
+        let h = p.mean().len().max(1) as f64;
+        for (i, (m, d)) in p.mean().iter().zip(p.half_widths()).enumerate() {
             let fade = 1.0 - i as f64 / h;
             e.cubes.push(CubePrimitive {
                 pose: pose(m.x, m.y, 0.01 * (i + 1) as f64, 0.0),
@@ -313,7 +313,7 @@ fn predictions(stamp: Time, step: &StepRecord) -> SceneUpdate {
             });
         }
         let centres = std::iter::once(&o.truth)
-            .chain(&p.mean)
+            .chain(p.mean())
             .map(|m| v3(m.x, m.y, SLAB))
             .collect();
         e.lines.push(line(

@@ -41,13 +41,13 @@ impl ScenarioPlotData {
             }
             for (j, o) in s.obstacles.iter().enumerate() {
                 let Some(p) = &o.prediction else { continue };
-                for (i, mean) in p.mean.iter().enumerate().take(h) {
+                for (i, mean) in p.mean().iter().enumerate().take(h) {
                     let Some(future) = steps.get(k + i + 1).and_then(|f| f.obstacles.get(j)) else {
                         break;
                     };
                     self.squared_error[i] += (future.truth - mean).norm_squared();
                     self.count[i] += 1;
-                    if p.box_contains(i + 1, &future.truth) {
+                    if p.box_contains(i + 1, &future.truth) == Some(true) {
                         self.covered[i] += 1;
                     }
                 }

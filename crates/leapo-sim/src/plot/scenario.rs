@@ -131,7 +131,7 @@ fn bounds(record: &RunRecord, shape: &RobotShape, highlights: &[usize]) -> (f64,
         };
         for o in &s.obstacles {
             let Some(p) = &o.prediction else { continue };
-            for (m, d) in p.mean.iter().zip(&p.half_widths) {
+            for (m, d) in p.mean().iter().zip(p.half_widths()) {
                 add(m.x - d.x - o.radius, m.y - d.y - o.radius);
                 add(m.x + d.x + o.radius, m.y + d.y + o.radius);
             }
@@ -300,9 +300,9 @@ fn draw<'a>(
         for o in &s.obstacles {
             let Some(p) = &o.prediction else { continue };
             let boxes = p
-                .mean
+                .mean()
                 .iter()
-                .zip(&p.half_widths)
+                .zip(p.half_widths())
                 .enumerate()
                 .map(|(i, (m, d))| {
                     let (wx, wy) = (d.x + o.radius, d.y + o.radius);
@@ -318,7 +318,7 @@ fn draw<'a>(
                     Rectangle::new([(x, y - 5), (x + 20, y + 5)], PREDICTION.mix(0.4).filled())
                 });
             }
-            chart.draw_series(p.mean.iter().zip(&p.half_widths).map(|(m, d)| {
+            chart.draw_series(p.mean().iter().zip(p.half_widths()).map(|(m, d)| {
                 let (wx, wy) = (d.x + o.radius, d.y + o.radius);
                 Rectangle::new(
                     [(m.x - wx, m.y + wy), (m.x + wx, m.y - wy)],
@@ -326,7 +326,7 @@ fn draw<'a>(
                 )
             }))?;
             let centres: Vec<(f64, f64)> = std::iter::once(&o.truth)
-                .chain(&p.mean)
+                .chain(p.mean())
                 .map(|m| (m.x, m.y))
                 .collect();
             chart.draw_series(std::iter::once(PathElement::new(

@@ -85,12 +85,12 @@ fn evaluate_seed(
             let future: &[Vector2<f64>] = &track[k + 1..=k + h];
             let squared: f64 = future
                 .iter()
-                .zip(&prediction.mean)
+                .zip(prediction.mean())
                 .map(|(p, m)| (p - m).norm_squared())
                 .sum();
             scores.rmse_by_time[k].push((squared / h as f64).sqrt());
             for (i, p) in future.iter().enumerate() {
-                if prediction.box_contains(i + 1, p) {
+                if prediction.box_contains(i + 1, p) == Some(true) {
                     scores.inside_by_step[i] += 1;
                 }
             }

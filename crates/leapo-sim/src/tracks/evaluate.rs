@@ -45,19 +45,19 @@ fn record(track: &Track, end: usize, prediction: &Prediction, predict_us: f64) -
         frame: track.frames[end],
         errors: future
             .iter()
-            .zip(&prediction.mean)
+            .zip(prediction.mean())
             .map(|(p, m)| p - m)
             .collect(),
         displacement: prediction
-            .mean
+            .mean()
             .iter()
             .map(|m| m - track.positions[end])
             .collect(),
-        variance: prediction.variance.clone(),
+        variance: prediction.variance().to_vec(),
         inside: future
             .iter()
             .enumerate()
-            .map(|(i, p)| prediction.box_contains(i + 1, p))
+            .map(|(i, p)| prediction.box_contains(i + 1, p) == Some(true))
             .collect(),
         predict_us,
     }
