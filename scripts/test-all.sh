@@ -25,7 +25,8 @@ cargo build --release -p leapo-sim -j "$jobs"
 echo "== python: build and install leapo into .venv-test"
 python3 -m venv .venv-test
 py=.venv-test/bin/python
-"$py" -m pip install --quiet --disable-pip-version-check pytest numpy mypy mcap jsonschema
+# distributed: the Dask LocalCluster of the leapo.batch cluster test (tests/test_batch.py)
+"$py" -m pip install --quiet --disable-pip-version-check pytest numpy mypy mcap jsonschema distributed
 CARGO_BUILD_JOBS="$jobs" "$py" -m pip install --quiet --disable-pip-version-check ./crates/leapo-py
 echo "== pytest (includes the stub check, python -m mypy.stubtest leapo)"
 "$py" -m pytest crates/leapo-py/tests -q -rs

@@ -1,6 +1,7 @@
 //! Python bindings of leapo: thin wrappers that convert arguments, release the GIL around the
 //! work, and turn every Rust error into a Python exception of `leapo._errors`.
 
+mod batch_py;
 mod convert;
 mod errors;
 mod planner_py;
@@ -22,5 +23,8 @@ fn _leapo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sim_py::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sim_py::scenarios, m)?)?;
     m.add_function(wrap_pyfunction!(sim_py::predict_eval, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_py::scenario_dict, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_py::run_outcome, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_py::summarise, m)?)?;
     Ok(())
 }

@@ -26,7 +26,7 @@ use crate::{
 
 /// A scenario from a built-in name, a path to a TOML file (str ending in `.toml`, or any
 /// `os.PathLike`) or a mapping with the TOML file's fields.
-fn scenario_from(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Scenario> {
+pub(crate) fn scenario_from(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Scenario> {
     if let Ok(name) = scenario.cast::<PyString>() {
         return Scenario::load(&name.extract::<String>()?).map_err(|e| sim_error(py, e.into()));
     }
@@ -225,6 +225,11 @@ pub struct SimulationResultPy {
 }
 
 impl SimulationResultPy {
+    /// The run's record.
+    pub(crate) fn record(&self) -> &RunRecord {
+        &self.record
+    }
+
     fn steps(&self) -> usize {
         self.record.steps.len()
     }

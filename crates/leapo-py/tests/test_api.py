@@ -11,7 +11,7 @@ import leapo
 PUBLIC = {
     "InvalidInputError", "LeapoError", "SolverError",
     "Obstacle", "ObstaclePredictor", "Plan", "Planner", "Prediction", "SimulationResult",
-    "predict_eval", "scenarios", "simulate", "__version__",
+    "batch", "predict_eval", "scenarios", "simulate", "__version__",
 }
 
 

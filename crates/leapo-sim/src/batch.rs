@@ -62,18 +62,59 @@ pub struct BatchReport {
     pub scenarios: BTreeMap<String, ScenarioSummary>,
 }
 
-/// What one run contributes to a summary.
-struct RunOutcome {
-    seed: u64,
-    collided: bool,
-    min_clearance: f64,
-    tracking_error_mean: f64,
-    detour: f64,
-    plan_ms: Vec<f64>,
-    iterations: usize,
-    statuses: BTreeMap<String, usize>,
-    fallbacks: usize,
-    recoveries: usize,
+/// What one run contributes to its scenario's summary: plain data, so that runs made anywhere
+/// (threads, processes, other machines) can be summarised together with [`ScenarioSummary::of`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunOutcome {
+    /// The run's seed.
+    pub seed: u64,
+    /// Whether the robot collided at any step.
+    pub collided: bool,
+    /// Smallest exact clearance over the run \[m\]; ∞ without obstacles (JSON `null`).
+    #[serde(deserialize_with = "infinite_if_null")]
+    pub min_clearance: f64,
+    /// The run's mean tracking error \[m\].
+    pub tracking_error_mean: f64,
+    /// Path length minus straight distance \[m\].
+    pub detour: f64,
+    /// Planner wall time of each period \[ms\].
+    pub plan_ms: Vec<f64>,
+    /// SCP iterations summed over the periods.
+    pub iterations: usize,
+    /// Periods per plan status name.
+    pub statuses: BTreeMap<String, usize>,
+    /// Periods whose plan was a fallback.
+    pub fallbacks: usize,
+    /// Periods in which the loop's recovery mode chose the input.
+    pub recoveries: usize,
+}
+
+/// JSON has no ∞: serde_json writes it as `null`, so `null` reads back as ∞.
+fn infinite_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
+}
+
+impl RunOutcome {
+    /// What `record` contributes.
+    pub fn of(record: &RunRecord) -> Self {
+        let plans = record.steps.iter().filter_map(|s| s.plan.as_ref());
+        let m = &record.metrics;
+        Self {
+            seed: record.seed,
+            collided: m.collided(),
+            min_clearance: m.min_clearance,
+            tracking_error_mean: m.tracking_error_mean,
+            detour: m.detour,
+            plan_ms: plans
+                .clone()
+                .map(|p| p.solve_time.as_secs_f64() * 1e3)
+                .collect(),
+            iterations: plans.map(|p| p.iterations).sum(),
+            statuses: m.statuses.clone(),
+            fallbacks: m.fallbacks,
+            recoveries: m.recoveries,
+        }
+    }
 }
 
 fn run_one(
@@ -84,58 +125,46 @@ fn run_one(
 ) -> Result<RunOutcome, SimError> {
     let record = run_closed_loop(scenario, &config.with_seed(seed))?;
     on_record(&record);
-    let plans = record.steps.iter().filter_map(|s| s.plan.as_ref());
-    let m = &record.metrics;
-    Ok(RunOutcome {
-        seed,
-        collided: m.collided(),
-        min_clearance: m.min_clearance,
-        tracking_error_mean: m.tracking_error_mean,
-        detour: m.detour,
-        plan_ms: plans
-            .clone()
-            .map(|p| p.solve_time.as_secs_f64() * 1e3)
-            .collect(),
-        iterations: plans.map(|p| p.iterations).sum(),
-        statuses: m.statuses.clone(),
-        fallbacks: m.fallbacks,
-        recoveries: m.recoveries,
-    })
+    Ok(RunOutcome::of(&record))
 }
 
-fn summarise(outcomes: &[RunOutcome]) -> ScenarioSummary {
-    let n = outcomes.len().max(1) as f64;
-    let mut statuses = BTreeMap::new();
-    for o in outcomes {
-        for (k, v) in &o.statuses {
-            *statuses.entry(k.clone()).or_insert(0) += v;
+impl ScenarioSummary {
+    /// The summary of `outcomes` (one scenario's runs, in seed order for `collision_seeds`):
+    /// what `leapo-sim batch --json` prints for the scenario.
+    pub fn of(outcomes: &[RunOutcome]) -> Self {
+        let n = outcomes.len().max(1) as f64;
+        let mut statuses = BTreeMap::new();
+        for o in outcomes {
+            for (k, v) in &o.statuses {
+                *statuses.entry(k.clone()).or_insert(0) += v;
+            }
         }
-    }
-    let periods: usize = outcomes.iter().map(|o| o.plan_ms.len()).sum();
-    let iterations: usize = outcomes.iter().map(|o| o.iterations).sum();
-    ScenarioSummary {
-        runs: outcomes.len(),
-        collision_runs: outcomes.iter().filter(|o| o.collided).count(),
-        collision_seeds: outcomes
-            .iter()
-            .filter(|o| o.collided)
-            .map(|o| o.seed)
-            .collect(),
-        min_clearance: outcomes
-            .iter()
-            .map(|o| o.min_clearance)
-            .fold(f64::INFINITY, f64::min),
-        tracking_error_mean: outcomes.iter().map(|o| o.tracking_error_mean).sum::<f64>() / n,
-        tracking_error_max: outcomes
-            .iter()
-            .map(|o| o.tracking_error_mean)
-            .fold(0.0, f64::max),
-        detour_mean: outcomes.iter().map(|o| o.detour).sum::<f64>() / n,
-        plan_ms: Percentiles::of(outcomes.iter().flat_map(|o| o.plan_ms.clone()).collect()),
-        scp_iterations_mean: iterations as f64 / periods.max(1) as f64,
-        statuses,
-        fallbacks: outcomes.iter().map(|o| o.fallbacks).sum(),
-        recoveries: outcomes.iter().map(|o| o.recoveries).sum(),
+        let periods: usize = outcomes.iter().map(|o| o.plan_ms.len()).sum();
+        let iterations: usize = outcomes.iter().map(|o| o.iterations).sum();
+        Self {
+            runs: outcomes.len(),
+            collision_runs: outcomes.iter().filter(|o| o.collided).count(),
+            collision_seeds: outcomes
+                .iter()
+                .filter(|o| o.collided)
+                .map(|o| o.seed)
+                .collect(),
+            min_clearance: outcomes
+                .iter()
+                .map(|o| o.min_clearance)
+                .fold(f64::INFINITY, f64::min),
+            tracking_error_mean: outcomes.iter().map(|o| o.tracking_error_mean).sum::<f64>() / n,
+            tracking_error_max: outcomes
+                .iter()
+                .map(|o| o.tracking_error_mean)
+                .fold(0.0, f64::max),
+            detour_mean: outcomes.iter().map(|o| o.detour).sum::<f64>() / n,
+            plan_ms: Percentiles::of(outcomes.iter().flat_map(|o| o.plan_ms.clone()).collect()),
+            scp_iterations_mean: iterations as f64 / periods.max(1) as f64,
+            statuses,
+            fallbacks: outcomes.iter().map(|o| o.fallbacks).sum(),
+            recoveries: outcomes.iter().map(|o| o.recoveries).sum(),
+        }
     }
 }
 
@@ -227,7 +256,7 @@ pub fn run_batch_observed(
         scenarios: scenarios
             .iter()
             .zip(&per_scenario)
-            .map(|(s, o)| (s.name.clone(), summarise(o)))
+            .map(|(s, o)| (s.name.clone(), ScenarioSummary::of(o)))
             .collect(),
     })
 }

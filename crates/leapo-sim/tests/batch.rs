@@ -2,8 +2,8 @@ use std::{process::Command, sync::atomic::AtomicUsize};
 
 use leapo_sim::{
     PredictorKind,
-    batch::run_batch,
-    closed_loop::{LoopConfig, PlannerPreset},
+    batch::{RunOutcome, ScenarioSummary, run_batch},
+    closed_loop::{LoopConfig, PlannerPreset, run_closed_loop},
     scenario::Scenario,
 };
 use serde_json::Value;
@@ -89,4 +89,49 @@ fn zero_seeds_is_an_error_not_an_empty_report() {
         .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--seeds"));
+}
+
+fn without_plan_ms(mut v: Value) -> Value {
+    v.as_object_mut().unwrap().remove("plan_ms");
+    v
+}
+
+#[test]
+fn outcomes_sent_as_json_summarise_as_the_batch_does() {
+    // What `leapo.batch` does: each run elsewhere, its outcome as JSON, the summary here.
+    let scenario = Scenario::builtin("head_on").unwrap();
+    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
+    let outcomes: Vec<RunOutcome> = (0..3)
+        .map(|seed| {
+            let record = run_closed_loop(&scenario, &config.with_seed(seed)).unwrap();
+            let json = serde_json::to_string(&RunOutcome::of(&record)).unwrap();
+            serde_json::from_str(&json).unwrap()
+        })
+        .collect();
+    assert_eq!(
+        outcomes.iter().map(|o| o.seed).collect::<Vec<_>>(),
+        [0, 1, 2]
+    );
+    let report = run_batch(std::slice::from_ref(&scenario), &config, 3, 2, &|| {}).unwrap();
+    let summary = ScenarioSummary::of(&outcomes);
+    assert_eq!(summary.runs, 3);
+    assert_eq!(
+        without_plan_ms(serde_json::to_value(&summary).unwrap()),
+        without_plan_ms(serde_json::to_value(&report.scenarios["head_on"]).unwrap())
+    );
+}
+
+#[test]
+fn an_infinite_clearance_survives_json() {
+    // Without obstacles the clearance is ∞, which JSON writes as null.
+    let mut scenario = Scenario::builtin("circle").unwrap();
+    scenario.obstacles.clear();
+    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
+    let outcome = RunOutcome::of(&run_closed_loop(&scenario, &config).unwrap());
+    assert_eq!(outcome.min_clearance, f64::INFINITY);
+    let json = serde_json::to_value(&outcome).unwrap();
+    assert!(json["min_clearance"].is_null());
+    let back: RunOutcome = serde_json::from_value(json).unwrap();
+    assert_eq!(back, outcome);
+    assert_eq!(ScenarioSummary::of(&[back]).min_clearance, f64::INFINITY);
 }

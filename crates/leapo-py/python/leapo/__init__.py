@@ -3,6 +3,7 @@
 The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with numpy arrays.
 """
 
+from ._batch import batch
 from ._errors import InvalidInputError, LeapoError, SolverError
 from ._leapo import (
     Obstacle,
@@ -28,6 +29,7 @@ __all__ = [
     "SimulationResult",
     "SolverError",
     "__version__",
+    "batch",
     "predict_eval",
     "scenarios",
     "simulate",

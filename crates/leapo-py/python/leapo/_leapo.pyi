@@ -16,6 +16,9 @@ __all__ = [
     "simulate",
     "scenarios",
     "predict_eval",
+    "scenario_dict",
+    "run_outcome",
+    "summarise",
 ]
 
 __version__: str
@@ -226,3 +229,13 @@ def predict_eval(
 ) -> dict[str, Any]:
     """Prediction accuracy and calibration over seeds 0..seeds with the robot on its
     reference: the object ``leapo-sim predict-eval --json`` prints, as a dict (GIL released)."""
+
+# The Rust side of ``leapo.batch`` (``leapo/_batch.py``); plain dicts in and out.
+def scenario_dict(scenario: _Scenario) -> dict[str, Any]:
+    """``scenario`` read and validated, as the dict of its fields."""
+
+def run_outcome(result: SimulationResult) -> dict[str, Any]:
+    """What the run ``result`` contributes to its scenario's summary."""
+
+def summarise(outcomes: list[dict[str, Any]]) -> dict[str, Any]:
+    """The summary of one scenario's run outcomes: what ``leapo-sim batch --json`` prints."""
