@@ -5,9 +5,10 @@ use nalgebra::Vector2;
 
 use super::adam::Adam;
 use super::error::GruError;
-use super::network::{BpttWorkspace, GruNetwork, StepState};
 use super::representation::Encoding;
 use super::settings::GruSettings;
+use super::step_state::StepState;
+use super::{BpttWorkspace, GruNetwork};
 
 /// Weight α of the current window in the scale update s ← s + α (s_window − s):
 /// slow, so the meaning of the network's normalised units drifts little
