@@ -1,11 +1,13 @@
-//! The GP conditioned on its data at one hyperparameter point, in buffers that are reused from one
-//! evaluation to the next: a fit evaluates many points, and once the buffers have grown to the data
-//! size nothing is allocated.
+//! The GP conditioned on its data at one hyperparameter point (the factor, residual, NLL and its
+//! gradient), in buffers that are reused from one evaluation to the next: a fit evaluates many
+//! points, and once the buffers have grown to the data size nothing is allocated.
 //!
 //! Matrices are n×n with stride n in flat `f64` slices, oriented so that every inner loop is a
 //! contiguous dot product or axpy: K_tt and ∂K_tt/∂log ℓ are full, L (the Cholesky factor) is
-//! stored row by row, L⁻¹ and K⁻¹ column by column (lower triangles only).
+//! stored row by row, L⁻¹ and K⁻¹ column by column (lower triangles only); the dense linear algebra
+//! on them is in `dense_cholesky.rs`.
 
+use super::dense_cholesky::{cholesky_rows, cholesky_solve, invert_factor, restride_lower};
 use super::{GpError, GpHyperparameters, PriorMean};
 use crate::dot_product::dot;
 
@@ -74,28 +76,6 @@ pub(crate) struct Conditioning {
     lag_weighted: [Vec<f64>; 2],
     fitted_mean: FittedMean,
     nll: f64,
-}
-
-/// Solves L y = b in place, L lower triangular stored by rows with stride `b.len()`.
-pub(crate) fn forward_solve(lower: &[f64], b: &mut [f64]) {
-    let n = b.len();
-    for i in 0..n {
-        let row = &lower[i * n..i * n + i];
-        b[i] = (b[i] - dot(row, &b[..i])) / lower[i * n + i];
-    }
-}
-
-/// Solves Lᵀ x = b in place (L as in [`forward_solve`]), row by row of L as axpys.
-fn backward_solve(lower: &[f64], b: &mut [f64]) {
-    let n = b.len();
-    for i in (0..n).rev() {
-        let row = &lower[i * n..i * n + i];
-        let xi = b[i] / lower[i * n + i];
-        b[i] = xi;
-        for (bk, &lik) in b[..i].iter_mut().zip(row) {
-            *bk -= lik * xi;
-        }
-    }
 }
 
 /// Whether `times` is uniform, and its step if so (0 for fewer than two points).
@@ -194,7 +174,7 @@ impl Conditioning {
         self.has_inverse = false;
         self.kernel_matrices(times, h, key.step);
         if shared_rows > 0 {
-            self.restride_lower(shared_rows, key.n);
+            restride_lower(&mut self.lower, shared_rows, key.n);
             if self.cholesky_rows(key.n, shared_rows, h.noise_variance) {
                 self.key = Some(key);
                 return Ok(());
@@ -203,15 +183,6 @@ impl Conditioning {
         self.cholesky_with_jitter(key.n, h.noise_variance)?;
         self.key = Some(key);
         Ok(())
-    }
-
-    /// Moves the `rows` rows of L from stride `rows` to stride `n` (> `rows`).
-    fn restride_lower(&mut self, rows: usize, n: usize) {
-        self.lower.resize(n * n, 0.0);
-        // Backwards, so that no row is overwritten before it has moved.
-        for i in (0..rows).rev() {
-            self.lower.copy_within(i * rows..i * rows + i + 1, i * n);
-        }
     }
 
     /// K_tt and ∂K_tt/∂log ℓ; on a uniform grid each lag's value is computed once.
@@ -240,12 +211,31 @@ impl Conditioning {
         }
     }
 
+    /// [`cholesky_rows`] of rows `from`.. into `lower`, keeping ½ log det; false when a pivot
+    /// is not positive.
+    fn cholesky_rows(&mut self, n: usize, from: usize, diagonal: f64) -> bool {
+        match cholesky_rows(
+            &mut self.lower,
+            &self.kernel,
+            n,
+            from,
+            diagonal,
+            self.log_det_half,
+        ) {
+            Some(log_det_half) => {
+                self.log_det_half = log_det_half;
+                true
+            }
+            None => false,
+        }
+    }
+
     /// Cholesky of K_tt + σ²I, adding diagonal jitter (1e-10 to 1e-4 of the mean diagonal) when
     /// needed.
     fn cholesky_with_jitter(&mut self, n: usize, noise_variance: f64) -> Result<(), GpError> {
         self.lower.resize(n * n, 0.0);
         self.jitter = 0.0;
-        if self.cholesky(n, noise_variance) {
+        if self.cholesky_rows(n, 0, noise_variance) {
             return Ok(());
         }
         let trace: f64 = (0..n)
@@ -255,7 +245,7 @@ impl Conditioning {
         let mut jitter = 1e-10 * scale;
         while jitter <= 1e-4 * scale {
             self.jitter = jitter;
-            if self.cholesky(n, noise_variance + jitter) {
+            if self.cholesky_rows(n, 0, noise_variance + jitter) {
                 return Ok(());
             }
             jitter *= 100.0;
@@ -264,47 +254,6 @@ impl Conditioning {
             n,
             jitter: jitter / 100.0,
         })
-    }
-
-    /// Cholesky factor of `kernel` + `diagonal` I into `lower` (by rows); false when a pivot is
-    /// not positive. Entry (i, j) is (k_ij − L_i,<j · L_j,<j) / L_jj, one contiguous dot product
-    /// of two rows; the entries are computed column by column, so that the dot products and
-    /// divisions of one column are independent of each other (row by row, each entry would wait
-    /// for the division before it).
-    fn cholesky(&mut self, n: usize, diagonal: f64) -> bool {
-        self.cholesky_rows(n, 0, diagonal)
-    }
-
-    /// [`Self::cholesky`] of rows `from`.., rows before it being already in place (each row
-    /// depends only on the rows above it).
-    fn cholesky_rows(&mut self, n: usize, from: usize, diagonal: f64) -> bool {
-        let mut log_det_half = if from == 0 { 0.0 } else { self.log_det_half };
-        for j in 0..n {
-            let (head, tail) = self.lower.split_at_mut((j + 1) * n);
-            let row_j = &mut head[j * n..j * n + j + 1];
-            if j >= from {
-                let pivot = self.kernel[j * n + j] + diagonal - dot(&row_j[..j], &row_j[..j]);
-                if !(pivot > 0.0 && pivot.is_finite()) {
-                    return false;
-                }
-                row_j[j] = pivot.sqrt();
-                log_det_half += row_j[j].ln();
-            }
-            let row_j = &*row_j;
-            for i in (j + 1).max(from)..n {
-                let row_i = &mut tail[(i - j - 1) * n..(i - j - 1) * n + j + 1];
-                let s = self.kernel[i * n + j] - dot(&row_i[..j], &row_j[..j]);
-                row_i[j] = s / row_j[j];
-            }
-        }
-        self.log_det_half = log_det_half;
-        true
-    }
-
-    /// Solves K x = b in place with the factor.
-    fn solve(lower: &[f64], b: &mut [f64]) {
-        forward_solve(lower, b);
-        backward_solve(lower, b);
     }
 
     /// The fitted mean, the residual r, α = K⁻¹r and the NLL, given the factor.
@@ -319,12 +268,12 @@ impl Conditioning {
                 let origin = times[n - 1];
                 k_inv_ones.clear();
                 k_inv_ones.resize(n, 1.0);
-                Self::solve(&self.lower, k_inv_ones);
+                cholesky_solve(&self.lower, k_inv_ones);
                 s.clear();
                 s.extend(times.iter().map(|t| t - origin));
                 k_inv_s.clear();
                 k_inv_s.extend_from_slice(s);
-                Self::solve(&self.lower, k_inv_s);
+                cholesky_solve(&self.lower, k_inv_s);
                 let (m11, m12, m22) = (
                     k_inv_ones.iter().sum::<f64>(),
                     k_inv_s.iter().sum::<f64>(),
@@ -349,7 +298,7 @@ impl Conditioning {
             PriorMean::FittedConstant | PriorMean::FittedLinear => {
                 k_inv_ones.clear();
                 k_inv_ones.resize(n, 1.0);
-                Self::solve(&self.lower, k_inv_ones);
+                cholesky_solve(&self.lower, k_inv_ones);
                 FittedMean {
                     intercept: dot(k_inv_ones, targets) / k_inv_ones.iter().sum::<f64>(),
                     ..FittedMean::default()
@@ -370,7 +319,7 @@ impl Conditioning {
         }
         self.alpha.clear();
         self.alpha.extend_from_slice(&self.residual);
-        Self::solve(&self.lower, &mut self.alpha);
+        cholesky_solve(&self.lower, &mut self.alpha);
         self.nll =
             0.5 * dot(&self.residual, &self.alpha) + self.log_det_half + 0.5 * n as f64 * LN_2PI;
     }
@@ -401,7 +350,7 @@ impl Conditioning {
         if n > 0 {
             x[0] = 1.0;
         }
-        Self::solve(&self.lower, x);
+        cholesky_solve(&self.lower, x);
         b.clear();
         b.extend((0..n).map(|q| if q == 0 { 0.0 } else { x[n - q] }));
         // Σ_q (n − m − q) v_q v_{q+m} = (n − m) Σ_q v_q v_{q+m} − Σ_q (q v_q) v_{q+m}: two
@@ -439,7 +388,8 @@ impl Conditioning {
         };
         let n = key.n;
         if !self.has_inverse {
-            self.invert(n);
+            invert_factor(&self.lower, n, &mut self.l_inverse, &mut self.k_inverse);
+            self.has_inverse = true;
         }
         let alpha = &self.alpha;
         let mut gradient = [0.0; 3];
@@ -459,29 +409,6 @@ impl Conditioning {
             gradient[2] += 0.5 * key.hyperparameters.noise_variance * w(0);
         }
         gradient
-    }
-
-    /// L⁻¹ by columns (forward substitution of each unit vector), then K⁻¹'s lower triangle by
-    /// columns: K⁻¹_ij = Σ_{k ≥ i} L⁻¹_ki L⁻¹_kj for i ≥ j, one contiguous dot product each.
-    fn invert(&mut self, n: usize) {
-        self.l_inverse.resize(n * n, 0.0);
-        self.k_inverse.resize(n * n, 0.0);
-        for j in 0..n {
-            let column = &mut self.l_inverse[j * n..(j + 1) * n];
-            column[j] = 1.0 / self.lower[j * n + j];
-            for i in j + 1..n {
-                let row = &self.lower[i * n + j..i * n + i];
-                column[i] = -dot(row, &column[j..i]) / self.lower[i * n + i];
-            }
-        }
-        for j in 0..n {
-            let column_j = &self.l_inverse[j * n..(j + 1) * n];
-            for i in j..n {
-                let column_i = &self.l_inverse[i * n..(i + 1) * n];
-                self.k_inverse[j * n + i] = dot(&column_i[i..], &column_j[i..]);
-            }
-        }
-        self.has_inverse = true;
     }
 }
 

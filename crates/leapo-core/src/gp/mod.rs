@@ -5,6 +5,7 @@
 //! K = K_tt + σ²I (the paper's (10), with its signs corrected), in log space within bounds.
 
 mod conditioning;
+mod dense_cholesky;
 mod error;
 mod hyperparameter_fit;
 mod hyperparameters;

@@ -4,7 +4,8 @@ use nalgebra::{DMatrix, DVector};
 
 use super::{
     GpError, GpHyperparameters,
-    conditioning::{Conditioning, FittedMean, forward_solve},
+    conditioning::{Conditioning, FittedMean},
+    dense_cholesky::forward_solve,
 };
 use crate::dot_product::dot;
 
