@@ -1,8 +1,9 @@
 //! The buffers of backpropagation through time, reused from one training epoch to the next.
 
-/// Reusable buffers for [`GruNetwork::loss_and_gradient_in`], so that a
-/// training epoch allocates nothing once the buffers have grown to the
-/// sequence length.
+/// Reusable buffers for [`GruNetwork::loss_and_gradient_in`], so that a training epoch allocates
+/// nothing once the buffers have grown to the sequence length.
+///
+/// [`GruNetwork::loss_and_gradient_in`]: super::GruNetwork::loss_and_gradient_in
 #[derive(Debug, Clone, Default)]
 pub struct BpttWorkspace {
     /// Hidden states h_{−1}..h_{n−1}, (n+1)×H.
