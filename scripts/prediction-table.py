@@ -28,29 +28,33 @@ def main():
     ap.add_argument("--seeds", type=int, default=50)
     args = ap.parse_args()
     print(f"Table I, scenario circle, {args.seeds} seeds (RMSE [m] at step k, mean over seeds):\n")
-    print("| predictor | 10 | 20 | 30 | 40 | 50 | mean of the five | mean over all steps |")
-    print("|---|---|---|---|---|---|---|---|")
-    print("| paper: GP (one run) | 0.74 | 1.66 | 1.06 | 2.1 | 0.53 | 1.22 | |")
-    print("| paper: GP+RNN (one run) | 0.74 | 0.41 | 0.46 | 0.27 | 0.24 | 0.42 | |")
-    for p in ["gru", "gp", "cv", "oracle"]:
+    print("| predictor | 10 | 20 | 30 | 40 | 50 | mean of the five | mean over steps 20-50 | mean over all steps |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    print("| paper: GP (one run) | 0.74 | 1.66 | 1.06 | 2.1 | 0.53 | 1.22 | | |")
+    print("| paper: GP+RNN (one run) | 0.74 | 0.41 | 0.46 | 0.27 | 0.24 | 0.42 | | |")
+    for p in ["lds", "gru", "gp", "cv", "ct", "oracle"]:
         r = run("circle", p, "joint", "miss-floor", args.seeds)
         cells = " | ".join(fmt(r["rmse_at"][k]) for k in ["10", "20", "30", "40", "50"])
-        print(f"| {p} | {cells} | {fmt(r['rmse_at_mean'])} | {fmt(r['rmse_mean'])} |")
-    print(f"\nCoverage of the 95% boxes ({args.seeds} seeds); update = observe + predict, median / p99 [µs]:\n")
-    print("| scenario | predictor | propagation | calibration | coverage | step 1 | step 8 | RMSE mean | update µs |")
-    print("|---|---|---|---|---|---|---|---|---|")
+        print(f"| {p} | {cells} | {fmt(r['rmse_at_mean'])} | {fmt(r['rmse_mean_steps_20_50'])} | "
+              f"{fmt(r['rmse_mean'])} |")
+    print(f"\nCoverage and width of the 95% boxes ({args.seeds} seeds): half-width = mean box half-width "
+          "d_i per axis [m] at step 8 and over steps 1-8; update = observe + predict, median / p99 [µs]:\n")
+    print("| scenario | predictor | propagation | calibration | coverage | step 1 | step 8 | "
+          "half-width step 8 | half-width mean | RMSE mean | update µs |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for s in ["circle", "sine", "two"]:
-        for p in ["gru", "gp", "cv", "oracle"]:
-            combos = [("joint", "miss-floor"), ("independent", "miss-floor"), ("joint", "model"), ("independent", "model")]
-            if p in ("cv", "oracle"):
-                combos = [("joint", "miss-floor")]
+        for p in ["lds", "gru", "gp", "cv", "ct", "oracle"]:
+            combos = [("joint", "miss-floor")]
+            if p in ("lds", "gp"):
+                combos += [("independent", "miss-floor"), ("joint", "model"), ("independent", "model")]
             for prop, cal in combos:
                 r = run(s, p, prop, cal, args.seeds)
-                shown_prop = prop if p in ("gru", "gp") else "-"
-                shown_cal = cal if p in ("gru", "gp") else ("own misses" if p == "cv" else "exact")
+                shown_prop = prop if p in ("lds", "gru", "gp") else "-"
+                shown_cal = {"cv": "own misses", "oracle": "exact"}.get(p, cal)
                 u = r["update_us"]
                 print(f"| {s} | {p} | {shown_prop} | {shown_cal} | {fmt(r['coverage'], 3)} | "
                       f"{fmt(r['coverage_by_step'][0], 3)} | {fmt(r['coverage_by_step'][-1], 3)} | "
+                      f"{fmt(r['half_width_by_step'][-1])} | {fmt(r['half_width_mean'])} | "
                       f"{fmt(r['rmse_mean'])} | {u['median']:.0f} / {u['p99']:.0f} |")
 
 

@@ -113,7 +113,7 @@ pub struct ObstaclePredictorPy {
 #[pymethods]
 impl ObstaclePredictorPy {
     #[new]
-    #[pyo3(signature = (horizon=8, dt=0.1, mean="gru", propagation="joint", confidence=0.95, window=60, gru_min_points=9, seed=0, calibration="miss_floor"))]
+    #[pyo3(signature = (horizon=8, dt=0.1, mean="linear_dynamics", propagation="joint", confidence=0.95, window=60, gru_min_points=9, seed=0, calibration="miss_floor"))]
     fn new(
         py: Python<'_>,
         horizon: i64,
@@ -131,12 +131,13 @@ impl ObstaclePredictorPy {
                 .map_err(|_| invalid_input(py, format!("{name} must be >= 0, got {v}")))
         };
         let mean = match mean {
+            "linear_dynamics" => MeanFunction::LinearDynamics,
             "gru" => MeanFunction::Gru,
             "constant" => MeanFunction::Constant,
             other => {
                 return Err(invalid_input(
                     py,
-                    format!("mean must be 'gru' or 'constant', got {other:?}"),
+                    format!("mean must be 'linear_dynamics', 'gru' or 'constant', got {other:?}"),
                 ));
             }
         };

@@ -139,7 +139,7 @@ pub fn scenarios() -> Vec<&'static str> {
 /// every period), with the GIL released.
 #[pyfunction]
 #[pyo3(
-    signature = (scenario, seed=0, predictor="gru", planner=PlannerArg::Name("default".into()), horizon=8, recovery=true, confidence=0.95, rk4_substeps=10, mcap=None),
+    signature = (scenario, seed=0, predictor="lds", planner=PlannerArg::Name("default".into()), horizon=8, recovery=true, confidence=0.95, rk4_substeps=10, mcap=None),
     text_signature = "(scenario, seed=0, predictor='gru', planner='default', horizon=8, recovery=True, confidence=0.95, rk4_substeps=10, mcap=None)"
 )]
 pub fn simulate(
@@ -189,7 +189,7 @@ pub fn simulate(
 /// Prediction accuracy and calibration with the robot on its reference (no planner), over seeds
 /// 0..seeds: the command line's `predict-eval --json` object as a dict. The GIL is released.
 #[pyfunction]
-#[pyo3(signature = (scenario, predictor="gru", seeds=10, propagation="joint", confidence=0.95, horizon=8, calibration="miss_floor"))]
+#[pyo3(signature = (scenario, predictor="lds", seeds=10, propagation="joint", confidence=0.95, horizon=8, calibration="miss_floor"))]
 pub fn predict_eval<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,

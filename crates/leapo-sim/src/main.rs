@@ -91,7 +91,7 @@ enum RecoveryArg {
 #[derive(clap::Args)]
 struct LoopArgs {
     /// The predictor of every obstacle.
-    #[arg(long, value_enum, default_value = "gru")]
+    #[arg(long, value_enum, default_value = "lds")]
     predictor: PredictorKind,
     /// Planner preset: `default` (measured best) or `reference` (the paper code's NLP).
     #[arg(long, value_enum, default_value = "default")]
@@ -213,7 +213,7 @@ enum Command {
         #[arg(long, default_value = "circle")]
         scenario: String,
         /// The predictor.
-        #[arg(long, value_enum, default_value = "gru")]
+        #[arg(long, value_enum, default_value = "lds")]
         predictor: PredictorKind,
         /// Variance propagation.
         #[arg(long, value_enum, default_value = "joint")]

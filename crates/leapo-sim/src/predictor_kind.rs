@@ -3,7 +3,8 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction,
+        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings,
+        CoordinatedTurnPredictor, CoordinatedTurnSettings, MeanFunction,
         ObstaclePredictor, Predictor, PredictorError, PredictorSettings, PredictorStats,
         Propagation,
     },
@@ -16,26 +17,39 @@ use crate::{OraclePredictor, scenario::ObstacleSpec};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum PredictorKind {
+    /// LEAP-O with the learned linear dynamics of the velocity as the GP's mean.
+    Lds,
     /// LEAP-O: GP whose mean is the online GRU.
     Gru,
     /// The paper's baseline: GP with a fitted constant mean.
     Gp,
     /// Constant velocity, variance from its own past misses.
     Cv,
+    /// Coordinated-turn extended Kalman filter (knows that vehicles turn at a steady rate).
+    Ct,
     /// Knows the noise-free motion (simulation only).
     Oracle,
 }
 
 impl PredictorKind {
     /// Every kind, in report order.
-    pub const ALL: [Self; 4] = [Self::Gru, Self::Gp, Self::Cv, Self::Oracle];
+    pub const ALL: [Self; 6] = [
+        Self::Lds,
+        Self::Gru,
+        Self::Gp,
+        Self::Cv,
+        Self::Ct,
+        Self::Oracle,
+    ];
 
     /// Its name on the command line and in reports.
     pub fn name(&self) -> &'static str {
         match self {
+            Self::Lds => "lds",
             Self::Gru => "gru",
             Self::Gp => "gp",
             Self::Cv => "cv",
+            Self::Ct => "ct",
             Self::Oracle => "oracle",
         }
     }
@@ -54,7 +68,7 @@ pub struct PredictorConfig {
     pub propagation: Propagation,
     /// γ_i.
     pub confidence: ConfidenceSchedule,
-    /// Box calibration (GP-based kinds).
+    /// Box calibration (GP-based kinds and the coordinated-turn filter).
     pub calibration: Calibration,
     /// Seed of the GRU's initial weights.
     pub seed: u64,
@@ -69,6 +83,7 @@ impl PredictorConfig {
         Ok(match self.build_concrete(spec)? {
             Built::Leapo(p) => p,
             Built::Cv(p) => Box::new(p),
+            Built::Ct(p) => Box::new(p),
             Built::Oracle(p) => Box::new(p),
         })
     }
@@ -81,6 +96,7 @@ impl PredictorConfig {
         Ok(match self.build_concrete(spec)? {
             Built::Leapo(p) => p,
             Built::Cv(p) => Box::new(p),
+            Built::Ct(p) => Box::new(p),
             Built::Oracle(p) => Box::new(p),
         })
     }
@@ -100,6 +116,7 @@ impl PredictorConfig {
             ObstaclePredictor::new(s)
         };
         Ok(match self.kind {
+            PredictorKind::Lds => Built::Leapo(Box::new(leapo(MeanFunction::LinearDynamics)?)),
             PredictorKind::Gru => Built::Leapo(Box::new(leapo(MeanFunction::Gru)?)),
             PredictorKind::Gp => Built::Leapo(Box::new(leapo(MeanFunction::Constant)?)),
             PredictorKind::Cv => {
@@ -108,6 +125,15 @@ impl PredictorConfig {
                     dt: self.dt,
                     confidence: self.confidence,
                     ..ConstantVelocitySettings::default()
+                })?)
+            }
+            PredictorKind::Ct => {
+                Built::Ct(CoordinatedTurnPredictor::new(CoordinatedTurnSettings {
+                    horizon: self.horizon,
+                    dt: self.dt,
+                    confidence: self.confidence,
+                    calibration: self.calibration,
+                    ..CoordinatedTurnSettings::default()
                 })?)
             }
             PredictorKind::Oracle => {
@@ -126,6 +152,7 @@ impl PredictorConfig {
 enum Built {
     Leapo(Box<ObstaclePredictor>),
     Cv(ConstantVelocityPredictor),
+    Ct(CoordinatedTurnPredictor),
     Oracle(OraclePredictor),
 }
 
@@ -144,5 +171,7 @@ impl SimPredictor for ObstaclePredictor {
 }
 
 impl SimPredictor for ConstantVelocityPredictor {}
+
+impl SimPredictor for CoordinatedTurnPredictor {}
 
 impl SimPredictor for OraclePredictor {}

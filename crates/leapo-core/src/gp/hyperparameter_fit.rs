@@ -1,8 +1,8 @@
 //! Bounded maximum-likelihood fit of the hyperparameters, warm-started from the last fit.
 
 use super::{
-    GpError, GpHyperparameters, GpPosterior, GpSettings, PriorMean, conditioning::Conditioning,
-    posterior::check_data,
+    GpError, GpHyperparameters, GpHyperprior, GpPosterior, GpSettings, PriorMean,
+    conditioning::Conditioning, posterior::check_data,
 };
 
 /// What one fit did.
@@ -62,17 +62,30 @@ struct Data<'a> {
     times: &'a [f64],
     targets: &'a [f64],
     prior: PriorMean<'a>,
+    hyperprior: Option<GpHyperprior>,
 }
 
 impl Data<'_> {
-    /// NLL at log-space point `x`, conditioning `c` there.
+    /// The objective at log-space point `x` (NLL, plus the negative log hyperprior when there is
+    /// one), conditioning `c` there.
     fn nll(&self, c: &mut Conditioning, x: &[f64; 3]) -> Result<f64, GpError> {
-        c.evaluate(
+        let nll = c.evaluate(
             self.times,
             self.targets,
             self.prior,
             &GpHyperparameters::from_log(x),
-        )
+        )?;
+        Ok(nll + self.hyperprior.map_or(0.0, |p| p.penalty(x).0))
+    }
+
+    /// The objective's gradient at `x`, where `c` was conditioned by [`Self::nll`].
+    fn gradient(&self, c: &mut Conditioning, x: &[f64; 3]) -> [f64; 3] {
+        let mut g = c.gradient();
+        if let Some(prior) = self.hyperprior {
+            let (_, dp) = prior.penalty(x);
+            g.iter_mut().zip(dp).for_each(|(g, d)| *g += d);
+        }
+        g
     }
 }
 
@@ -163,6 +176,7 @@ impl GpFitter {
             times,
             targets,
             prior,
+            hyperprior: self.settings.prior,
         };
         let (lo, hi) = (
             self.settings.bounds.lower.to_log(),
@@ -254,7 +268,7 @@ fn minimize(
     let project = |x: [f64; 3]| std::array::from_fn(|i| x[i].clamp(lo[i], hi[i]));
     let mut x = project(x0);
     let mut f = data.nll(current, &x)?;
-    let mut g = current.gradient();
+    let mut g = data.gradient(current, &x);
     let mut inv_hessian = inverse_hessian;
     for iteration in 0..settings.max_iterations {
         // A coordinate at a bound whose gradient pushes outwards is held there.
@@ -307,7 +321,7 @@ fn minimize(
             });
         };
         std::mem::swap(current, trial);
-        let g_new = current.gradient();
+        let g_new = data.gradient(current, &x_new);
         let s: [f64; 3] = std::array::from_fn(|i| x_new[i] - x[i]);
         let y: [f64; 3] = std::array::from_fn(|i| g_new[i] - g[i]);
         bfgs_update(&mut inv_hessian, &s, &y);

@@ -7,6 +7,7 @@
 mod conditioning;
 mod error;
 mod hyperparameter_fit;
+mod hyperprior;
 mod hyperparameters;
 mod kernel_squared_exponential;
 mod posterior;
@@ -15,6 +16,7 @@ mod settings;
 pub use error::GpError;
 pub use hyperparameter_fit::{GpFitReport, GpFitter};
 pub use hyperparameters::{GpBounds, GpHyperparameters};
+pub use hyperprior::GpHyperprior;
 pub use kernel_squared_exponential::SquaredExponential;
 pub use posterior::{GpPosterior, NllEvaluation, PriorMean, negative_log_marginal_likelihood};
 pub use settings::GpSettings;

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{GpBounds, GpError, GpHyperparameters};
+use super::{GpBounds, GpError, GpHyperparameters, GpHyperprior};
 
 /// How the GP hyperparameters are fitted at every new measurement.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -13,6 +13,9 @@ pub struct GpSettings {
     pub initial: GpHyperparameters,
     /// Bounds of the fit. Default: [`GpBounds::default`].
     pub bounds: GpBounds,
+    /// Prior on the hyperparameters: `Some` fits the MAP point, `None` maximum likelihood.
+    /// Default `Some(`[`GpHyperprior::default`]`)`.
+    pub prior: Option<GpHyperprior>,
     /// Largest number of quasi-Newton iterations per fit. Default 30.
     pub max_iterations: usize,
     /// The fit stops when the projected gradient of the NLL in log space is below this
@@ -28,6 +31,7 @@ impl Default for GpSettings {
         Self {
             initial: GpHyperparameters::default(),
             bounds: GpBounds::default(),
+            prior: Some(GpHyperprior::default()),
             max_iterations: 30,
             gradient_tolerance: 1e-2,
             min_points_to_fit: 8,
@@ -43,6 +47,9 @@ impl GpSettings {
     pub fn validate(&self) -> Result<(), GpError> {
         self.initial.validate("initial")?;
         self.bounds.validate()?;
+        if let Some(prior) = &self.prior {
+            prior.validate()?;
+        }
         if self.max_iterations == 0 {
             return Err(GpError::InvalidSettings {
                 field: "max_iterations".into(),

@@ -1,12 +1,14 @@
 //! Online prediction of an obstacle's centre with uncertainty (paper Sec. IV).
 //!
-//! [`ObstaclePredictor`] is LEAP-O's predictor; [`ConstantVelocityPredictor`] is a baseline behind
-//! the same [`Predictor`] trait (the GP with a constant mean is [`ObstaclePredictor`] with
+//! [`ObstaclePredictor`] is LEAP-O's predictor; [`ConstantVelocityPredictor`] and
+//! [`CoordinatedTurnPredictor`] are baselines behind the same [`Predictor`] trait (the GP with a constant mean is [`ObstaclePredictor`] with
 //! [`MeanFunction::Constant`]).
 
 mod calibration;
 mod constant_velocity;
+mod coordinated_turn;
 mod error;
+mod linear_dynamics;
 mod observation_window;
 mod obstacle_predictor;
 mod pending_predictions;
@@ -17,7 +19,9 @@ mod settings;
 
 pub use calibration::Calibration;
 pub use constant_velocity::{ConstantVelocityPredictor, ConstantVelocitySettings};
+pub use coordinated_turn::{CoordinatedTurnPredictor, CoordinatedTurnSettings};
 pub use error::PredictorError;
+pub use linear_dynamics::{LinearDynamics, LinearDynamicsSettings};
 pub use observation_window::ObservationWindow;
 pub use obstacle_predictor::{MeanSource, ObstaclePredictor, PredictorStats};
 pub use prediction::Prediction;

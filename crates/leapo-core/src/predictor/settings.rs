@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Calibration, PredictorError, Propagation};
+use super::{Calibration, LinearDynamicsSettings, PredictorError, Propagation};
 use crate::{chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings};
 
 /// The prior mean of the GP.
@@ -10,11 +10,15 @@ use crate::{chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings};
 #[serde(rename_all = "snake_case")]
 pub enum MeanFunction {
     /// A fitted constant until `gru_min_points` displacements, the GRU's output from then on
-    /// (the LEAP-O predictor).
-    #[default]
+    /// (the paper's LEAP-O predictor).
     Gru,
     /// A fitted constant throughout (the paper's GP baseline).
     Constant,
+    /// A fitted constant until `gru_min_points` displacements, then a linear dynamics of the
+    /// velocity learned online ([`super::LinearDynamics`]): the default, more accurate than the
+    /// GRU on every paper scenario and a quarter of its cost (README, Table I).
+    #[default]
+    LinearDynamics,
 }
 
 /// Settings of [`super::ObstaclePredictor`], with the paper's values as defaults.
@@ -27,9 +31,10 @@ pub struct PredictorSettings {
     pub dt: f64,
     /// Most displacements kept; older ones are dropped. Default 60.
     pub window: usize,
-    /// n0: displacements needed before the GRU replaces the constant mean. Default 9.
+    /// n0: displacements needed before the learned mean (GRU or linear dynamics) replaces the
+    /// constant mean. Default 9.
     pub gru_min_points: usize,
-    /// The GP's prior mean. Default [`MeanFunction::Gru`].
+    /// The GP's prior mean. Default [`MeanFunction::LinearDynamics`].
     pub mean: MeanFunction,
     /// Variance propagation. Default [`Propagation::Joint`].
     pub propagation: Propagation,
@@ -41,6 +46,8 @@ pub struct PredictorSettings {
     pub gp: GpSettings,
     /// The GRU and its online training.
     pub gru: GruSettings,
+    /// The linear dynamics (with [`MeanFunction::LinearDynamics`]).
+    pub linear_dynamics: LinearDynamicsSettings,
 }
 
 impl Default for PredictorSettings {
@@ -56,6 +63,7 @@ impl Default for PredictorSettings {
             calibration: Calibration::default(),
             gp: GpSettings::default(),
             gru: GruSettings::default(),
+            linear_dynamics: LinearDynamicsSettings::default(),
         }
     }
 }
@@ -88,12 +96,12 @@ impl PredictorSettings {
                 format!("must keep at least 2 displacements, got {}", self.window),
             ));
         }
-        if self.mean == MeanFunction::Gru {
+        if self.mean != MeanFunction::Constant {
             if self.gru_min_points < 3 {
                 return Err(invalid(
                     "gru_min_points",
                     format!(
-                        "the GRU needs at least 3 displacements, got {}",
+                        "the learned mean needs at least 3 displacements, got {}",
                         self.gru_min_points
                     ),
                 ));
@@ -102,7 +110,7 @@ impl PredictorSettings {
                 return Err(invalid(
                     "gru_min_points",
                     format!(
-                        "{} exceeds the window of {} displacements, so the GRU would never run",
+                        "{} exceeds the window of {} displacements, so the learned mean would never run",
                         self.gru_min_points, self.window
                     ),
                 ));
@@ -119,6 +127,7 @@ impl PredictorSettings {
         self.confidence.validate()?;
         self.gp.validate()?;
         self.gru.validate()?;
+        self.linear_dynamics.validate()?;
         Ok(())
     }
 }

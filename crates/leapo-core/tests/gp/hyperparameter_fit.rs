@@ -23,7 +23,11 @@ fn noisy_signal(n: usize, noise_std: f64, seed: u64) -> (Vec<f64>, Vec<f64>) {
 #[test]
 fn fit_lowers_the_nll_and_stays_in_bounds() {
     let (t, y) = noisy_signal(60, 1.0, 3);
-    let settings = GpSettings::default();
+    // Maximum likelihood: the gradient test below is of the NLL alone.
+    let settings = GpSettings {
+        prior: None,
+        ..GpSettings::default()
+    };
     let mut fitter = GpFitter::new(settings).unwrap();
     let start =
         negative_log_marginal_likelihood(&t, &y, PriorMean::FittedConstant, &settings.initial)

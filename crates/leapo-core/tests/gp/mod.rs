@@ -1,2 +1,3 @@
 mod hyperparameter_fit;
 mod posterior;
+mod hyperprior;

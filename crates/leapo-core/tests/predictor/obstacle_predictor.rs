@@ -50,7 +50,10 @@ fn one_observation_predicts_standing_still_with_growing_boxes() {
 
 #[test]
 fn the_gru_takes_over_at_n0_displacements() {
-    let settings = PredictorSettings::default();
+    let settings = PredictorSettings {
+        mean: MeanFunction::Gru,
+        ..PredictorSettings::default()
+    };
     let n0 = settings.gru_min_points;
     // n displacements need n + 1 observations.
     let before = fed(settings.clone(), n0);

@@ -22,7 +22,7 @@ __version__: str
 
 _Position = Union[Sequence[float], npt.NDArray[np.float64]]
 _Scenario = Union[str, "os.PathLike[str]", Mapping[str, Any]]
-_PredictorName = Literal["gru", "gp", "cv", "oracle"]
+_PredictorName = Literal["lds", "gru", "gp", "cv", "ct", "oracle"]
 
 @final
 class Prediction:
@@ -46,7 +46,7 @@ class ObstaclePredictor:
         cls,
         horizon: int = 8,
         dt: float = 0.1,
-        mean: Literal["gru", "constant"] = "gru",
+        mean: Literal["linear_dynamics", "gru", "constant"] = "linear_dynamics",
         propagation: Literal["joint", "independent"] = "joint",
         confidence: float = 0.95,
         window: int = 60,
@@ -192,7 +192,7 @@ def scenarios() -> list[str]:
 def simulate(
     scenario: _Scenario,
     seed: int = 0,
-    predictor: _PredictorName = "gru",
+    predictor: _PredictorName = "lds",
     planner: Union[Literal["default", "reference"], Mapping[str, Any]] = "default",
     horizon: int = 8,
     recovery: bool = True,
@@ -217,7 +217,7 @@ def simulate(
 
 def predict_eval(
     scenario: _Scenario,
-    predictor: _PredictorName = "gru",
+    predictor: _PredictorName = "lds",
     seeds: int = 10,
     propagation: Literal["joint", "independent"] = "joint",
     confidence: float = 0.95,

@@ -82,7 +82,7 @@ pub struct LoopConfig {
 
 impl Default for LoopConfig {
     fn default() -> Self {
-        Self::new(PredictorKind::Gru, PlannerPreset::Default, 8, 0)
+        Self::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0)
     }
 }
 

@@ -338,6 +338,7 @@ fn model_stats(s: &CoreStats) -> ModelStats {
             MeanSource::Prior => "prior",
             MeanSource::Constant => "constant",
             MeanSource::Gru => "gru",
+            MeanSource::LinearDynamics => "linear_dynamics",
         }
         .into(),
         data_points: s.data_points as u32,

@@ -23,6 +23,8 @@ struct Scores {
     /// RMSE per (step k) over every prediction made at step k.
     rmse_by_time: Vec<Vec<f64>>,
     inside_by_step: Vec<usize>,
+    /// Σ over predictions of d_i^x + d_i^y, per horizon step.
+    half_width_sum_by_step: Vec<f64>,
     predictions: usize,
     update_us: Vec<f64>,
 }
@@ -41,6 +43,7 @@ pub fn predict_eval(
     let mut scores = Scores {
         rmse_by_time: vec![Vec::new(); scenario.steps + 1],
         inside_by_step: vec![0; h],
+        half_width_sum_by_step: vec![0.0; h],
         ..Scores::default()
     };
     for seed in 0..seeds {
@@ -52,6 +55,7 @@ pub fn predict_eval(
         seeds,
         &scores.rmse_by_time,
         &scores.inside_by_step,
+        &scores.half_width_sum_by_step,
         scores.predictions,
         scores.update_us,
     ))
@@ -93,6 +97,13 @@ fn evaluate_seed(
                 if prediction.box_contains(i + 1, p) {
                     scores.inside_by_step[i] += 1;
                 }
+            }
+            for (sum, d) in scores
+                .half_width_sum_by_step
+                .iter_mut()
+                .zip(&prediction.half_widths)
+            {
+                *sum += d.x + d.y;
             }
             scores.predictions += 1;
         }

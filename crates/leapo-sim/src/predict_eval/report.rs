@@ -31,10 +31,18 @@ pub struct PredictEvalReport {
     pub rmse_at_mean: Option<f64>,
     /// Mean RMSE over every step that has a prediction.
     pub rmse_mean: Option<f64>,
+    /// Mean RMSE over every prediction made at steps 20..=50 (past the first few displacements
+    /// after detection, where every predictor is at the noise's mercy).
+    pub rmse_mean_steps_20_50: Option<f64>,
     /// Fraction of true future centres inside the predicted γ-boxes, all steps.
     pub coverage: f64,
     /// Coverage per horizon step i = 1..H.
     pub coverage_by_step: Vec<f64>,
+    /// Mean box half-width d_i (Prop. 5.1, before the obstacle radius) per horizon step
+    /// i = 1..H, m: over every prediction and both axes. The sharpness beside the coverage.
+    pub half_width_by_step: Vec<f64>,
+    /// Mean of `half_width_by_step`, m.
+    pub half_width_mean: f64,
     /// Predictions scored.
     pub predictions: usize,
     /// One predictor update plus prediction, µs.
@@ -52,6 +60,7 @@ impl PredictEvalReport {
         seeds: u64,
         rmse_by_time: &[Vec<f64>],
         inside_by_step: &[usize],
+        half_width_sum_by_step: &[f64],
         predictions: usize,
         update_us: Vec<f64>,
     ) -> Self {
@@ -69,6 +78,23 @@ impl PredictEvalReport {
             }
         };
         let coverage_by_step: Vec<f64> = inside_by_step.iter().map(|&c| per_step(c)).collect();
+        let half_width_by_step: Vec<f64> = half_width_sum_by_step
+            .iter()
+            .map(|&w| {
+                if predictions == 0 {
+                    0.0
+                } else {
+                    w / (2 * predictions) as f64
+                }
+            })
+            .collect();
+        let late: Vec<f64> = rmse_by_time
+            .iter()
+            .take(51)
+            .skip(20)
+            .flatten()
+            .copied()
+            .collect();
         Self {
             scenario: scenario.name.clone(),
             predictor: config.kind.name().to_string(),
@@ -88,8 +114,11 @@ impl PredictEvalReport {
             rmse_at_mean: mean(&present),
             rmse_at,
             rmse_mean: mean(&all),
+            rmse_mean_steps_20_50: mean(&late),
             coverage: mean(&coverage_by_step).unwrap_or(0.0),
             coverage_by_step,
+            half_width_mean: mean(&half_width_by_step).unwrap_or(0.0),
+            half_width_by_step,
             predictions,
             update_us: Percentiles::of(update_us),
         }

@@ -3,15 +3,16 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction,
-        ObstaclePredictor, Predictor, PredictorError, PredictorSettings, Propagation,
+        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings,
+        CoordinatedTurnPredictor, CoordinatedTurnSettings, MeanFunction, ObstaclePredictor,
+        Predictor, PredictorError, PredictorSettings, Propagation,
     },
 };
 use serde::{Deserialize, Serialize};
 
 use super::{
-    SceneCalibration, SceneCombination, SceneDamping, TracksError, pedestrian_cv_settings,
-    pedestrian_settings,
+    SceneCalibration, SceneCombination, SceneDamping, TracksError, pedestrian_ct_settings,
+    pedestrian_cv_settings, pedestrian_settings,
 };
 use crate::PredictorKind;
 
@@ -296,15 +297,35 @@ impl TracksConfig {
         Ok(s)
     }
 
+    /// The settings of the coordinated-turn baseline: the preset, then the command line.
+    pub fn ct_settings(&self) -> CoordinatedTurnSettings {
+        let confidence = ConfidenceSchedule::Constant(self.confidence);
+        let s = match self.preset {
+            Preset::Pedestrian => pedestrian_ct_settings(self.dt, self.pred, confidence),
+            Preset::Core => CoordinatedTurnSettings {
+                horizon: self.pred,
+                dt: self.dt,
+                confidence,
+                ..CoordinatedTurnSettings::default()
+            },
+        };
+        match self.calibration {
+            Some(calibration) => CoordinatedTurnSettings { calibration, ..s },
+            None => s,
+        }
+    }
+
     /// The settings of every predictor of the run, resolved once.
     ///
     /// # Errors
     /// As [`Self::predictor_settings`] and [`Self::cv_settings`].
     pub fn factory(&self) -> Result<PredictorFactory, TracksError> {
         Ok(PredictorFactory {
+            lds: self.predictor_settings(MeanFunction::LinearDynamics)?,
             gru: self.predictor_settings(MeanFunction::Gru)?,
             gp: self.predictor_settings(MeanFunction::Constant)?,
             cv: self.cv_settings()?,
+            ct: self.ct_settings(),
         })
     }
 }
@@ -312,12 +333,16 @@ impl TracksConfig {
 /// Builds the run's predictors from settings resolved once.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PredictorFactory {
+    /// LEAP-O (learned linear dynamics mean).
+    pub lds: PredictorSettings,
     /// LEAP-O (GRU mean).
     pub gru: PredictorSettings,
     /// GP with a constant mean.
     pub gp: PredictorSettings,
     /// Constant velocity.
     pub cv: ConstantVelocitySettings,
+    /// Coordinated turn.
+    pub ct: CoordinatedTurnSettings,
 }
 
 impl PredictorFactory {
@@ -327,9 +352,11 @@ impl PredictorFactory {
     /// [`PredictorError`] naming an invalid setting (the oracle is one).
     pub fn build(&self, kind: PredictorKind) -> Result<Box<dyn Predictor>, PredictorError> {
         Ok(match kind {
+            PredictorKind::Lds => Box::new(ObstaclePredictor::new(self.lds.clone())?),
             PredictorKind::Gru => Box::new(ObstaclePredictor::new(self.gru.clone())?),
             PredictorKind::Gp => Box::new(ObstaclePredictor::new(self.gp.clone())?),
             PredictorKind::Cv => Box::new(ConstantVelocityPredictor::new(self.cv.clone())?),
+            PredictorKind::Ct => Box::new(CoordinatedTurnPredictor::new(self.ct.clone())?),
             PredictorKind::Oracle => {
                 return Err(PredictorError::InvalidSettings {
                     field: "kind",

@@ -30,7 +30,7 @@ pub use config::{PredictorFactory, Preset, Protocol, SettingsOverrides, TracksCo
 pub use damp::{SceneDamping, damp_scene};
 pub use error::TracksError;
 pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
-pub use pedestrian::{pedestrian_cv_settings, pedestrian_settings};
+pub use pedestrian::{pedestrian_ct_settings, pedestrian_cv_settings, pedestrian_settings};
 pub use read::{Row, parse_rows, read_rows};
 pub use report::{FileScores, PredictorScores, TracksReport, calibration_name, propagation_name};
 pub use score::{NLL_MIN_VARIANCE, TrackScores};

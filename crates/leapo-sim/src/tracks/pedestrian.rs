@@ -16,7 +16,7 @@ use leapo_core::{
     chance::ConfidenceSchedule,
     gp::{GpBounds, GpHyperparameters, GpSettings},
     gru::GruSettings,
-    predictor::{ConstantVelocitySettings, PredictorSettings},
+    predictor::{ConstantVelocitySettings, CoordinatedTurnSettings, PredictorSettings},
 };
 
 /// LEAP-O settings for pedestrians at step `dt` and horizon `horizon` (both kinds of mean).
@@ -50,6 +50,9 @@ pub fn pedestrian_settings(
                 },
             },
             min_points_to_fit: 4,
+            // The core prior's medians are a vehicle's (σ_f² 25 (m/s)²); the pedestrian rows
+            // were chosen by maximum likelihood within these bounds.
+            prior: None,
             ..core.gp
         },
         gru: GruSettings {
@@ -72,5 +75,21 @@ pub fn pedestrian_cv_settings(
         confidence,
         prior_speed_std: 0.5,
         ..ConstantVelocitySettings::default()
+    }
+}
+
+/// Coordinated-turn settings for pedestrians: a walker's velocity noise and turn rates.
+pub fn pedestrian_ct_settings(
+    dt: f64,
+    horizon: usize,
+    confidence: ConfidenceSchedule,
+) -> CoordinatedTurnSettings {
+    CoordinatedTurnSettings {
+        horizon,
+        dt,
+        confidence,
+        velocity_noise: 0.05,
+        velocity_diffusion: 0.05,
+        ..CoordinatedTurnSettings::default()
     }
 }
