@@ -41,6 +41,14 @@ impl Default for LinearDynamicsSettings {
 /// Most lags accepted: guards against absurd sizes from a mistyped configuration.
 const MAX_ORDER: usize = 16;
 
+/// Growth per step the fitted dynamics may have (ρ ≤ 1 + this): room for rounding and a slight
+/// speed-up, none for an exponential extrapolation.
+const STABILITY_MARGIN: f64 = 1e-3;
+
+fn binomial(n: usize, k: usize) -> f64 {
+    (0..k).fold(1.0, |c, i| c * (n - i) as f64 / (i + 1) as f64)
+}
+
 impl LinearDynamicsSettings {
     /// Checks every field.
     ///
@@ -185,9 +193,54 @@ impl LinearDynamics {
             let solution: DMatrix<f64> = factor.solve(&rhs);
             if solution.iter().all(|v| v.is_finite()) {
                 self.coefficients.rows_mut(0, width).copy_from(&solution);
+                self.keep_stable();
             }
         }
         Ok(())
+    }
+
+    /// Shrinks Θ towards constant velocity until the dynamics do not grow: an obstacle's
+    /// velocity does not grow exponentially, and a fit to a short noisy window that says it
+    /// does would be extrapolated over the whole horizon.
+    fn keep_stable(&mut self) {
+        // A factor 0.7 per try; 16 tries reach 3e-3 of the fit.
+        for _ in 0..16 {
+            if self.spectral_radius() <= 1.0 + STABILITY_MARGIN {
+                return;
+            }
+            self.coefficients *= 0.7;
+        }
+        self.reset();
+    }
+
+    /// ρ of the companion matrix of v_{k+1} = A_0 v_k + … + A_{p−1} v_{k−p+1}, where
+    /// A_i = δ_{i0} I + Σ_j (−1)^i C(j, i) G_j (Δ^j v_k = Σ_i (−1)^i C(j, i) v_{k−i}).
+    fn spectral_radius(&self) -> f64 {
+        let p = self.settings.order;
+        let mut companion = DMatrix::zeros(2 * p, 2 * p);
+        for (i, block) in (0..p).map(|i| (i, 2 * i)) {
+            if i == 0 {
+                companion[(0, 0)] = 1.0;
+                companion[(1, 1)] = 1.0;
+            }
+            for j in i..p {
+                let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+                let weight = sign * binomial(j, i);
+                for (out, input) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+                    companion[(out, block + input)] +=
+                        weight * self.coefficients[(2 * j + input, out)];
+                }
+            }
+            if i + 1 < p {
+                companion[(block + 2, block)] = 1.0;
+                companion[(block + 3, block + 1)] = 1.0;
+            }
+        }
+        companion
+            .complex_eigenvalues()
+            .iter()
+            .map(|l| l.norm())
+            .fold(0.0, f64::max)
     }
 
     /// The model's prediction of v_{k+1} from v_0..v_k for k = 0..n−2, into `out` (cleared
