@@ -3,10 +3,9 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings,
-        CoordinatedTurnPredictor, CoordinatedTurnSettings, MeanFunction,
-        ObstaclePredictor, Predictor, PredictorError, PredictorSettings, PredictorStats,
-        Propagation,
+        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
+        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorError,
+        PredictorSettings, PredictorStats, Propagation,
     },
 };
 use serde::{Deserialize, Serialize};

@@ -7,8 +7,8 @@
 mod conditioning;
 mod error;
 mod hyperparameter_fit;
-mod hyperprior;
 mod hyperparameters;
+mod hyperprior;
 mod kernel_squared_exponential;
 mod posterior;
 mod settings;

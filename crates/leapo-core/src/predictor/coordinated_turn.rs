@@ -248,7 +248,9 @@ impl CoordinatedTurnPredictor {
             // The filter's velocity is the latest displacement's: the next one has turned once.
             let (v, turn_jacobian) = turn(&Vector3::new(state[2], state[3], state[4]), dt);
             let mut jacobian = Matrix5::identity();
-            jacobian.fixed_view_mut::<3, 3>(2, 2).copy_from(&turn_jacobian);
+            jacobian
+                .fixed_view_mut::<3, 3>(2, 2)
+                .copy_from(&turn_jacobian);
             jacobian
                 .fixed_view_mut::<2, 3>(0, 2)
                 .copy_from(&(turn_jacobian.fixed_view::<2, 3>(0, 0) * dt));

@@ -153,7 +153,10 @@ impl LinearDynamics {
     /// # Errors
     /// [`PredictorError::NonFinitePosition`] for a non-finite velocity (the model is unchanged).
     pub fn fit(&mut self, velocities: &[Vector2<f64>]) -> Result<(), PredictorError> {
-        if let Some(v) = velocities.iter().find(|v| !(v.x.is_finite() && v.y.is_finite())) {
+        if let Some(v) = velocities
+            .iter()
+            .find(|v| !(v.x.is_finite() && v.y.is_finite()))
+        {
             return Err(PredictorError::NonFinitePosition { x: v.x, y: v.y });
         }
         let n = velocities.len();

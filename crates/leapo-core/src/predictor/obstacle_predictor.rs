@@ -4,8 +4,9 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    Calibration, LinearDynamics, MeanFunction, ObservationWindow, Prediction, Predictor, PredictorError,
-    PredictorSettings, calibration::MissStatistics, pending_predictions::PendingPredictions,
+    Calibration, LinearDynamics, MeanFunction, ObservationWindow, Prediction, Predictor,
+    PredictorError, PredictorSettings, calibration::MissStatistics,
+    pending_predictions::PendingPredictions,
 };
 use crate::{
     gp::{GpFitReport, GpFitter, GpHyperparameters, PriorMean},

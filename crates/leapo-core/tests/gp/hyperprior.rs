@@ -102,9 +102,13 @@ fn map_fit_on_a_short_window_stays_near_the_median() {
         }
         if map_fit.converged {
             let x = map_fit.hyperparameters.to_log();
-            let nll =
-                negative_log_marginal_likelihood(&t, &y, PriorMean::FittedConstant, &map_fit.hyperparameters)
-                    .unwrap();
+            let nll = negative_log_marginal_likelihood(
+                &t,
+                &y,
+                PriorMean::FittedConstant,
+                &map_fit.hyperparameters,
+            )
+            .unwrap();
             let (_, dp) = GpHyperprior::default().penalty(&x);
             for i in 0..3 {
                 let g = nll.gradient[i] + dp[i];
@@ -112,5 +116,8 @@ fn map_fit_on_a_short_window_stays_near_the_median() {
             }
         }
     }
-    assert!(closer >= 8, "MAP nearer the median in only {closer} of {seeds} seeds");
+    assert!(
+        closer >= 8,
+        "MAP nearer the median in only {closer} of {seeds} seeds"
+    );
 }

@@ -1,3 +1,3 @@
 mod hyperparameter_fit;
-mod posterior;
 mod hyperprior;
+mod posterior;

@@ -1,6 +1,6 @@
 use leapo_core::predictor::{
-    LinearDynamics, LinearDynamicsSettings, MeanFunction, MeanSource, ObstaclePredictor,
-    Predictor, PredictorError, PredictorSettings,
+    LinearDynamics, LinearDynamicsSettings, MeanFunction, MeanSource, ObstaclePredictor, Predictor,
+    PredictorError, PredictorSettings,
 };
 use nalgebra::Vector2;
 

@@ -3,9 +3,9 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings,
-        CoordinatedTurnPredictor, CoordinatedTurnSettings, MeanFunction, ObstaclePredictor,
-        Predictor, PredictorError, PredictorSettings, Propagation,
+        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
+        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorError,
+        PredictorSettings, Propagation,
     },
 };
 use serde::{Deserialize, Serialize};
