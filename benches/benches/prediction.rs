@@ -61,6 +61,7 @@ fn gp_update(c: &mut Criterion) {
 fn predictor_update(c: &mut Criterion) {
     let mut group = c.benchmark_group("predictor_update");
     for (name, mean) in [
+        ("lds", MeanFunction::LinearDynamics),
         ("gru", MeanFunction::Gru),
         ("gp_constant_mean", MeanFunction::Constant),
     ] {

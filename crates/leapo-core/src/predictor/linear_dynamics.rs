@@ -103,6 +103,11 @@ pub struct LinearDynamics {
     features: Vec<f64>,
     /// Δ^j v of the current step, j = 0..p−1, scratch for building φ.
     differences: Vec<Vector2<f64>>,
+    /// Scratch of the fit (normal equations, the differences' mean squares) and of the rollout.
+    gram: DMatrix<f64>,
+    rhs: DMatrix<f64>,
+    mean_square: Vec<f64>,
+    trail: Vec<Vector2<f64>>,
 }
 
 impl LinearDynamics {
@@ -117,6 +122,10 @@ impl LinearDynamics {
             coefficients: DMatrix::zeros(width, 2),
             features: vec![0.0; width],
             differences: vec![Vector2::zeros(); settings.order],
+            gram: DMatrix::zeros(0, 0),
+            rhs: DMatrix::zeros(0, 0),
+            mean_square: Vec::new(),
+            trail: Vec::new(),
             settings,
         })
     }
@@ -166,9 +175,20 @@ impl LinearDynamics {
         }
         // The regressors: p differences, and the constant when the model has an offset.
         let width = 2 * p + usize::from(self.settings.offset);
-        let mut gram = DMatrix::zeros(width, width);
-        let mut rhs = DMatrix::zeros(width, 2);
-        let mut mean_square = vec![0.0; p];
+        // The buffers are reused between fits: the steady state allocates nothing.
+        let mut gram = std::mem::replace(&mut self.gram, DMatrix::zeros(0, 0));
+        let mut rhs = std::mem::replace(&mut self.rhs, DMatrix::zeros(0, 0));
+        if gram.shape() != (width, width) {
+            gram = DMatrix::zeros(width, width);
+        }
+        if rhs.shape() != (width, 2) {
+            rhs = DMatrix::zeros(width, 2);
+        }
+        gram.fill(0.0);
+        rhs.fill(0.0);
+        let mut mean_square = std::mem::take(&mut self.mean_square);
+        mean_square.clear();
+        mean_square.resize(p, 0.0);
         let targets = (n - p) as f64;
         for k in p - 1..n - 1 {
             self.fill_features(velocities, k);
@@ -192,13 +212,19 @@ impl LinearDynamics {
             gram[(i, i)] += self.settings.ridge * scale;
         }
         // Λ > 0 makes the Gram matrix positive definite; a failure can only come from overflow.
-        if let Some(factor) = gram.cholesky() {
-            let solution: DMatrix<f64> = factor.solve(&rhs);
-            if solution.iter().all(|v| v.is_finite()) {
-                self.coefficients.rows_mut(0, width).copy_from(&solution);
-                self.keep_stable();
+        self.mean_square = mean_square;
+        match gram.cholesky() {
+            Some(factor) => {
+                factor.solve_mut(&mut rhs);
+                if rhs.iter().all(|v| v.is_finite()) {
+                    self.coefficients.rows_mut(0, width).copy_from(&rhs);
+                    self.keep_stable();
+                }
+                self.gram = factor.unpack();
             }
+            None => self.gram = DMatrix::zeros(0, 0),
         }
+        self.rhs = rhs;
         Ok(())
     }
 
@@ -220,30 +246,40 @@ impl LinearDynamics {
     /// A_i = δ_{i0} I + Σ_j (−1)^i C(j, i) G_j (Δ^j v_k = Σ_i (−1)^i C(j, i) v_{k−i}).
     fn spectral_radius(&self) -> f64 {
         let p = self.settings.order;
-        let mut companion = DMatrix::zeros(2 * p, 2 * p);
-        for (i, block) in (0..p).map(|i| (i, 2 * i)) {
-            if i == 0 {
-                companion[(0, 0)] = 1.0;
-                companion[(1, 1)] = 1.0;
+        let entry = |row: usize, col: usize| -> f64 {
+            if row >= 2 {
+                // The shift: lag i + 1 of the next state is lag i of this one.
+                return f64::from(u8::from(col + 2 == row));
             }
-            for j in i..p {
-                let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
-                let weight = sign * binomial(j, i);
-                for (out, input) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
-                    companion[(out, block + input)] +=
-                        weight * self.coefficients[(2 * j + input, out)];
-                }
-            }
-            if i + 1 < p {
-                companion[(block + 2, block)] = 1.0;
-                companion[(block + 3, block + 1)] = 1.0;
-            }
+            let (lag, input) = (col / 2, col % 2);
+            let sign = if lag % 2 == 0 { 1.0 } else { -1.0 };
+            let identity = f64::from(u8::from(lag == 0 && input == row));
+            identity
+                + (lag..p)
+                    .map(|j| sign * binomial(j, lag) * self.coefficients[(2 * j + input, row)])
+                    .sum::<f64>()
+        };
+        let largest = |eigenvalues: &[nalgebra::Complex<f64>]| {
+            eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max)
+        };
+        // Fixed sizes for the usual orders: their eigenvalues allocate nothing.
+        match p {
+            1 => largest(
+                nalgebra::Matrix2::from_fn(entry)
+                    .complex_eigenvalues()
+                    .as_slice(),
+            ),
+            2 => largest(
+                nalgebra::Matrix4::from_fn(entry)
+                    .complex_eigenvalues()
+                    .as_slice(),
+            ),
+            _ => largest(
+                DMatrix::from_fn(2 * p, 2 * p, entry)
+                    .complex_eigenvalues()
+                    .as_slice(),
+            ),
         }
-        companion
-            .complex_eigenvalues()
-            .iter()
-            .map(|l| l.norm())
-            .fold(0.0, f64::max)
     }
 
     /// The model's prediction of v_{k+1} from v_0..v_k for k = 0..n−2, into `out` (cleared
@@ -272,7 +308,9 @@ impl LinearDynamics {
         let p = self.settings.order;
         // The last p velocities, oldest first, then the rollout appended.
         let history = p.min(n);
-        let mut trail: Vec<Vector2<f64>> = velocities[n - history..].to_vec();
+        let mut trail = std::mem::take(&mut self.trail);
+        trail.clear();
+        trail.extend_from_slice(&velocities[n - history..]);
         for _ in 0..steps {
             let k = trail.len() - 1;
             self.fill_features(&trail, k);
@@ -281,6 +319,7 @@ impl LinearDynamics {
             trail.remove(0);
             trail.push(next);
         }
+        self.trail = trail;
     }
 
     /// φ_k = (v_k, Δv_k, …, Δ^{p−1}v_k, 1), lags before v_0 taken as v_0.
