@@ -7,7 +7,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 /// Samples from a GP-like smooth signal plus noise of known size.
-fn noisy_signal(n: usize, noise_std: f64, seed: u64) -> (Vec<f64>, Vec<f64>) {
+pub(super) fn noisy_signal(n: usize, noise_std: f64, seed: u64) -> (Vec<f64>, Vec<f64>) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let times: Vec<f64> = (0..n).map(|i| 0.1 * i as f64).collect();
     let y = times

@@ -2,23 +2,8 @@ use leapo_core::gp::{
     GpError, GpFitter, GpHyperparameters, GpHyperprior, GpSettings, PriorMean,
     negative_log_marginal_likelihood,
 };
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, StandardNormal};
 
-/// A velocity along a turn (5 cos(π t/4) m/s) with N(0, 1) noise, every 0.1 s.
-fn turning_velocity(n: usize, seed: u64) -> (Vec<f64>, Vec<f64>) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let times: Vec<f64> = (0..n).map(|i| 0.1 * i as f64).collect();
-    let y = times
-        .iter()
-        .map(|t| {
-            let w: f64 = StandardNormal.sample(&mut rng);
-            5.0 * (std::f64::consts::FRAC_PI_4 * t).cos() + w
-        })
-        .collect();
-    (times, y)
-}
+use super::hyperparameter_fit::noisy_signal;
 
 fn field_of(err: GpError) -> String {
     match err {
@@ -77,7 +62,8 @@ fn map_fit_on_a_short_window_stays_near_the_median() {
     let mut closer = 0;
     let seeds = 10;
     for seed in 0..seeds {
-        let (t, y) = turning_velocity(15, seed);
+        // A velocity along a turn (5 cos(π t/4) m/s) with N(0, 1) noise, every 0.1 s.
+        let (t, y) = noisy_signal(15, 1.0, seed);
         let ml = GpSettings {
             prior: None,
             min_points_to_fit: 3,

@@ -3,16 +3,7 @@ use leapo_core::predictor::{
 };
 use nalgebra::Vector2;
 
-/// Positions every 0.1 s whose displacements are `velocity` at each step's start.
-fn track(velocity: impl Fn(f64) -> Vector2<f64>, steps: usize) -> Vec<Vector2<f64>> {
-    let mut p = Vector2::new(18.0, -10.0);
-    let mut out = vec![p];
-    for k in 0..steps {
-        p += velocity(0.1 * k as f64) * 0.1;
-        out.push(p);
-    }
-    out
-}
+use super::track;
 
 /// Feeds the filter `observed` positions, set for noise-free data (the measured velocity is
 /// trusted, the velocity follows the model exactly, and the turn rate may still move so that

@@ -4,6 +4,8 @@ use leapo_core::predictor::{
 };
 use nalgebra::Vector2;
 
+use super::track;
+
 const W: f64 = std::f64::consts::FRAC_PI_4;
 
 /// The paper's circle (scenario 1) and sine (scenario 2) velocities, noise-free.
@@ -13,17 +15,6 @@ fn circle_velocity(t: f64) -> Vector2<f64> {
 
 fn sine_velocity(t: f64) -> Vector2<f64> {
     Vector2::new(-5.0, 5.0 * (W * t).sin())
-}
-
-/// Positions every 0.1 s whose displacements are `velocity` at each step's start.
-fn track(velocity: fn(f64) -> Vector2<f64>, steps: usize) -> Vec<Vector2<f64>> {
-    let mut p = Vector2::new(18.0, -10.0);
-    let mut out = vec![p];
-    for k in 0..steps {
-        p += velocity(0.1 * k as f64) * 0.1;
-        out.push(p);
-    }
-    out
 }
 
 #[test]
