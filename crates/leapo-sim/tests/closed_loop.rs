@@ -107,13 +107,13 @@ fn issue_3_recovery_avoids_the_sine_collision() {
     assert!(with.tracking_error_mean < without.tracking_error_mean);
 }
 
-/// Issue 3: two obstacles closing in at H = 8 (scenario 3: the circling obstacle and one
-/// coming down across the path), where the planner alone collides (seed 89: its least-violating
-/// plans end 0.28 m inside a disc; seed 48 too) and the recovery mode keeps 1.4 m clearance.
-/// (On `converging` no seed of 100 collides without recovery with this planner.)
+/// Issue 3: two obstacles closing in at H = 8, where the planner alone collides and the recovery
+/// mode keeps a clearance. With the GP hyperprior (issue 12) scenario 3 (`two`) has no such seed
+/// left among 100 (seed 89 was one); `converging` seed 6 is (seeds 52 and 97 too), and with the
+/// recovery mode it keeps 0.54 m.
 #[test]
 fn issue_3_recovery_avoids_the_two_obstacle_collision() {
-    let (_, with) = recovery_avoids_a_collision("two", 89);
+    let (_, with) = recovery_avoids_a_collision("converging", 6);
     assert!(with.min_clearance > 0.5, "{with:?}");
 }
 
