@@ -104,7 +104,8 @@ impl PredictionPy {
     }
 }
 
-/// LEAP-O's online predictor of one obstacle (GP whose prior mean is a GRU).
+/// LEAP-O's online predictor of one obstacle (GP whose prior mean is learned online: linear
+/// dynamics by default, or the GRU).
 #[pyclass(name = "ObstaclePredictor", module = "leapo")]
 pub struct ObstaclePredictorPy {
     inner: ObstaclePredictor,
@@ -210,7 +211,11 @@ impl ObstaclePredictorPy {
             "ObstaclePredictor(horizon={}, dt={}, mean={:?}, propagation={:?}, n_observations={})",
             s.horizon,
             s.dt,
-            format!("{:?}", s.mean).to_lowercase(),
+            match s.mean {
+                MeanFunction::LinearDynamics => "linear_dynamics",
+                MeanFunction::Gru => "gru",
+                MeanFunction::Constant => "constant",
+            },
             format!("{:?}", s.propagation).to_lowercase(),
             self.inner.n_observations()
         )

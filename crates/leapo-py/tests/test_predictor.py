@@ -78,4 +78,5 @@ def test_bad_settings(kwargs, field):
 
 def test_repr_names_the_settings():
     assert "horizon=8" in repr(leapo.ObstaclePredictor())
-    assert "mean=\"gru\", propagation=\"joint\"" in repr(leapo.ObstaclePredictor())
+    assert "mean=\"linear_dynamics\", propagation=\"joint\"" in repr(leapo.ObstaclePredictor())
+    assert "mean=\"gru\"" in repr(leapo.ObstaclePredictor(mean="gru"))
