@@ -140,7 +140,7 @@ pub fn scenarios() -> Vec<&'static str> {
 #[pyfunction]
 #[pyo3(
     signature = (scenario, seed=0, predictor="lds", planner=PlannerArg::Name("default".into()), horizon=8, recovery=true, confidence=0.95, rk4_substeps=10, mcap=None),
-    text_signature = "(scenario, seed=0, predictor='gru', planner='default', horizon=8, recovery=True, confidence=0.95, rk4_substeps=10, mcap=None)"
+    text_signature = "(scenario, seed=0, predictor='lds', planner='default', horizon=8, recovery=True, confidence=0.95, rk4_substeps=10, mcap=None)"
 )]
 pub fn simulate(
     py: Python<'_>,

@@ -67,7 +67,7 @@ def test_result_shapes(circle):
         if p is not None:
             assert isinstance(p, leapo.Prediction) and p.mean.shape == (8, 2)
     assert (r.scenario, r.seed, r.predictor, r.planner, r.horizon, r.dt) == (
-        "circle", 0, "gru", "default", 8, 0.1)
+        "circle", 0, "lds", "default", 8, 0.1)
 
 
 def test_metrics_dict(circle):
