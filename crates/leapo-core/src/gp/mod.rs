@@ -9,6 +9,7 @@ mod dense_cholesky;
 mod error;
 mod hyperparameter_fit;
 mod hyperparameters;
+mod hyperprior;
 mod kernel_squared_exponential;
 mod posterior;
 mod settings;
@@ -16,6 +17,7 @@ mod settings;
 pub use error::GpError;
 pub use hyperparameter_fit::{GpFitReport, GpFitter};
 pub use hyperparameters::{GpBounds, GpHyperparameters};
+pub use hyperprior::GpHyperprior;
 pub use kernel_squared_exponential::SquaredExponential;
 pub use posterior::{
     GpPosterior, MAX_ABS_DATA, NllEvaluation, PriorMean, negative_log_marginal_likelihood,

@@ -8,6 +8,38 @@ use super::PredictorError;
 /// displacements and their squares lose precision or overflow, and predictions would not be finite.
 pub const MAX_ABS_POSITION: f64 = 1e9;
 
+/// Checks one observation against the previous one's time: [`PredictorError::NonFiniteTime`],
+/// [`PredictorError::NonFinitePosition`], [`PredictorError::PositionOutOfRange`] or
+/// [`PredictorError::NonIncreasingTime`].
+pub(crate) fn check_observation(
+    time: f64,
+    position: Vector2<f64>,
+    previous: Option<f64>,
+) -> Result<(), PredictorError> {
+    if !time.is_finite() {
+        return Err(PredictorError::NonFiniteTime { time });
+    }
+    if !(position.x.is_finite() && position.y.is_finite()) {
+        return Err(PredictorError::NonFinitePosition {
+            x: position.x,
+            y: position.y,
+        });
+    }
+    if position.x.abs() > MAX_ABS_POSITION || position.y.abs() > MAX_ABS_POSITION {
+        return Err(PredictorError::PositionOutOfRange {
+            x: position.x,
+            y: position.y,
+            limit: MAX_ABS_POSITION,
+        });
+    }
+    match previous {
+        Some(previous) if time <= previous => {
+            Err(PredictorError::NonIncreasingTime { previous, time })
+        }
+        _ => Ok(()),
+    }
+}
+
 /// The obstacle's displacements since detection, capped at a window of the most recent ones.
 ///
 /// A displacement z_τ = p_{τ'} − p_τ is stored with the time τ of its start, rescaled to one
@@ -51,26 +83,8 @@ impl ObservationWindow {
                 reason: format!("must be finite and > 0, got {}", self.dt),
             });
         }
-        if !time.is_finite() {
-            return Err(PredictorError::NonFiniteTime { time });
-        }
-        if !(position.x.is_finite() && position.y.is_finite()) {
-            return Err(PredictorError::NonFinitePosition {
-                x: position.x,
-                y: position.y,
-            });
-        }
-        if position.x.abs() > MAX_ABS_POSITION || position.y.abs() > MAX_ABS_POSITION {
-            return Err(PredictorError::PositionOutOfRange {
-                x: position.x,
-                y: position.y,
-                limit: MAX_ABS_POSITION,
-            });
-        }
+        check_observation(time, position, self.last.map(|(t0, _)| t0))?;
         if let Some((t0, p0)) = self.last {
-            if time <= t0 {
-                return Err(PredictorError::NonIncreasingTime { previous: t0, time });
-            }
             let displacement = (position - p0) * (self.dt / (time - t0));
             if !(displacement.x.is_finite() && displacement.y.is_finite()) {
                 return Err(PredictorError::UnrepresentableDisplacement { previous: t0, time });

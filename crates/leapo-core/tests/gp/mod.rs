@@ -1,3 +1,4 @@
 mod hyperparameter_fit;
+mod hyperprior;
 mod no_panic;
 mod posterior;

@@ -4,8 +4,9 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        ConstantVelocityPredictor, ConstantVelocitySettings, ObstaclePredictor, Prediction,
-        Predictor, PredictorError, PredictorSettings, Propagation,
+        ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
+        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Prediction, Predictor,
+        PredictorError, PredictorSettings, Propagation,
     },
 };
 use nalgebra::{DMatrix, DVector, Vector2};
@@ -75,6 +76,19 @@ proptest! {
     #[test]
     fn obstacle_predictor_is_finite_or_an_error(steps in steps()) {
         let mut p = ObstaclePredictor::new(PredictorSettings::default()).unwrap();
+        check_contract(&mut p, &steps)?;
+    }
+
+    #[test]
+    fn every_mean_function_is_finite_or_an_error(steps in steps(), which in 0usize..3) {
+        let mean = [MeanFunction::LinearDynamics, MeanFunction::Gru, MeanFunction::Constant][which];
+        let mut p = ObstaclePredictor::new(PredictorSettings { mean, ..Default::default() }).unwrap();
+        check_contract(&mut p, &steps)?;
+    }
+
+    #[test]
+    fn coordinated_turn_is_finite_or_an_error(steps in steps()) {
+        let mut p = CoordinatedTurnPredictor::new(CoordinatedTurnSettings::default()).unwrap();
         check_contract(&mut p, &steps)?;
     }
 
