@@ -2,7 +2,7 @@
 
 use crate::{
     chance::ChanceError, gp::GpError, gru::GruError, planner::PlannerError,
-    predictor::PredictorError, robot::RobotError,
+    predictor::PredictorError, robot::RobotError, runtime::RuntimeError,
 };
 
 /// Any error of leapo-core.
@@ -26,4 +26,7 @@ pub enum Error {
     /// From the planner.
     #[error(transparent)]
     Planner(#[from] PlannerError),
+    /// From the runtime (bad input to the navigator, or bad navigator settings).
+    #[error(transparent)]
+    Runtime(#[from] RuntimeError),
 }

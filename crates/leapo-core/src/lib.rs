@@ -4,7 +4,8 @@
 //! (Gaussian processes whose mean is a GRU) and chance-constrained trajectory planning.
 //!
 //! Data flows one way: observations → [`predictor`] → [`chance::InflatedObstacle`]s →
-//! [`planner`] → plan.
+//! [`planner`] → plan. [`runtime::Navigator`] runs that flow once per control period for a robot
+//! stack: tracks by id, re-timed predictions, failure policy, recovery and warm start.
 //! This crate does no I/O, prints nothing and holds no global state.
 
 pub mod chance;
@@ -15,5 +16,6 @@ pub mod gru;
 pub mod planner;
 pub mod predictor;
 pub mod robot;
+pub mod runtime;
 
 pub use error::Error;

@@ -6,3 +6,4 @@ mod gru;
 mod planner;
 mod predictor;
 mod robot;
+mod runtime;

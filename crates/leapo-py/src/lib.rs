@@ -3,6 +3,7 @@
 
 mod convert;
 mod errors;
+mod navigator_py;
 mod planner_py;
 mod predictor_py;
 mod sim_py;
@@ -19,6 +20,9 @@ fn _leapo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<planner_py::ObstaclePy>()?;
     m.add_class::<planner_py::PlanPy>()?;
     m.add_class::<sim_py::SimulationResultPy>()?;
+    m.add_class::<navigator_py::NavigatorPy>()?;
+    m.add_class::<navigator_py::TrackedObjectPy>()?;
+    m.add_class::<navigator_py::DecisionPy>()?;
     m.add_function(wrap_pyfunction!(sim_py::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sim_py::scenarios, m)?)?;
     m.add_function(wrap_pyfunction!(sim_py::predict_eval, m)?)?;

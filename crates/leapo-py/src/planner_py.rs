@@ -80,7 +80,7 @@ fn unknown_key(given: &Value, parsed: &Value, path: &str) -> Option<String> {
 }
 
 /// H rows of 2 numbers from a float64 array of shape (H, 2).
-fn points(
+pub(crate) fn points(
     py: Python<'_>,
     name: &str,
     a: &PyReadonlyArray2<'_, f64>,
@@ -105,6 +105,12 @@ fn points(
 #[derive(Clone)]
 pub struct ObstaclePy {
     inner: InflatedObstacle,
+}
+
+impl From<InflatedObstacle> for ObstaclePy {
+    fn from(inner: InflatedObstacle) -> Self {
+        Self { inner }
+    }
 }
 
 #[pymethods]

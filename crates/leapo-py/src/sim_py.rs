@@ -6,7 +6,7 @@ use std::{sync::OnceLock, time::Instant};
 use leapo_core::{chance::ConfidenceSchedule, planner::PlannerConfig};
 use leapo_sim::{
     PredictorConfig, PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset, Recovery, RunRecord, run_closed_loop},
+    closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
     predict_eval::predict_eval as rust_predict_eval,
     scenario::{Scenario, builtin_names},
 };
@@ -51,7 +51,7 @@ fn scenario_from(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Scenar
     )))
 }
 
-fn predictor_kind(py: Python<'_>, name: &str) -> PyResult<PredictorKind> {
+pub(crate) fn predictor_kind(py: Python<'_>, name: &str) -> PyResult<PredictorKind> {
     PredictorKind::ALL
         .into_iter()
         .find(|k| k.name() == name)
@@ -169,7 +169,7 @@ pub fn simulate(
     config.confidence = confidence_of(py, confidence)?;
     config.rk4_substeps = count(py, "rk4_substeps", rk4_substeps, 1)?;
     if !recovery {
-        config.recovery = Recovery::Off;
+        config.recovery = false;
     }
     let (record, interval) = py
         .detach(|| {

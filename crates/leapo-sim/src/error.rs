@@ -35,6 +35,9 @@ pub enum SimError {
         /// Exact signed clearance at t = 0 \[m\] (< 0, or NaN for non-finite input).
         clearance: f64,
     },
+    /// Anything else leapo-core rejects (the navigator's input or settings, a robot model).
+    #[error(transparent)]
+    Core(leapo_core::Error),
     /// A command-line option out of range.
     #[error("invalid option `{option}`: {reason}")]
     InvalidOption {
@@ -43,4 +46,15 @@ pub enum SimError {
         /// Why.
         reason: String,
     },
+}
+
+impl From<leapo_core::Error> for SimError {
+    /// The predictor's and planner's errors keep their own variants.
+    fn from(e: leapo_core::Error) -> Self {
+        match e {
+            leapo_core::Error::Predictor(e) => Self::Predictor(e),
+            leapo_core::Error::Planner(e) => Self::Planner(e),
+            e => Self::Core(e),
+        }
+    }
 }

@@ -6,6 +6,7 @@
 pub mod batch;
 pub mod closed_loop;
 pub mod collision;
+pub mod detection;
 mod error;
 pub mod mcap_log;
 mod oracle;
@@ -14,11 +15,9 @@ pub mod plot;
 pub mod predict_eval;
 mod predictor_kind;
 pub mod scenario;
-mod tracking;
 pub mod tracks;
 
 pub use error::SimError;
 pub use oracle::OraclePredictor;
 pub use percentiles::Percentiles;
 pub use predictor_kind::{PredictorConfig, PredictorKind, SimPredictor};
-pub use tracking::TrackedObstacle;

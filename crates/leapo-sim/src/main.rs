@@ -15,7 +15,7 @@ use leapo_core::{
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
     batch::{BatchReport, run_batch_observed},
-    closed_loop::{LoopConfig, PlannerPreset, Recovery, RunRecord, run_closed_loop},
+    closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
     mcap_log::{LogSummary, write_run_file},
     plot::{BatchPlotData, ScenarioPlotOptions, write_batch_plots, write_scenario_svg},
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
@@ -127,7 +127,7 @@ impl LoopArgs {
             config.planner_name = path.clone();
         }
         if let RecoveryArg::Off = self.recovery {
-            config.recovery = Recovery::Off;
+            config.recovery = false;
         }
         if let Some(ms) = self.time_budget_ms {
             config.planner.scp.time_budget_ms = ms;

@@ -1,7 +1,7 @@
 use leapo_core::planner::ScpStatus;
 use leapo_sim::{
     PredictorKind, SimError,
-    closed_loop::{LoopConfig, PlannerPreset, Recovery, RunMetrics, run_closed_loop},
+    closed_loop::{LoopConfig, PlannerPreset, RunMetrics, run_closed_loop},
     scenario::Scenario,
 };
 
@@ -65,7 +65,7 @@ fn issue_3_converging_obstacles_do_not_collide() {
     let scenario = Scenario::builtin("converging").unwrap();
     for seed in 0..3 {
         let config = untimed(seed);
-        assert!(matches!(config.recovery, Recovery::Evasive { .. }));
+        assert!(config.recovery);
         let run = run_closed_loop(&scenario, &config).unwrap();
         assert_eq!(
             run.metrics.collision_steps, 0,
@@ -88,7 +88,7 @@ fn issue_3_converging_obstacles_do_not_collide() {
 fn recovery_avoids_a_collision(name: &str, seed: u64) -> (RunMetrics, RunMetrics) {
     let scenario = Scenario::builtin(name).unwrap();
     let mut off = untimed(seed);
-    off.recovery = Recovery::Off;
+    off.recovery = false;
     let without = run_closed_loop(&scenario, &off).unwrap().metrics;
     assert!(without.collision_steps > 0, "{name} {seed}: {without:?}");
     assert_eq!(without.recoveries, 0);

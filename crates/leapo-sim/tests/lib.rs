@@ -3,10 +3,10 @@
 mod batch;
 mod closed_loop;
 mod collision;
+mod detection;
 mod mcap_log;
 mod oracle;
 mod plot;
 mod predict_eval;
 mod scenario;
-mod tracking;
 mod tracks;

@@ -155,13 +155,29 @@ impl Planner {
         reference: &[Vector2<f64>],
         obstacles: &[InflatedObstacle],
     ) -> Result<Plan, PlannerError> {
+        self.plan_after(1, state, reference, obstacles)
+    }
+
+    /// As [`plan`](Self::plan), `periods` control periods after the last plan: the warm start
+    /// (and the shifted-previous fallback) is the last plan shifted by that many steps, its last
+    /// input repeated (0 replans the same period; [`plan`](Self::plan) is `plan_after(1, ..)`).
+    ///
+    /// # Errors
+    /// As [`plan`](Self::plan).
+    pub fn plan_after(
+        &mut self,
+        periods: usize,
+        state: &RobotState,
+        reference: &[Vector2<f64>],
+        obstacles: &[InflatedObstacle],
+    ) -> Result<Plan, PlannerError> {
         let t0 = Instant::now();
         self.check_input(state, reference, obstacles)?;
         let cfg = self.config;
         let h = cfg.horizon;
         let problem = Problem::new(&cfg, *state, reference, obstacles);
         let (start_inputs, duals) = match &self.warm {
-            Some(w) => (shift(&w.inputs), shift(&w.dyn_duals)),
+            Some(w) => (shift(&w.inputs, periods), shift(&w.dyn_duals, periods)),
             None => (vec![RobotInput::default(); h], vec![Default::default(); h]),
         };
         let start = problem.iterate(start_inputs);

@@ -229,11 +229,11 @@ impl<'a> Problem<'a> {
     }
 }
 
-/// Shifts per-step values by one step, repeating the last.
-pub(crate) fn shift<T: Copy>(v: &[T]) -> Vec<T> {
-    let mut out: Vec<T> = v.iter().skip(1).copied().collect();
+/// Shifts per-step values by `steps` steps, repeating the last.
+pub(crate) fn shift<T: Copy>(v: &[T], steps: usize) -> Vec<T> {
+    let mut out: Vec<T> = v.iter().skip(steps).copied().collect();
     if let Some(&last) = v.last() {
-        out.push(last);
+        out.resize(v.len(), last);
     }
     out
 }

@@ -2,31 +2,31 @@
 //! one predictor per obstacle, the planner every control period, and the measures of the run.
 //!
 //! Per period k (t_k = kτ): each obstacle within R_d of the robot is observed at its true
-//! centre and predicted H steps ahead (an obstacle that leaves range is forgotten); each
-//! prediction is inflated by its disc radius; the planner plans from the true state s_k along
-//! r(t_k + iτ), i = 1..H; the first input is applied (or the recovery mode's, see [`Recovery`])
-//! and the state is integrated over τ with RK4 sub-steps of the continuous model (20). The
-//! exact clearance of the robot rectangle to every true disc is measured at every step.
+//! centre ([`detect`]); the robot's [`Navigator`] (one predictor per obstacle, forgotten as soon
+//! as it leaves range as the paper does, the planner and the recovery mode) decides the input from the true state
+//! s_k along r(t_k + iτ), i = 1..H; and the state is integrated over τ with RK4 sub-steps of
+//! the continuous model (20). The exact clearance of the robot rectangle to every true disc is
+//! measured at every step. This is the loop a robot runs: only the world around it is simulated.
 
 mod metrics;
 mod record;
-mod recovery;
 
 use leapo_core::{
-    chance::{ConfidenceSchedule, InflatedObstacle},
-    planner::{Planner, PlannerConfig},
-    predictor::{Calibration, Propagation},
+    chance::ConfidenceSchedule,
+    planner::PlannerConfig,
+    predictor::{Calibration, PredictorError, Propagation},
+    runtime::{InputSource, Navigator, NavigatorSettings},
 };
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 pub use metrics::RunMetrics;
 pub use record::{ObstacleStep, RunRecord, StepRecord};
-pub use recovery::Recovery;
 
 use crate::{
-    PredictorConfig, PredictorKind, SimError, SimPredictor, TrackedObstacle,
+    PredictorConfig, PredictorKind, SimError, SimPredictor,
     collision::robot_disc_clearance,
+    detection::detect,
     scenario::{Scenario, obstacle_trajectories},
 };
 
@@ -76,8 +76,9 @@ pub struct LoopConfig {
     pub confidence: f64,
     /// RK4 sub-steps per control period for the world's motion (default 10).
     pub rk4_substeps: usize,
-    /// What the loop does when the plan is not safe by the method's own guarantee.
-    pub recovery: Recovery,
+    /// Whether the navigator's recovery mode may replace the plan's input when the plan is not
+    /// safe by the method's own guarantee (default on).
+    pub recovery: bool,
 }
 
 impl Default for LoopConfig {
@@ -103,7 +104,7 @@ impl LoopConfig {
             seed,
             confidence: 0.95,
             rk4_substeps: 10,
-            recovery: Recovery::default(),
+            recovery: true,
         }
     }
 
@@ -127,12 +128,14 @@ impl LoopConfig {
         }
     }
 
-    fn planner_config(&self, dt: f64) -> PlannerConfig {
-        PlannerConfig {
-            horizon: self.horizon,
-            dt,
-            ..self.planner
+    /// The navigator's settings for control period `dt`.
+    fn navigator_settings(&self, dt: f64) -> NavigatorSettings {
+        NavigatorSettings {
+            planner: self.planner,
+            recovery: self.recovery,
+            ..NavigatorSettings::default()
         }
+        .with_timing(self.horizon, dt)
     }
 }
 
@@ -153,16 +156,21 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
     }
     let dt = scenario.dt;
     let h = config.horizon;
-    let planner_config = config.planner_config(dt);
-    let mut planner = Planner::new(planner_config)?;
-    let model = planner_config.model;
-    let shape = planner_config.shape;
+    let settings = config.navigator_settings(dt);
+    let shape = settings.planner.shape;
+    let model = settings.planner.model;
     let predictors = config.predictor_config(dt);
-    let mut tracked: Vec<TrackedObstacle<dyn SimPredictor>> = scenario
-        .obstacles
-        .iter()
-        .map(|o| predictors.build_sim(o).map(TrackedObstacle::with_predictor))
-        .collect::<Result<_, _>>()?;
+    let specs = scenario.obstacles.clone();
+    let mut navigator: Navigator<dyn SimPredictor> = Navigator::with_predictors(
+        settings,
+        Box::new(move |id| {
+            let spec = usize::try_from(id).ok().and_then(|j| specs.get(j));
+            predictors.build_sim(spec.ok_or(PredictorError::InvalidSettings {
+                field: "id",
+                reason: format!("the scenario has no obstacle {id}"),
+            })?)
+        }),
+    )?;
     let truth = obstacle_trajectories(scenario, config.seed, scenario.steps);
     let mut state = scenario.robot_start_state();
     for (j, o) in scenario.obstacles.iter().enumerate() {
@@ -174,65 +182,76 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
             });
         }
     }
-    let mut recovery = config.recovery.start();
     let mut steps = Vec::with_capacity(scenario.steps + 1);
     for k in 0..=scenario.steps {
         let t = k as f64 * dt;
-        let mut obstacles = Vec::with_capacity(tracked.len());
-        let mut inflated: Vec<InflatedObstacle> = Vec::new();
-        let mut planned_obstacles = Vec::new();
-        for (j, (track, spec)) in tracked.iter_mut().zip(&scenario.obstacles).enumerate() {
-            let centre = truth[j][k];
-            let prediction = if k < scenario.steps {
-                track.update(t, state.position(), centre, scenario.detection_range)?
-            } else {
-                None
-            };
-            if let Some(p) = &prediction {
-                inflated.push(p.inflate(spec.radius));
-                planned_obstacles.push(j);
-            }
-            obstacles.push(ObstacleStep {
-                truth: centre,
-                radius: spec.radius,
-                tracked: prediction.is_some(),
-                clearance: robot_disc_clearance(&shape, &state, &centre, spec.radius),
-                stats: prediction.as_ref().and(track.predictor().model_stats()),
-                prediction,
-            });
-        }
+        let centres = truth.iter().map(|c| c[k]);
         let mut record = StepRecord {
             step: k,
             time: t,
             state,
             reference: scenario.reference.at(t),
-            obstacles,
-            planned_obstacles,
+            obstacles: Vec::with_capacity(truth.len()),
+            planned_obstacles: Vec::new(),
             plan: None,
             input: None,
             recovery: false,
         };
-        if k == scenario.steps {
-            // The final state: no plan is made from it.
+        let observed = detect(
+            t,
+            state.position(),
+            centres
+                .clone()
+                .zip(scenario.obstacles.iter().map(|o| o.radius)),
+            scenario.detection_range,
+        );
+        // The paper deletes an obstacle's recordings as soon as it leaves the detection range.
+        for id in navigator.tracked_ids() {
+            if !observed.iter().any(|o| o.id == id) {
+                navigator.forget(id);
+            }
+        }
+        let decision = if k < scenario.steps {
+            let reference: Vec<Vector2<f64>> = (1..=h)
+                .map(|i| scenario.reference.at(t + i as f64 * dt))
+                .collect();
+            Some(navigator.step(t, &state, &reference, &observed)?)
+        } else {
+            // The final state: observed, but no plan is made from it.
+            None
+        };
+        for (j, (centre, spec)) in centres.zip(&scenario.obstacles).enumerate() {
+            let id = j as u64;
+            let prediction = match &decision {
+                Some(_) if observed.iter().any(|o| o.id == id) => {
+                    navigator.prediction(id).and_then(Result::ok).cloned()
+                }
+                _ => None,
+            };
+            record.obstacles.push(ObstacleStep {
+                truth: centre,
+                radius: spec.radius,
+                tracked: prediction.is_some(),
+                clearance: robot_disc_clearance(&shape, &state, &centre, spec.radius),
+                stats: prediction
+                    .as_ref()
+                    .and_then(|_| navigator.predictor(id)?.model_stats()),
+                prediction,
+            });
+        }
+        let Some(decision) = decision else {
             steps.push(record);
             break;
-        }
-        let reference: Vec<Vector2<f64>> = (1..=h)
-            .map(|i| scenario.reference.at(t + i as f64 * dt))
+        };
+        let next = model.step_rk4(&state, &decision.input, dt, config.rk4_substeps);
+        record.planned_obstacles = decision
+            .obstacles
+            .iter()
+            .map(|(id, _)| *id as usize)
             .collect();
-        let plan = planner.plan(&state, &reference, &inflated)?;
-        let (input, recovered) = recovery.choose(&planner_config, &state, &plan, &inflated, |i| {
-            scenario.reference.at(t + i as f64 * dt)
-        });
-        if recovered {
-            // The planner's warm start is its own last plan; after a recovery input it no
-            // longer matches the trajectory, so let it start afresh.
-            planner.reset();
-        }
-        let next = model.step_rk4(&state, &input, dt, config.rk4_substeps);
-        record.plan = Some(plan);
-        record.input = Some(input);
-        record.recovery = recovered;
+        record.input = Some(decision.input);
+        record.recovery = decision.source == InputSource::Recovery;
+        record.plan = Some(decision.plan);
         steps.push(record);
         state = next;
     }

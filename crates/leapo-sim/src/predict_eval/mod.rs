@@ -5,12 +5,14 @@ mod report;
 
 use std::time::Instant;
 
+use leapo_core::predictor::Predictor;
 use nalgebra::Vector2;
 
 pub use report::PredictEvalReport;
 
 use crate::{
-    PredictorConfig, SimError, TrackedObstacle,
+    PredictorConfig, SimError,
+    detection::in_range,
     scenario::{Scenario, obstacle_trajectories},
 };
 
@@ -69,18 +71,25 @@ fn evaluate_seed(
         seed,
         ..config.clone()
     };
-    let mut tracked: Vec<TrackedObstacle> = scenario
+    let mut predictors: Vec<Box<dyn Predictor>> = scenario
         .obstacles
         .iter()
-        .map(|o| config.build(o).map(TrackedObstacle::new))
+        .map(|o| config.build(o))
         .collect::<Result<_, _>>()?;
     for k in 0..=scenario.steps {
         let t = k as f64 * scenario.dt;
         let robot = scenario.reference.at(t);
-        for (track, obstacle) in truth.iter().zip(tracked.iter_mut()) {
+        for (track, predictor) in truth.iter().zip(predictors.iter_mut()) {
+            // Observed within the detection range, forgotten as soon as it leaves.
+            if !in_range(robot, track[k], scenario.detection_range) {
+                if predictor.n_observations() > 0 {
+                    predictor.reset();
+                }
+                continue;
+            }
             let start = Instant::now();
-            let update = obstacle.update(t, robot, track[k], scenario.detection_range)?;
-            let Some(prediction) = update else { continue };
+            predictor.observe(t, track[k])?;
+            let prediction = predictor.predict()?;
             scores.update_us.push(start.elapsed().as_secs_f64() * 1e6);
             let future: &[Vector2<f64>] = &track[k + 1..=k + h];
             let squared: f64 = future

@@ -1,61 +1,90 @@
-//! The loop's recovery mode: what to apply when the plan is not safe by the method's guarantee.
+//! The recovery mode: what to apply when the plan is not safe by the method's guarantee.
 //!
 //! The planner looks H steps (0.8 s at the defaults) ahead. When it cannot keep the margin
 //! within that horizon (status `Infeasible`, or a fallback), it returns the least violating plan
 //! it found, which is local: it may brake while turning into the side an obstacle is drifting
 //! to, and stay infeasible for many periods (two obstacles converging, or the sine obstacle's
 //! upward drift). The evasive recovery then searches a small set of manoeuvres over a longer
-//! look-ahead (the predictions extrapolated beyond H at their last velocity, their boxes still
-//! growing) and applies the first input of the one that keeps the most clearance, when it keeps
-//! more than the plan itself continued over the same look-ahead.
+//! look-ahead (the predictions extrapolated beyond H at their last velocity, their boxes held at
+//! their size at H) and applies the first input of the one that keeps the most clearance, when
+//! it keeps more than the plan itself continued over the same look-ahead.
+//!
+//! [`Navigator`](super::Navigator) runs it every period (unless
+//! [`NavigatorSettings::recovery`](super::NavigatorSettings::recovery) is off) and resets the
+//! planner's warm start after a recovery input; a stack with its own loop can use [`Recovery`]
+//! directly, and must then do that reset itself.
 
-use leapo_core::{
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::RuntimeError;
+use crate::{
     chance::InflatedObstacle,
     planner::{Plan, PlannerConfig, box_clearance},
     robot::{RobotInput, RobotState},
 };
-use nalgebra::Vector2;
-use serde::{Deserialize, Serialize};
 
-/// What the loop does with a plan that is not the optimiser's feasible plan.
+/// Settings of the evasive search, with the defaults the closed-loop batch was measured with.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Recovery {
-    /// Apply the plan's first input whatever its status.
-    Off,
-    /// Evasive search over a longer look-ahead when the plan is not ok.
-    Evasive {
-        /// Look-ahead of the search, steps (default 20, 2 s at τ = 0.1 s).
-        lookahead: usize,
-        /// Clearance beyond which a manoeuvre counts as safe and is judged on tracking only \[m\]
-        /// (default 1: above the planner's required margin of 0.5 m).
-        clearance_cap: f64,
-    },
+#[serde(default, deny_unknown_fields)]
+pub struct RecoverySettings {
+    /// Look-ahead of the search, steps (default 20, 2 s at τ = 0.1 s); 0 turns the search off.
+    pub lookahead: usize,
+    /// Clearance beyond which a manoeuvre counts as safe and is judged on tracking only \[m\]
+    /// (default 1: above the default planner's required margin of 0.5 m).
+    pub clearance_cap: f64,
 }
 
-impl Default for Recovery {
+impl Default for RecoverySettings {
     fn default() -> Self {
-        Self::Evasive {
+        Self {
             lookahead: 20,
             clearance_cap: 1.0,
         }
     }
 }
 
-/// A recovery mode's state within one run.
-#[derive(Debug, Clone)]
-pub(crate) struct RecoveryState {
-    mode: Recovery,
+impl RecoverySettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`RuntimeError::InvalidSettings`] for a clearance cap that is not finite.
+    pub fn validate(&self) -> Result<(), RuntimeError> {
+        if !self.clearance_cap.is_finite() {
+            return Err(RuntimeError::InvalidSettings {
+                field: "recovery_settings.clearance_cap".into(),
+                reason: format!("must be finite, got {}", self.clearance_cap),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The recovery mode's state: its settings and the manoeuvre it is carrying out, if any.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recovery {
+    settings: RecoverySettings,
     /// The rest of the manoeuvre recovery applied last period, while it is in charge.
     committed: Option<Vec<RobotInput>>,
 }
 
 impl Recovery {
-    pub(crate) fn start(&self) -> RecoveryState {
-        RecoveryState {
-            mode: *self,
+    /// A recovery mode with no manoeuvre under way.
+    pub fn new(settings: RecoverySettings) -> Self {
+        Self {
+            settings,
             committed: None,
         }
+    }
+
+    /// Its settings.
+    pub fn settings(&self) -> &RecoverySettings {
+        &self.settings
+    }
+
+    /// Forgets the manoeuvre under way.
+    pub fn reset(&mut self) {
+        self.committed = None;
     }
 }
 
@@ -162,30 +191,32 @@ fn manoeuvres(cfg: &PlannerConfig, n: usize) -> Vec<Vec<RobotInput>> {
     out
 }
 
-impl RecoveryState {
-    /// The input to apply, and whether recovery chose it.
-    pub(crate) fn choose(
+impl Recovery {
+    /// The input recovery applies instead of the plan's first one, or `None` to keep the plan's.
+    ///
+    /// `plan` is this period's plan from `state` around `obstacles` with planner settings `cfg`;
+    /// `reference(i)` is r_i for i = 1..max(lookahead, H). Recovery acts only when the plan is not
+    /// [`Plan::ok`] and there is an obstacle. After it returns an input, the planner's warm start
+    /// no longer matches the trajectory: call [`Planner::reset`](crate::planner::Planner::reset).
+    pub fn choose(
         &mut self,
         cfg: &PlannerConfig,
         state: &RobotState,
         plan: &Plan,
         obstacles: &[InflatedObstacle],
         reference: impl Fn(usize) -> Vector2<f64>,
-    ) -> (RobotInput, bool) {
-        let Recovery::Evasive {
+    ) -> Option<RobotInput> {
+        let RecoverySettings {
             lookahead,
             clearance_cap,
-        } = self.mode
-        else {
-            return (plan.inputs[0], false);
-        };
-        if plan.ok() || obstacles.is_empty() || lookahead == 0 {
+        } = self.settings;
+        if plan.ok() || obstacles.is_empty() || lookahead == 0 || plan.inputs.is_empty() {
             self.committed = None;
-            return (plan.inputs[0], false);
+            return None;
         }
         let n = lookahead.max(plan.inputs.len());
         let reference: Vec<Vector2<f64>> = (1..=n).map(reference).collect();
-        let last = |v: &[RobotInput]| *v.last().expect("H >= 1");
+        let last = |v: &[RobotInput]| v.last().copied().unwrap_or_default();
         // The plan continued with its last input is what recovery has to beat.
         let mut own = plan.inputs.clone();
         own.resize(n, last(&plan.inputs));
@@ -193,8 +224,9 @@ impl RecoveryState {
         let mut choice: Option<Vec<RobotInput>> = None;
         // The manoeuvre under way, shifted one step, is kept unless another one beats it.
         if let Some(mut previous) = self.committed.take() {
+            let tail = last(&previous);
             previous.remove(0);
-            previous.resize(n, last(&previous));
+            previous.resize(n, tail);
             let s = score(cfg, state, &previous, &reference, obstacles, clearance_cap);
             if !best.beats(&s) {
                 best = s;
@@ -208,10 +240,8 @@ impl RecoveryState {
                 choice = Some(inputs);
             }
         }
-        self.committed = choice.clone();
-        match choice {
-            Some(inputs) => (inputs[0], true),
-            None => (plan.inputs[0], false),
-        }
+        let input = choice.as_ref().map(|inputs| inputs[0]);
+        self.committed = choice;
+        input
     }
 }

@@ -1,0 +1,38 @@
+//! What the navigator decided in one period.
+
+use crate::{
+    chance::InflatedObstacle, planner::Plan, predictor::PredictorError, robot::RobotInput,
+};
+
+/// Where a decision's input comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputSource {
+    /// The planner's plan, first input: the optimiser's plan (see its status for whether it
+    /// meets the margins).
+    Plan,
+    /// The recovery mode's manoeuvre: the plan was not safe by the method's guarantee and a
+    /// manoeuvre over a longer look-ahead keeps more clearance. The planner's warm start has been
+    /// reset.
+    Recovery,
+    /// The planner's fallback plan (the previous plan shifted, or braking): the optimiser
+    /// produced nothing usable.
+    Fallback,
+}
+
+/// One period's result of [`Navigator::step`](super::Navigator::step).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Decision {
+    /// The input to apply now.
+    pub input: RobotInput,
+    /// Where `input` comes from.
+    pub source: InputSource,
+    /// This period's plan (its status says what kind of plan it is).
+    pub plan: Plan,
+    /// What was avoided, per track id (ascending): each track's predicted boxes at now + iτ,
+    /// i = 1..H, grown by its radius. The order of `plan.clearance`.
+    pub obstacles: Vec<(u64, InflatedObstacle)>,
+    /// The tracks whose model failed at their latest observation, and why: each is avoided as
+    /// a conservative constant-velocity box instead (see
+    /// [`NavigatorSettings::fallback_spread`](super::NavigatorSettings::fallback_spread)).
+    pub predictor_failures: Vec<(u64, PredictorError)>,
+}

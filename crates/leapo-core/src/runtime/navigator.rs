@@ -1,0 +1,394 @@
+//! The navigator: tracks, predictions, planning and recovery, one `step` per control period.
+
+use std::{collections::BTreeMap, fmt};
+
+use nalgebra::Vector2;
+
+use super::{
+    Decision, InputSource, NavigatorSettings, Recovery, RuntimeError, TrackedObject, track::Track,
+};
+use crate::{
+    Error,
+    chance::InflatedObstacle,
+    planner::{Planner, PlannerError},
+    predictor::{ObstaclePredictor, Prediction, Predictor, PredictorError},
+    robot::RobotState,
+};
+
+/// Largest coordinate magnitude of an observed position \[m\]: positions are metres in the
+/// robot's frame, and beyond this no predictor's arithmetic (squared distances, velocities)
+/// stays meaningful in f64.
+pub const MAX_COORDINATE: f64 = 1e9;
+
+/// Builds the predictor of a new track, given the track's id.
+pub type PredictorFactory<P> = Box<dyn FnMut(u64) -> Result<Box<P>, PredictorError> + Send>;
+
+/// LEAP-O for a robot: call [`step`](Self::step) once per control period.
+///
+/// It keeps one predictor per object id, the planner (its warm start and solver instances)
+/// and the recovery mode's state. A new id starts a track; a track not observed for
+/// [`forget_after`](NavigatorSettings::forget_after) seconds is dropped, and its id, seen
+/// again, starts afresh. Any call that returns an error changes nothing.
+///
+/// `P` is the type of the tracks' predictors: `dyn Predictor` (LEAP-O's, from
+/// [`Navigator::new`]) unless [`Navigator::with_predictors`] is given a factory of another type.
+///
+/// ```
+/// use leapo_core::robot::RobotState;
+/// use leapo_core::runtime::{InputSource, Navigator, NavigatorSettings, TrackedObject};
+/// use nalgebra::Vector2;
+///
+/// let mut nav = Navigator::new(NavigatorSettings::default())?;
+/// let (h, dt) = (nav.horizon(), nav.dt());
+/// let mut state = RobotState::new(0.0, 2.0, 0.0, 6.0);
+/// for k in 0..3 {
+///     let now = k as f64 * dt;
+///     // The reference r_1..r_H: 6 m/s along y = 2.
+///     let reference: Vec<Vector2<f64>> = (1..=h)
+///         .map(|i| Vector2::new(6.0 * (now + i as f64 * dt), 2.0))
+///         .collect();
+///     // One pedestrian walking towards the robot, seen 30 ms ago.
+///     let seen = now - 0.03;
+///     let objects = [TrackedObject {
+///         id: 42,
+///         time: seen,
+///         position: Vector2::new(15.0 - 1.5 * seen, 2.5),
+///         radius: 0.5,
+///     }];
+///     let decision = nav.step(now, &state, &reference, &objects)?;
+///     assert_eq!(decision.obstacles[0].0, 42);
+///     assert_ne!(decision.source, InputSource::Fallback);
+///     // Apply decision.input for one period (here: the planner's own prediction of it).
+///     state = decision.plan.states[0];
+/// }
+/// assert_eq!(nav.tracked_ids(), vec![42]);
+/// # Ok::<(), leapo_core::Error>(())
+/// ```
+pub struct Navigator<P: ?Sized + Predictor = dyn Predictor> {
+    settings: NavigatorSettings,
+    planner: Planner,
+    recovery: Recovery,
+    make_predictor: PredictorFactory<P>,
+    /// By id: the planner sees the obstacles in id order.
+    tracks: BTreeMap<u64, Track<P>>,
+    /// The previous call's `now`.
+    last_now: Option<f64>,
+    /// The boxes of this period, reused between periods.
+    boxes: Vec<InflatedObstacle>,
+}
+
+impl<P: ?Sized + Predictor> fmt::Debug for Navigator<P> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Navigator")
+            .field("settings", &self.settings)
+            .field("planner", &self.planner)
+            .field("recovery", &self.recovery)
+            .field("tracked_ids", &self.tracked_ids())
+            .field("last_now", &self.last_now)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Navigator {
+    /// A navigator whose tracks use LEAP-O's predictor with `settings.predictor`.
+    ///
+    /// # Errors
+    /// [`Error`] naming the first invalid setting (runtime, predictor or planner).
+    pub fn new(settings: NavigatorSettings) -> Result<Self, Error> {
+        let prototype = ObstaclePredictor::new(settings.predictor.clone())?;
+        Self::with_predictors(
+            settings,
+            Box::new(move |_| Ok(Box::new(prototype.clone()) as Box<dyn Predictor>)),
+        )
+    }
+}
+
+impl<P: ?Sized + Predictor> Navigator<P> {
+    /// A navigator whose tracks' predictors come from `make_predictor` (called with the id of
+    /// each new track; each predictor must hold no data and have the planner's horizon).
+    /// `settings.predictor` is not used then, except that its H and τ must still agree with
+    /// the planner's.
+    ///
+    /// # Errors
+    /// [`Error`] naming the first invalid setting (runtime or planner).
+    pub fn with_predictors(
+        settings: NavigatorSettings,
+        make_predictor: PredictorFactory<P>,
+    ) -> Result<Self, Error> {
+        settings.validate()?;
+        let planner = Planner::new(settings.planner)?;
+        Ok(Self {
+            recovery: Recovery::new(settings.recovery_settings),
+            planner,
+            make_predictor,
+            tracks: BTreeMap::new(),
+            last_now: None,
+            boxes: Vec::new(),
+            settings,
+        })
+    }
+
+    /// The horizon H, in steps.
+    pub fn horizon(&self) -> usize {
+        self.settings.planner.horizon
+    }
+
+    /// The step τ between planned states, in seconds.
+    pub fn dt(&self) -> f64 {
+        self.settings.planner.dt
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &NavigatorSettings {
+        &self.settings
+    }
+
+    /// The planner.
+    pub fn planner(&self) -> &Planner {
+        &self.planner
+    }
+
+    /// The ids of the current tracks, ascending.
+    pub fn tracked_ids(&self) -> Vec<u64> {
+        self.tracks.keys().copied().collect()
+    }
+
+    /// The predictor of track `id`.
+    pub fn predictor(&self, id: u64) -> Option<&P> {
+        self.tracks.get(&id).map(Track::predictor)
+    }
+
+    /// Track `id`'s prediction after its latest observation (steps 1..H after that
+    /// observation's time, before re-timing), or the error its model failed with.
+    pub fn prediction(&self, id: u64) -> Option<Result<&Prediction, &PredictorError>> {
+        self.tracks.get(&id).map(|t| t.model().as_ref())
+    }
+
+    /// Drops track `id` now (for a perception that reports a lost object, or a world that
+    /// deletes an object's data when it leaves the detection range, as the paper does); the id,
+    /// seen again, starts afresh. Returns whether there was such a track.
+    pub fn forget(&mut self, id: u64) -> bool {
+        self.tracks.remove(&id).is_some()
+    }
+
+    /// Forgets every track, the warm start, the recovery manoeuvre and the time.
+    pub fn reset(&mut self) {
+        self.tracks.clear();
+        self.planner.reset();
+        self.recovery.reset();
+        self.last_now = None;
+    }
+
+    /// One control period at time `now` \[s\]: takes the objects observed since the last call
+    /// (each stamped at or before `now`), plans from `state` along `reference` (r_1..r_H at
+    /// now + iτ) and decides the input to apply now.
+    ///
+    /// Objects may be stamped off the τ grid and late: every track's prediction is re-timed
+    /// to now + iτ. A track missing from `objects` keeps its last prediction (re-timed) until
+    /// it is forgotten. A track whose model fails (its refit errs, or it predicts a non-finite
+    /// number) is avoided as a constant-velocity box instead, and
+    /// [`Decision::predictor_failures`] lists it: that is not an error of the step. The
+    /// planner's warm start is shifted by the periods elapsed since the last call (rounded);
+    /// after a recovery input the planner is reset.
+    ///
+    /// # Errors
+    /// For bad input, and then nothing changes: [`RuntimeError`] for a non-finite `now` or one
+    /// before the last call's, a duplicate id, an object with a non-finite (or beyond
+    /// [`MAX_COORDINATE`]) position, a non-finite time or a bad radius, stamped after `now` or
+    /// before its track's last observation, or a new track's predictor that cannot be built;
+    /// [`PlannerError`] for a non-finite state or a reference that is not H finite points.
+    pub fn step(
+        &mut self,
+        now: f64,
+        state: &RobotState,
+        reference: &[Vector2<f64>],
+        objects: &[TrackedObject],
+    ) -> Result<Decision, Error> {
+        self.check(now, state, reference, objects)?;
+        let (h, dt) = (self.horizon(), self.dt());
+        let forget = self.settings.forget_after;
+        // New tracks' predictors are built before anything changes, so that a failing factory
+        // leaves the navigator as it was.
+        let mut fresh = Vec::new();
+        for o in objects {
+            if !self.starts_track(o) {
+                continue;
+            }
+            let predictor = (self.make_predictor)(o.id)?;
+            if predictor.horizon() != h {
+                return Err(RuntimeError::PredictorHorizon {
+                    id: o.id,
+                    expected: h,
+                    got: predictor.horizon(),
+                }
+                .into());
+            }
+            fresh.push((o.id, predictor));
+        }
+        self.tracks
+            .retain(|id, t| objects.iter().any(|o| o.id == *id) || now - t.last().time <= forget);
+        for (id, predictor) in fresh {
+            if let Some(o) = objects.iter().find(|o| o.id == id) {
+                self.tracks.insert(id, Track::start(predictor, o));
+            }
+        }
+        for o in objects {
+            if let Some(t) = self.tracks.get_mut(&o.id)
+                && t.last().time < o.time
+            {
+                t.observe(o);
+            }
+        }
+        let mut predictor_failures = Vec::new();
+        self.boxes
+            .resize_with(self.tracks.len(), || InflatedObstacle {
+                centers: Vec::with_capacity(h),
+                half_widths: Vec::with_capacity(h),
+                radius: 0.0,
+            });
+        self.boxes.truncate(self.tracks.len());
+        for ((id, track), out) in self.tracks.iter().zip(&mut self.boxes) {
+            track.obstacle_into(now, dt, h, self.settings.fallback_spread, out);
+            if let Err(e) = track.model() {
+                predictor_failures.push((*id, e.clone()));
+            }
+        }
+        let periods = match self.last_now {
+            // Saturates for a gap of ages: the warm start is then wholly the last input.
+            Some(previous) => ((now - previous) / dt).round() as usize,
+            None => 1,
+        };
+        let plan = self
+            .planner
+            .plan_after(periods, state, reference, &self.boxes)?;
+        self.last_now = Some(now);
+        let recovered = if self.settings.recovery {
+            let cfg = *self.planner.config();
+            self.recovery
+                .choose(&cfg, state, &plan, &self.boxes, |i| extended(reference, i))
+        } else {
+            None
+        };
+        let (input, source) = match recovered {
+            Some(input) => {
+                // The planner's warm start is its own last plan, which no longer matches the
+                // trajectory after another input.
+                self.planner.reset();
+                (input, InputSource::Recovery)
+            }
+            None if plan.is_fallback() => (plan.inputs[0], InputSource::Fallback),
+            None => (plan.inputs[0], InputSource::Plan),
+        };
+        let obstacles = self
+            .tracks
+            .keys()
+            .copied()
+            .zip(self.boxes.iter().cloned())
+            .collect();
+        Ok(Decision {
+            input,
+            source,
+            plan,
+            obstacles,
+            predictor_failures,
+        })
+    }
+
+    /// Whether `object` starts a track: a new id, or one whose track lapsed before `object`
+    /// was seen.
+    fn starts_track(&self, object: &TrackedObject) -> bool {
+        self.tracks
+            .get(&object.id)
+            .is_none_or(|t| object.time - t.last().time > self.settings.forget_after)
+    }
+
+    fn check(
+        &self,
+        now: f64,
+        state: &RobotState,
+        reference: &[Vector2<f64>],
+        objects: &[TrackedObject],
+    ) -> Result<(), Error> {
+        if !now.is_finite() {
+            return Err(RuntimeError::NonFiniteTime { now }.into());
+        }
+        if let Some(previous) = self.last_now
+            && now < previous
+        {
+            return Err(RuntimeError::TimeWentBackwards { previous, now }.into());
+        }
+        if !state.is_finite() {
+            return Err(PlannerError::NonFiniteState { state: *state }.into());
+        }
+        let h = self.horizon();
+        if reference.len() != h {
+            return Err(PlannerError::ReferenceLength {
+                expected: h,
+                got: reference.len(),
+            }
+            .into());
+        }
+        if let Some(k) = reference
+            .iter()
+            .position(|r| !r.iter().all(|v| v.is_finite()))
+        {
+            return Err(PlannerError::NonFiniteReference { step: k + 1 }.into());
+        }
+        for (k, o) in objects.iter().enumerate() {
+            let id = o.id;
+            if objects[..k].iter().any(|p| p.id == id) {
+                return Err(RuntimeError::DuplicateId { id }.into());
+            }
+            let invalid = |what, value| RuntimeError::InvalidObject { id, what, value };
+            if !o.time.is_finite() {
+                return Err(invalid("time", o.time).into());
+            }
+            for (what, value) in [("position.x", o.position.x), ("position.y", o.position.y)] {
+                if !value.is_finite() || value.abs() > MAX_COORDINATE {
+                    return Err(invalid(what, value).into());
+                }
+            }
+            if !(o.radius.is_finite() && o.radius >= 0.0) {
+                return Err(invalid("radius", o.radius).into());
+            }
+            if o.time > now {
+                return Err(RuntimeError::ObservationInFuture {
+                    id,
+                    time: o.time,
+                    now,
+                }
+                .into());
+            }
+            if let Some(t) = self.tracks.get(&id)
+                && !self.starts_track(o)
+            {
+                let last = t.last();
+                if o.time < last.time || (o.time == last.time && o.position != last.position) {
+                    return Err(RuntimeError::ObservationOutOfOrder {
+                        id,
+                        time: o.time,
+                        last: last.time,
+                    }
+                    .into());
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// r_i for any i >= 1: the reference as given up to H, then continued along its last segment
+/// (the recovery mode looks further ahead than the planner).
+fn extended(reference: &[Vector2<f64>], i: usize) -> Vector2<f64> {
+    let h = reference.len();
+    if i <= h {
+        return reference[i - 1];
+    }
+    let last = reference[h - 1];
+    let step = if h >= 2 {
+        last - reference[h - 2]
+    } else {
+        Vector2::zeros()
+    };
+    last + step * (i - h) as f64
+}

@@ -1,0 +1,101 @@
+//! Settings of the navigator.
+
+use serde::{Deserialize, Serialize};
+
+use super::{RecoverySettings, RuntimeError};
+use crate::{planner::PlannerConfig, predictor::PredictorSettings};
+
+/// Settings of [`Navigator`](super::Navigator): the predictor of every track, the planner, and
+/// the runtime's own policies. The defaults are LEAP-O's (H = 8, τ = 0.1 s, GP with GRU mean),
+/// the default planner and recovery on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NavigatorSettings {
+    /// The predictor of every track. Its `horizon` and `dt` must equal the planner's.
+    pub predictor: PredictorSettings,
+    /// The planner. Its `horizon` and `dt` are the navigator's H and τ.
+    pub planner: PlannerConfig,
+    /// Seconds since a track's last observation after which it is dropped (default 1.0); an id
+    /// seen again later starts a fresh track.
+    pub forget_after: f64,
+    /// Whether the recovery mode may replace the plan's input when the plan is not safe by the
+    /// method's guarantee (default on).
+    pub recovery: bool,
+    /// The recovery mode's search.
+    pub recovery_settings: RecoverySettings,
+    /// For a track whose model failed: the speed \[m/s\] it may have beyond its constant-velocity
+    /// estimate, so its box half width grows by this much per second ahead (default 3, three
+    /// times the 1 m/s velocity noise of the built-in scenarios).
+    pub fallback_spread: f64,
+}
+
+impl Default for NavigatorSettings {
+    fn default() -> Self {
+        Self {
+            predictor: PredictorSettings::default(),
+            planner: PlannerConfig::default(),
+            forget_after: 1.0,
+            recovery: true,
+            recovery_settings: RecoverySettings::default(),
+            fallback_spread: 3.0,
+        }
+    }
+}
+
+fn invalid(field: &str, reason: String) -> RuntimeError {
+    RuntimeError::InvalidSettings {
+        field: field.into(),
+        reason,
+    }
+}
+
+impl NavigatorSettings {
+    /// Checks the runtime's own fields and that predictor and planner agree on H and τ (the
+    /// predictor's and planner's own fields are checked when they are built).
+    ///
+    /// # Errors
+    /// [`RuntimeError::InvalidSettings`] naming the first bad field.
+    pub fn validate(&self) -> Result<(), RuntimeError> {
+        if self.predictor.horizon != self.planner.horizon {
+            return Err(invalid(
+                "predictor.horizon",
+                format!(
+                    "{} differs from planner.horizon = {}",
+                    self.predictor.horizon, self.planner.horizon
+                ),
+            ));
+        }
+        // τ must be the same number: predictions are made for the planner's step times.
+        if self.predictor.dt != self.planner.dt {
+            return Err(invalid(
+                "predictor.dt",
+                format!(
+                    "{} differs from planner.dt = {}",
+                    self.predictor.dt, self.planner.dt
+                ),
+            ));
+        }
+        if !(self.forget_after.is_finite() && self.forget_after > 0.0) {
+            return Err(invalid(
+                "forget_after",
+                format!("must be finite and > 0, got {}", self.forget_after),
+            ));
+        }
+        if !(self.fallback_spread.is_finite() && self.fallback_spread >= 0.0) {
+            return Err(invalid(
+                "fallback_spread",
+                format!("must be finite and >= 0, got {}", self.fallback_spread),
+            ));
+        }
+        self.recovery_settings.validate()
+    }
+
+    /// The settings with horizon `horizon` and step `dt` for both predictor and planner.
+    pub fn with_timing(mut self, horizon: usize, dt: f64) -> Self {
+        self.predictor.horizon = horizon;
+        self.predictor.dt = dt;
+        self.planner.horizon = horizon;
+        self.planner.dt = dt;
+        self
+    }
+}

@@ -1,0 +1,55 @@
+use leapo_core::{
+    Error,
+    runtime::{Navigator, NavigatorSettings, RuntimeError},
+};
+
+fn rejected(settings: NavigatorSettings) -> String {
+    match Navigator::new(settings) {
+        Err(Error::Runtime(RuntimeError::InvalidSettings { field, .. })) => field,
+        other => panic!("expected an invalid setting, got {other:?}"),
+    }
+}
+
+#[test]
+fn the_defaults_are_leapo_s() {
+    let nav = Navigator::new(NavigatorSettings::default()).unwrap();
+    assert_eq!((nav.horizon(), nav.dt()), (8, 0.1));
+    let s = nav.settings();
+    assert!(s.recovery);
+    assert_eq!(s.forget_after, 1.0);
+}
+
+#[test]
+fn horizon_and_step_must_agree_and_forget_after_be_positive() {
+    let mut s = NavigatorSettings::default();
+    s.planner.horizon = 10;
+    assert_eq!(rejected(s), "predictor.horizon");
+    let mut s = NavigatorSettings::default();
+    s.predictor.dt = 0.05;
+    assert_eq!(rejected(s), "predictor.dt");
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let s = NavigatorSettings {
+            forget_after: bad,
+            ..NavigatorSettings::default()
+        };
+        assert_eq!(rejected(s), "forget_after");
+    }
+    let s = NavigatorSettings {
+        fallback_spread: f64::NAN,
+        ..NavigatorSettings::default()
+    };
+    assert_eq!(rejected(s), "fallback_spread");
+    // Both agree, at other values: fine.
+    let nav = Navigator::new(NavigatorSettings::default().with_timing(12, 0.05)).unwrap();
+    assert_eq!((nav.horizon(), nav.dt()), (12, 0.05));
+}
+
+#[test]
+fn an_invalid_predictor_or_planner_setting_is_the_module_s_error() {
+    let mut s = NavigatorSettings::default();
+    s.predictor.window = 1;
+    assert!(matches!(Navigator::new(s), Err(Error::Predictor(_))));
+    let mut s = NavigatorSettings::default();
+    s.planner.scp.trust_min = -1.0;
+    assert!(matches!(Navigator::new(s), Err(Error::Planner(_))));
+}

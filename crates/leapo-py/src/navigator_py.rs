@@ -1,0 +1,320 @@
+//! `leapo.Navigator`, `leapo.TrackedObject` and `leapo.Decision`: the robot-side runtime.
+
+use std::{
+    collections::BTreeMap,
+    sync::{Mutex, MutexGuard, PoisonError},
+};
+
+use leapo_core::{
+    Error,
+    predictor::{
+        ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction, ObstaclePredictor,
+        Predictor,
+    },
+    robot::RobotState,
+    runtime::{
+        Decision, InputSource, Navigator, NavigatorSettings, PredictorFactory, TrackedObject,
+    },
+};
+use leapo_sim::PredictorKind;
+use nalgebra::Vector2;
+use numpy::{PyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+
+use crate::{
+    errors::{invalid_input, predictor_error},
+    planner_py::{ObstaclePy, PlanPy, points},
+};
+
+/// A core error as the right exception class: the predictor's own classes, otherwise
+/// `InvalidInputError` (bad input or settings).
+pub(crate) fn core_error(py: Python<'_>, e: Error) -> PyErr {
+    match e {
+        Error::Predictor(p) => predictor_error(py, p),
+        other => invalid_input(py, other.to_string()),
+    }
+}
+
+/// One detected object: the perception's id, the time it was observed (seconds, on the
+/// navigator's clock, at or before `now`), its centre (x, y) and its disc radius.
+#[pyclass(name = "TrackedObject", module = "leapo", frozen)]
+#[derive(Clone)]
+pub struct TrackedObjectPy {
+    inner: TrackedObject,
+}
+
+#[pymethods]
+impl TrackedObjectPy {
+    #[new]
+    #[pyo3(signature = (id, time, position, radius=2.0))]
+    fn new(py: Python<'_>, id: i64, time: f64, position: Vec<f64>, radius: f64) -> PyResult<Self> {
+        let id = u64::try_from(id)
+            .map_err(|_| invalid_input(py, format!("id must be >= 0, got {id}")))?;
+        let [x, y] = position[..] else {
+            return Err(invalid_input(
+                py,
+                format!(
+                    "position must have 2 elements (x, y), got {}",
+                    position.len()
+                ),
+            ));
+        };
+        Ok(Self {
+            inner: TrackedObject {
+                id,
+                time,
+                position: Vector2::new(x, y),
+                radius,
+            },
+        })
+    }
+
+    /// The perception's id.
+    #[getter]
+    fn id(&self) -> u64 {
+        self.inner.id
+    }
+
+    /// When it was observed, s.
+    #[getter]
+    fn time(&self) -> f64 {
+        self.inner.time
+    }
+
+    /// Its observed centre, shape (2,).
+    #[getter]
+    fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.inner.position.as_slice())
+    }
+
+    /// Its disc radius, m.
+    #[getter]
+    fn radius(&self) -> f64 {
+        self.inner.radius
+    }
+
+    fn __repr__(&self) -> String {
+        let o = &self.inner;
+        format!(
+            "TrackedObject(id={}, time={}, position=({}, {}), radius={})",
+            o.id, o.time, o.position.x, o.position.y, o.radius
+        )
+    }
+}
+
+/// One period's decision: the input to apply now, where it comes from, the plan and what was
+/// avoided.
+#[pyclass(name = "Decision", module = "leapo", frozen)]
+pub struct DecisionPy {
+    inner: Decision,
+}
+
+#[pymethods]
+impl DecisionPy {
+    /// The input to apply now, (steer, accel), shape (2,).
+    #[getter]
+    fn input<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let u = self.inner.input;
+        PyArray1::from_slice(py, &[u.steer, u.accel])
+    }
+
+    /// Where the input comes from: "plan", "recovery" or "fallback".
+    #[getter]
+    fn source(&self) -> &'static str {
+        match self.inner.source {
+            InputSource::Plan => "plan",
+            InputSource::Recovery => "recovery",
+            InputSource::Fallback => "fallback",
+        }
+    }
+
+    /// This period's plan.
+    #[getter]
+    fn plan(&self) -> PlanPy {
+        PlanPy::from(self.inner.plan.clone())
+    }
+
+    /// What was avoided: track id -> the boxes at now + i dt, i = 1..H.
+    #[getter]
+    fn obstacles(&self) -> BTreeMap<u64, ObstaclePy> {
+        self.inner
+            .obstacles
+            .iter()
+            .map(|(id, o)| (*id, ObstaclePy::from(o.clone())))
+            .collect()
+    }
+
+    /// The tracks whose model failed (id -> why); each is avoided as a constant-velocity box.
+    #[getter]
+    fn predictor_failures(&self) -> BTreeMap<u64, String> {
+        self.inner
+            .predictor_failures
+            .iter()
+            .map(|(id, e)| (*id, e.to_string()))
+            .collect()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Decision(source={:?}, status={:?}, obstacles={})",
+            self.source(),
+            self.inner.plan.status.name(),
+            self.inner.obstacles.len()
+        )
+    }
+}
+
+/// The predictor of every new track for predictor `kind`.
+fn predictor_factory(
+    kind: PredictorKind,
+    settings: &NavigatorSettings,
+) -> Result<PredictorFactory<dyn Predictor>, String> {
+    let leapo = |mean| {
+        let mut s = settings.predictor.clone();
+        s.mean = mean;
+        ObstaclePredictor::new(s).map_err(|e| e.to_string())
+    };
+    Ok(match kind {
+        PredictorKind::Gru | PredictorKind::Gp => {
+            let mean = if kind == PredictorKind::Gru {
+                MeanFunction::Gru
+            } else {
+                MeanFunction::Constant
+            };
+            let prototype = leapo(mean)?;
+            Box::new(move |_| Ok(Box::new(prototype.clone()) as Box<dyn Predictor>))
+        }
+        PredictorKind::Cv => {
+            let cv = ConstantVelocitySettings {
+                horizon: settings.predictor.horizon,
+                dt: settings.predictor.dt,
+                confidence: settings.predictor.confidence,
+                ..ConstantVelocitySettings::default()
+            };
+            let prototype = ConstantVelocityPredictor::new(cv).map_err(|e| e.to_string())?;
+            Box::new(move |_| Ok(Box::new(prototype.clone()) as Box<dyn Predictor>))
+        }
+        other => {
+            return Err(format!(
+                "predictor {:?} needs the scenario's truth; a navigator takes \"gru\", \"gp\" or \"cv\"",
+                other.name()
+            ));
+        }
+    })
+}
+
+/// LEAP-O for a robot: call `step` once per control period with the time, the robot state,
+/// the reference and the objects the perception reports; it keeps one predictor per object id,
+/// re-times predictions to now + i dt, falls back to a constant-velocity box for a track whose
+/// model fails, and runs the planner and the recovery mode.
+#[pyclass(name = "Navigator", module = "leapo")]
+pub struct NavigatorPy {
+    // A predictor is Send but not Sync; the Mutex makes the class Sync, as Python requires.
+    // It is never contended: every method holds the object (step mutably).
+    inner: Mutex<Navigator>,
+}
+
+impl NavigatorPy {
+    fn navigator(&self) -> MutexGuard<'_, Navigator> {
+        self.inner.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+#[pymethods]
+impl NavigatorPy {
+    #[new]
+    #[pyo3(signature = (horizon=8, dt=0.1, predictor="gru", recovery=true, forget_after=1.0))]
+    fn new(
+        py: Python<'_>,
+        horizon: i64,
+        dt: f64,
+        predictor: &str,
+        recovery: bool,
+        forget_after: f64,
+    ) -> PyResult<Self> {
+        let horizon = usize::try_from(horizon)
+            .map_err(|_| invalid_input(py, format!("horizon must be >= 1, got {horizon}")))?;
+        let kind = crate::sim_py::predictor_kind(py, predictor)?;
+        let settings = NavigatorSettings {
+            recovery,
+            forget_after,
+            ..NavigatorSettings::default()
+        }
+        .with_timing(horizon, dt);
+        settings.validate().map_err(|e| core_error(py, e.into()))?;
+        let factory = predictor_factory(kind, &settings).map_err(|e| invalid_input(py, e))?;
+        let inner = Navigator::with_predictors(settings, factory).map_err(|e| core_error(py, e))?;
+        Ok(Self {
+            inner: Mutex::new(inner),
+        })
+    }
+
+    /// One control period at time `now` (s): `state` is (x, y, theta, v), `reference` the
+    /// points r_1..r_H at now + i dt, shape (H, 2), `objects` the TrackedObjects observed since
+    /// the last call. The GIL is released while it runs.
+    ///
+    /// Bad input raises InvalidInputError and changes nothing.
+    #[pyo3(signature = (now, state, reference, objects=Vec::new()))]
+    fn step(
+        &mut self,
+        py: Python<'_>,
+        now: f64,
+        state: Vec<f64>,
+        reference: PyReadonlyArray2<'_, f64>,
+        objects: Vec<PyRef<'_, TrackedObjectPy>>,
+    ) -> PyResult<DecisionPy> {
+        let [x, y, theta, v] = state[..] else {
+            return Err(invalid_input(
+                py,
+                format!(
+                    "state must have 4 elements (x, y, theta, v), got {}",
+                    state.len()
+                ),
+            ));
+        };
+        let state = RobotState::new(x, y, theta, v);
+        let reference = points(py, "reference", &reference)?;
+        let objects: Vec<TrackedObject> = objects.iter().map(|o| o.inner).collect();
+        let inner = self.inner.get_mut().unwrap_or_else(PoisonError::into_inner);
+        let decision = py
+            .detach(|| inner.step(now, &state, &reference, &objects))
+            .map_err(|e| core_error(py, e))?;
+        Ok(DecisionPy { inner: decision })
+    }
+
+    /// The ids of the current tracks, ascending.
+    #[getter]
+    fn tracked_ids(&self) -> Vec<u64> {
+        self.navigator().tracked_ids()
+    }
+
+    /// The horizon H.
+    #[getter]
+    fn horizon(&self) -> usize {
+        self.navigator().horizon()
+    }
+
+    /// The control period dt, s.
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.navigator().dt()
+    }
+
+    /// Forgets every track, the warm start, the recovery manoeuvre and the time.
+    fn reset(&mut self) {
+        self.navigator().reset();
+    }
+
+    fn __repr__(&self) -> String {
+        let nav = self.navigator();
+        let s = nav.settings();
+        format!(
+            "Navigator(horizon={}, dt={}, recovery={}, forget_after={}, tracked_ids={:?})",
+            nav.horizon(),
+            nav.dt(),
+            if s.recovery { "True" } else { "False" },
+            s.forget_after,
+            nav.tracked_ids()
+        )
+    }
+}
