@@ -1,5 +1,5 @@
-//! Heap allocations of one steady-state control period (observe + predict + plan, one obstacle),
-//! counted with an instrumented global allocator. Allocation counts are deterministic for the same
+//! Heap allocations of one steady-state control period (observe + predict + plan, one obstacle;
+//! and the same through `Navigator::step`), counted with an instrumented global allocator. Allocation counts are deterministic for the same
 //! inputs, so the bound below is a regression guard, not a timing.
 
 use std::alloc::System;
@@ -8,6 +8,7 @@ use leapo_benches::{circle_observations, planning_period};
 use leapo_core::{
     planner::{Planner, PlannerConfig},
     predictor::{ObstaclePredictor, Predictor, PredictorSettings},
+    runtime::{Navigator, NavigatorSettings, TrackedObject},
 };
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 
@@ -46,6 +47,71 @@ fn allocations_per_period() -> (usize, usize, usize) {
 fn allocations_are_bounded() {
     steady_state_period_allocations_are_bounded();
     predictor_update_with_a_full_window_allocates_nothing();
+    navigator_step_allocates_little_beyond_predictor_and_planner();
+}
+
+/// Allocations of one `Navigator::step` (one track, full window), and of the same period done by
+/// hand with a predictor and a planner fed the same (the navigator's boxes are the predictor's
+/// on the τ grid, so both plan the same problem). Recovery is off: the hand loop has none (the
+/// robot here stands still, and recovery would act and reset the planner).
+fn navigator_and_hand_loop_allocations() -> (usize, usize) {
+    let settings = NavigatorSettings {
+        recovery: false,
+        ..NavigatorSettings::default()
+    };
+    let full = settings.predictor.window + 5;
+    let obs = circle_observations(0, full + 1);
+    let (state, reference, _) = planning_period(20, 8, 1);
+    let mut nav = Navigator::new(settings.clone()).expect("valid");
+    let mut predictor = ObstaclePredictor::new(settings.predictor.clone()).expect("valid");
+    let mut planner = Planner::new(settings.planner).expect("valid");
+    let object = |k: usize| TrackedObject {
+        id: 3,
+        time: obs[k].0,
+        position: obs[k].1,
+        radius: 2.0,
+    };
+    let mut hand = |k: usize, predictor: &mut ObstaclePredictor| {
+        predictor.observe(obs[k].0, obs[k].1).expect("finite");
+        let obstacle = predictor.predict().expect("tracked").inflate(2.0);
+        planner
+            .plan(&state, &reference, &[obstacle])
+            .expect("valid")
+    };
+    for k in 0..full {
+        let d = nav
+            .step(obs[k].0, &state, &reference, &[object(k)])
+            .expect("valid");
+        let plan = hand(k, &mut predictor);
+        assert_eq!(d.plan.inputs, plan.inputs, "period {k}");
+    }
+    let region = Region::new(GLOBAL);
+    let decision = nav
+        .step(obs[full].0, &state, &reference, &[object(full)])
+        .expect("valid");
+    let navigator = region.change().allocations;
+    drop(decision);
+    let region = Region::new(GLOBAL);
+    let plan = hand(full, &mut predictor);
+    let by_hand = region.change().allocations;
+    drop(plan);
+    (navigator, by_hand)
+}
+
+/// The navigator's own bookkeeping (tracks, re-timing, the decision) allocates a bounded few
+/// per period beyond what the predictor and the planner's solver allocate.
+fn navigator_step_allocates_little_beyond_predictor_and_planner() {
+    let (navigator, by_hand) = navigator_and_hand_loop_allocations();
+    eprintln!(
+        "allocations in one period, one track, full window: Navigator::step {navigator}, \
+         predictor + planner by hand {by_hand}, navigator's own {}",
+        navigator as i64 - by_hand as i64
+    );
+    assert_eq!(navigator_and_hand_loop_allocations(), (navigator, by_hand));
+    assert!(
+        navigator <= by_hand + 4,
+        "Navigator::step allocates {navigator}, the predictor and planner by hand {by_hand} (1 more when written)"
+    );
 }
 
 fn steady_state_period_allocations_are_bounded() {

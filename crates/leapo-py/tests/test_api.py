@@ -11,6 +11,7 @@ import leapo
 PUBLIC = {
     "InvalidInputError", "LeapoError", "SolverError",
     "Obstacle", "ObstaclePredictor", "Plan", "Planner", "Prediction", "SimulationResult",
+    "Navigator", "TrackedObject", "Decision",
     "predict_eval", "scenarios", "simulate", "__version__",
 }
 

@@ -5,12 +5,15 @@ The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with nu
 
 from ._errors import InvalidInputError, LeapoError, SolverError
 from ._leapo import (
+    Decision,
+    Navigator,
     Obstacle,
     ObstaclePredictor,
     Plan,
     Planner,
     Prediction,
     SimulationResult,
+    TrackedObject,
     __version__,
     predict_eval,
     scenarios,
@@ -18,8 +21,10 @@ from ._leapo import (
 )
 
 __all__ = [
+    "Decision",
     "InvalidInputError",
     "LeapoError",
+    "Navigator",
     "Obstacle",
     "ObstaclePredictor",
     "Plan",
@@ -27,6 +32,7 @@ __all__ = [
     "Prediction",
     "SimulationResult",
     "SolverError",
+    "TrackedObject",
     "__version__",
     "predict_eval",
     "scenarios",

@@ -12,6 +12,9 @@ __all__ = [
     "Planner",
     "Obstacle",
     "Plan",
+    "Navigator",
+    "TrackedObject",
+    "Decision",
     "SimulationResult",
     "simulate",
     "scenarios",
@@ -128,6 +131,70 @@ class Planner:
     @property
     def settings(self) -> dict[str, Any]:
         """The planner's settings (the Rust ``PlannerConfig``) as a dict."""
+
+@final
+class TrackedObject:
+    """One detected object: the perception's id, when it was observed (s, at or before the
+    step's ``now``), its centre (x, y) and its disc radius."""
+
+    def __new__(
+        cls, id: int, time: float, position: _Position, radius: float = 2.0
+    ) -> Self: ...
+    @property
+    def id(self) -> int: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def position(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def radius(self) -> float: ...
+
+@final
+class Decision:
+    """One period's decision of a Navigator."""
+
+    @property
+    def input(self) -> npt.NDArray[np.float64]:
+        """The input to apply now, (steer, accel), shape (2,)."""
+    @property
+    def source(self) -> Literal["plan", "recovery", "fallback"]: ...
+    @property
+    def plan(self) -> Plan: ...
+    @property
+    def obstacles(self) -> dict[int, Obstacle]:
+        """What was avoided: track id -> its boxes at now + i dt, i = 1..H."""
+    @property
+    def predictor_failures(self) -> dict[int, str]:
+        """Tracks whose model failed (id -> why), avoided as constant-velocity boxes."""
+
+@final
+class Navigator:
+    """LEAP-O for a robot: one ``step`` per control period (tracks by id, re-timed
+    predictions, failure policy, planner, recovery)."""
+
+    def __new__(
+        cls,
+        horizon: int = 8,
+        dt: float = 0.1,
+        predictor: Literal["gru", "gp", "cv"] = "gru",
+        recovery: bool = True,
+        forget_after: float = 1.0,
+    ) -> Self: ...
+    def step(
+        self,
+        now: float,
+        state: _Position,
+        reference: npt.NDArray[np.float64],
+        objects: Sequence[TrackedObject] = ...,
+    ) -> Decision:
+        """Bad input raises InvalidInputError and changes nothing."""
+    @property
+    def tracked_ids(self) -> list[int]: ...
+    @property
+    def horizon(self) -> int: ...
+    @property
+    def dt(self) -> float: ...
+    def reset(self) -> None: ...
 
 @final
 class SimulationResult:

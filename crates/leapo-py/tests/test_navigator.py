@@ -1,0 +1,104 @@
+"""leapo.Navigator, leapo.TrackedObject and leapo.Decision: the robot-side runtime from Python."""
+
+import math
+
+import numpy as np
+import pytest
+
+import leapo
+
+DT = 0.1
+
+
+def reference(now, h=8):
+    return np.array([[6.0 * (now + i * DT), 2.0] for i in range(1, h + 1)])
+
+
+def pedestrian(now, id=7, late=0.0):
+    seen = now - late
+    return leapo.TrackedObject(id, seen, [16.0, -3.0 + 1.5 * seen], radius=0.5)
+
+
+def euler(s, u, wheelbase=1.9):
+    x, y, th, v = s
+    steer, acc = u
+    return np.array([x + DT * v * math.cos(th), y + DT * v * math.sin(th),
+                     th + DT * v * math.tan(steer) / wheelbase, v + DT * acc])
+
+
+def test_a_robot_loop_avoids_a_crossing_pedestrian():
+    nav = leapo.Navigator(horizon=8, dt=DT, predictor="gru", recovery=True, forget_after=1.0)
+    assert nav.horizon == 8 and nav.dt == DT
+    state = np.array([0.0, 2.0, 0.0, 6.0])
+    for k in range(30):
+        now = k * DT
+        d = nav.step(now, state, reference(now), [pedestrian(now, late=0.02)])
+        assert isinstance(d, leapo.Decision)
+        assert d.input.shape == (2,)
+        assert d.source in ("plan", "recovery", "fallback")
+        assert isinstance(d.plan, leapo.Plan)
+        assert list(d.obstacles) == [7]
+        boxes = d.obstacles[7]
+        assert boxes.center.shape == (8, 2) and boxes.radius == 0.5
+        assert d.predictor_failures == {}
+        if d.source == "plan":
+            assert np.allclose(d.input, d.plan.inputs[0])
+        state = euler(state, d.input)
+    assert nav.tracked_ids == [7]
+    nav.reset()
+    assert nav.tracked_ids == []
+
+
+def test_a_vanished_object_is_forgotten_after_forget_after():
+    nav = leapo.Navigator(forget_after=0.25)
+    state = [0.0, 2.0, 0.0, 6.0]
+    nav.step(0.0, state, reference(0.0), [pedestrian(0.0, id=1), pedestrian(0.0, id=2)])
+    assert nav.tracked_ids == [1, 2]
+    for k in (1, 2):
+        nav.step(k * DT, state, reference(k * DT), [pedestrian(k * DT, id=1)])
+        assert nav.tracked_ids == [1, 2]
+    nav.step(0.3, state, reference(0.3), [pedestrian(0.3, id=1)])
+    assert nav.tracked_ids == [1]
+
+
+BAD = {
+    "NaN position": lambda now: (now, [0, 2, 0, 6], reference(now), [leapo.TrackedObject(7, now, [math.nan, 0.0])]),
+    "infinite time stamp": lambda now: (now, [0, 2, 0, 6], reference(now), [leapo.TrackedObject(7, math.inf, [16.0, 0.0])]),
+    "stamped after now": lambda now: (now, [0, 2, 0, 6], reference(now), [pedestrian(now + 0.05)]),
+    "older than the last": lambda now: (now, [0, 2, 0, 6], reference(now), [pedestrian(now - 0.25)]),
+    "duplicate ids": lambda now: (now, [0, 2, 0, 6], reference(now), [pedestrian(now), pedestrian(now)]),
+    "now backwards": lambda now: (now - 0.3, [0, 2, 0, 6], reference(now), []),
+    "now NaN": lambda now: (math.nan, [0, 2, 0, 6], reference(now), []),
+    "NaN state": lambda now: (now, [0, 2, math.nan, 6], reference(now), [pedestrian(now)]),
+    "short state": lambda now: (now, [0, 2, 0], reference(now), [pedestrian(now)]),
+    "short reference": lambda now: (now, [0, 2, 0, 6], reference(now, 7), [pedestrian(now)]),
+    "negative radius": lambda now: (now, [0, 2, 0, 6], reference(now), [leapo.TrackedObject(7, now, [16.0, 0.0], radius=-1.0)]),
+}
+
+
+@pytest.mark.parametrize("what", sorted(BAD))
+def test_bad_input_raises_and_changes_nothing(what):
+    clean, hit = leapo.Navigator(), leapo.Navigator()
+    state = [0.0, 2.0, 0.0, 6.0]
+    for k in range(3):
+        for nav in (clean, hit):
+            nav.step(k * DT, state, reference(k * DT), [pedestrian(k * DT)])
+    with pytest.raises(leapo.InvalidInputError):
+        hit.step(*BAD[what](0.3))
+    assert hit.tracked_ids == clean.tracked_ids
+    a = clean.step(0.3, state, reference(0.3), [pedestrian(0.3)])
+    b = hit.step(0.3, state, reference(0.3), [pedestrian(0.3)])
+    assert np.array_equal(a.plan.inputs, b.plan.inputs)
+    assert np.array_equal(a.obstacles[7].center, b.obstacles[7].center)
+    assert np.array_equal(a.obstacles[7].half_widths, b.obstacles[7].half_widths)
+
+
+def test_bad_settings_raise():
+    with pytest.raises(leapo.InvalidInputError, match="forget_after"):
+        leapo.Navigator(forget_after=0.0)
+    with pytest.raises(leapo.InvalidInputError, match="predictor"):
+        leapo.Navigator(predictor="oracle")
+    with pytest.raises(leapo.InvalidInputError):
+        leapo.Navigator(horizon=0)
+    with pytest.raises(leapo.InvalidInputError):
+        leapo.TrackedObject(-1, 0.0, [0.0, 0.0])
