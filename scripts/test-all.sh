@@ -19,6 +19,8 @@ cargo test --release -j "$jobs"
 if [ ! -d ../shared/data/ethucy ]; then
     echo "note: ../shared/data/ethucy is absent: the ETH/UCY tests (tests/tracks/ethucy.rs) skipped"
 fi
+echo "== the robot-loop example (leapo-core's Navigator with a toy world of its own)"
+cargo run --release -j "$jobs" --quiet -p leapo-core --example robot_loop
 echo "== leapo-sim release binary (the Python agreement tests compare with it)"
 cargo build --release -p leapo-sim -j "$jobs"
 
