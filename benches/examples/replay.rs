@@ -15,6 +15,7 @@
 
 use std::time::Instant;
 
+use leapo_benches::planner_setting;
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{Planner, PlannerConfig},
@@ -60,20 +61,6 @@ fn record(name: &str, seed: u64) -> Result<Vec<Period>, String> {
             reset_after: s.recovery,
         })
         .collect())
-}
-
-fn setting(arg: &str) -> Result<PlannerConfig, String> {
-    let mut config = match arg {
-        "default" => PlannerConfig::default(),
-        "reference" => PlannerConfig::reference(),
-        path => {
-            let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
-            toml::from_str(&text).map_err(|e| format!("{path}: {e}"))?
-        }
-    };
-    config.scp.time_budget_ms = f64::INFINITY;
-    config.validate().map_err(|e| format!("{arg}: {e}"))?;
-    Ok(config)
 }
 
 /// What one setting did over all periods.
@@ -123,7 +110,7 @@ fn main() -> Result<(), String> {
         ..b.parse::<u64>().map_err(|e| e.to_string())?;
     let configs = settings
         .iter()
-        .map(|s| setting(s))
+        .map(|s| planner_setting(s))
         .collect::<Result<Vec<_>, _>>()?;
     if configs.is_empty() {
         return Err("no setting to replay".into());

@@ -1,6 +1,10 @@
 //! Inputs for the criterion benchmarks, taken from states that occur in the paper's scenarios.
 
-use leapo_sim::scenario::{Scenario, obstacle_trajectories};
+use leapo_core::planner::PlannerConfig;
+use leapo_sim::{
+    scenario::{Scenario, obstacle_trajectories},
+    settings_loader::settings_file,
+};
 use nalgebra::Vector2;
 
 /// The first `n + 1` observed centres (time, position) of scenario 1's obstacle, seed `seed`,
@@ -86,4 +90,22 @@ pub fn planning_period(
         .map(|i| scenario.reference.at(t + i as f64 * dt))
         .collect();
     (state, reference, obstacles)
+}
+
+/// The planner settings named by a replay argument: `default`, `reference`, or a planner TOML
+/// file (fields of `PlannerConfig` over the default, read by the settings loader of the command
+/// line), with no wall budget.
+///
+/// # Errors
+/// A message naming the file and, for a misspelt key or a bad value, its full path.
+pub fn planner_setting(arg: &str) -> Result<PlannerConfig, String> {
+    let mut config = match arg {
+        "default" => PlannerConfig::default(),
+        "reference" => PlannerConfig::reference(),
+        path => settings_file(&PlannerConfig::default(), std::path::Path::new(path))
+            .map_err(|e| e.to_string())?,
+    };
+    config.scp.time_budget_ms = f64::INFINITY;
+    config.validate().map_err(|e| format!("{arg}: {e}"))?;
+    Ok(config)
 }

@@ -5,10 +5,10 @@ use leapo_core::{
     planner::{Plan, Planner, PlannerConfig, PlannerError, RiskCost},
     robot::RobotState,
 };
+use leapo_sim::settings_loader::settings_from_value;
 use nalgebra::Vector2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::{prelude::*, types::PyMapping};
-use serde_json::Value;
 
 use crate::{
     convert::to_json,
@@ -16,10 +16,11 @@ use crate::{
 };
 
 /// `base` with the fields of `over` (a mapping of `PlannerConfig` fields, nested like its TOML)
-/// replaced; `path` names `over` in errors.
+/// replaced, through the settings loader of the command line; `path` names `over` in errors.
 ///
 /// # Errors
-/// `InvalidInputError` naming an unknown key, a value of the wrong type or a non-finite number.
+/// `InvalidInputError` naming the full path of an unknown key or a bad value (`scp.max_iter`),
+/// or a non-finite number.
 pub(crate) fn settings_over(
     py: Python<'_>,
     base: PlannerConfig,
@@ -27,56 +28,7 @@ pub(crate) fn settings_over(
     path: &str,
 ) -> PyResult<PlannerConfig> {
     let given = to_json(over.as_any(), path)?;
-    let mut merged = serde_json::to_value(base).unwrap_or_default();
-    merge(&mut merged, &given);
-    let config: PlannerConfig = serde_json::from_value(merged)
-        .map_err(|e| invalid_input(py, format!("{path} is not valid planner settings: {e}")))?;
-    // PlannerConfig ignores unknown fields: a key that does not survive the round trip is a typo.
-    let read_back = serde_json::to_value(config).unwrap_or_default();
-    if let Some(key) = unknown_key(&given, &read_back, path) {
-        return Err(invalid_input(
-            py,
-            format!("{key} is not a planner setting (see the Rust PlannerConfig)"),
-        ));
-    }
-    Ok(config)
-}
-
-/// Recursive update of `base` by `over`; a tagged enum (an object with `kind`) is replaced whole.
-fn merge(base: &mut Value, over: &Value) {
-    match (base, over) {
-        (Value::Object(b), Value::Object(o)) if !o.contains_key("kind") => {
-            for (k, v) in o {
-                match b.get_mut(k) {
-                    Some(slot) => merge(slot, v),
-                    None => {
-                        b.insert(k.clone(), v.clone());
-                    }
-                }
-            }
-        }
-        (slot, v) => *slot = v.clone(),
-    }
-}
-
-/// The first key of `given` (recursively) that `parsed` does not have, as a path.
-fn unknown_key(given: &Value, parsed: &Value, path: &str) -> Option<String> {
-    match (given, parsed) {
-        (Value::Object(g), Value::Object(p)) => g.iter().find_map(|(k, v)| {
-            let here = format!("{path}[{k:?}]");
-            match p.get(k) {
-                None => Some(here),
-                Some(pv) => unknown_key(v, pv, &here),
-            }
-        }),
-        (Value::Object(g), _) => g.keys().next().map(|k| format!("{path}[{k:?}]")),
-        (Value::Array(g), Value::Array(p)) => g
-            .iter()
-            .zip(p)
-            .enumerate()
-            .find_map(|(i, (gv, pv))| unknown_key(gv, pv, &format!("{path}[{i}]"))),
-        _ => None,
-    }
+    settings_from_value(&base, &given, path).map_err(|e| invalid_input(py, e.to_string()))
 }
 
 /// H rows of 2 numbers from a float64 array of shape (H, 2).

@@ -101,10 +101,10 @@ def test_settings_dict():
 @pytest.mark.parametrize(
     "settings, message",
     [
-        ({"scpp": {}}, r'settings\["scpp"\] is not a planner setting'),
-        ({"scp": {"max_iter": 1}}, r'settings\["scp"\]\["max_iter"\] is not a planner setting'),
+        ({"scpp": {}}, r"settings: invalid setting `scpp`: unknown field `scpp`"),
+        ({"scp": {"max_iter": 1}}, r"settings: invalid setting `scp.max_iter`: unknown field `max_iter`"),
         ({"risk": {"kind": "hinge", "weight": 1.0, "desired": 3.0, "alpha_min": 0.5, "w": 2}},
-         r'settings\["risk"\]\["w"\]'),
+         r"`risk.*`: unknown field `w`"),
         ({"risk": {"kind": "cubic"}}, "unknown variant `cubic`"),
         ({"scp": {"max_iterations": 0}}, "max_iterations"),
         ({"scp": {"trust_init": float("nan")}}, "must be finite"),

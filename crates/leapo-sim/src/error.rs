@@ -35,6 +35,9 @@ pub enum SimError {
         /// Exact signed clearance at t = 0 \[m\] (< 0, or NaN for non-finite input).
         clearance: f64,
     },
+    /// Settings that could not be loaded (a file, a key, a value).
+    #[error(transparent)]
+    Settings(#[from] crate::settings_loader::SettingsError),
     /// Anything else leapo-core rejects (the navigator's input or settings, a robot model).
     #[error(transparent)]
     Core(leapo_core::Error),

@@ -15,6 +15,7 @@ pub mod plot;
 pub mod predict_eval;
 mod predictor_kind;
 pub mod scenario;
+pub mod settings_loader;
 pub mod tracks;
 
 pub use error::SimError;

@@ -10,6 +10,7 @@ use std::{
 use clap::{Parser, Subcommand, ValueEnum};
 use leapo_core::{
     chance::ConfidenceSchedule,
+    planner::PlannerConfig,
     predictor::{Calibration, Propagation},
 };
 use leapo_sim::{
@@ -20,6 +21,7 @@ use leapo_sim::{
     plot::{BatchPlotData, ScenarioPlotOptions, write_batch_plots, write_scenario_svg},
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::{Scenario, builtin_names, builtin_toml},
+    settings_loader::settings_file,
     tracks::{
         Preset, Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
         TracksConfig, TracksError, eval_tracks,
@@ -116,14 +118,8 @@ impl LoopArgs {
     fn config(&self, seed: u64) -> Result<LoopConfig, SimError> {
         let mut config = LoopConfig::new(self.predictor, self.planner, self.horizon, seed);
         if let Some(path) = &self.planner_config {
-            let text = std::fs::read_to_string(path).map_err(|e| SimError::InvalidOption {
-                option: "--planner-config",
-                reason: format!("cannot read {path}: {e}"),
-            })?;
-            config.planner = toml::from_str(&text).map_err(|e| SimError::InvalidOption {
-                option: "--planner-config",
-                reason: format!("{path}: {e}"),
-            })?;
+            // Missing fields default (the preset's real-time budget too, as the file says).
+            config.planner = settings_file(&PlannerConfig::default(), Path::new(path))?;
             config.planner_name = path.clone();
         }
         if let RecoveryArg::Off = self.recovery {

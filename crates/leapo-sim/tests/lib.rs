@@ -9,4 +9,5 @@ mod oracle;
 mod plot;
 mod predict_eval;
 mod scenario;
+mod settings_loader;
 mod tracks;

@@ -7,7 +7,7 @@ use super::ChanceError;
 /// γ_i for i = 1..H: constant, or decaying so that near steps are held to a higher confidence
 /// than far ones (paper Sec. V-A: the far steps are planned again with more data).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ConfidenceSchedule {
     /// γ_i = γ for every step.
     Constant(f64),

@@ -6,7 +6,7 @@ use crate::robot::{BicycleModel, RobotShape};
 /// The risk cost ℓ(α) of (19a) on each margin α_ij (the clearance the plan keeps to obstacle j
 /// at step i, beyond its inflated box and radius), and the range α may take.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum RiskCost {
     /// ℓ(α) = −w α with α ∈ [α_min, α_max] (the reference code: w = 10, α ∈ [2, 10]). It pays
     /// the robot for every metre of clearance up to α_max, so it trades tracking for distance
@@ -86,7 +86,7 @@ impl RiskCost {
 
 /// Settings of the sequential convex program.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct ScpSettings {
     /// Most convex subproblems per SCP run (default 15).
     pub max_iterations: usize,
@@ -231,7 +231,7 @@ impl ScpSettings {
 /// The cost of (19a) is Σ_i (p_i − r_i)ᵀ Q (p_i − r_i) + Σ_i u_iᵀ R u_i
 /// + Σ_i (u_{i+1} − u_i)ᵀ R_d (u_{i+1} − u_i) + Σ_ij ℓ(α_ij), with diagonal Q, R, R_d.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct PlannerConfig {
     /// Horizon H, steps (default 8).
     pub horizon: usize,

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 /// How the γ-boxes are sized.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Calibration {
     /// d_i = Φ⁻¹((1 + √γ_i)/2) √v_i exactly as Prop. 5.1, trusting the model's variance.
     Model,

@@ -10,7 +10,7 @@ use super::{RobotError, RobotInput, RobotState};
 /// v ∈ [−10, 20] m/s from the reference code (the paper's [−1, 2] m/s cannot follow its own
 /// 6 m/s reference).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct BicycleModel {
     /// Wheelbase ℓ \[m\], > 0.
     pub wheelbase: f64,

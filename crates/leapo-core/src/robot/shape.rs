@@ -9,7 +9,7 @@ use super::{RobotError, RobotState};
 ///
 /// `Default` is the paper's 5 m x 2 m rectangle, b = (2.5, 2.5, 1, 1), centred on p.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct RobotShape {
     /// Half of the length along the body x axis \[m\], > 0.
     pub half_length: f64,

@@ -13,7 +13,10 @@ use super::{
     SceneCalibration, SceneCombination, SceneDamping, TracksError, pedestrian_cv_settings,
     pedestrian_settings,
 };
-use crate::PredictorKind;
+use crate::{
+    PredictorKind,
+    settings_loader::{SettingsError, settings_over},
+};
 
 /// What the predictor is allowed to see at a window.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
@@ -139,32 +142,21 @@ impl SettingsOverrides {
     }
 }
 
-fn merge(base: &mut toml::Table, over: &toml::Table) {
-    for (k, v) in over {
-        match (base.get_mut(k), v) {
-            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
-            _ => {
-                base.insert(k.clone(), v.clone());
-            }
-        }
-    }
-}
-
+/// `base` with the overrides `over` (the file's table `what`) merged in, through the one
+/// settings loader; an error names the key's full path in the file (`predictor.gp.initial`).
 fn apply<T: Serialize + serde::de::DeserializeOwned>(
     base: T,
     over: Option<&toml::Table>,
     what: &str,
 ) -> Result<T, TracksError> {
     let Some(over) = over else { return Ok(base) };
-    let bad = |reason: String| TracksError::InvalidOption {
-        option: "--settings",
-        reason: format!("[{what}]: {reason}"),
-    };
-    let mut table = toml::Table::try_from(&base).map_err(|e| bad(e.to_string()))?;
-    merge(&mut table, over);
-    table
-        .try_into()
-        .map_err(|e: toml::de::Error| bad(e.to_string()))
+    settings_over(&base, over, "--settings").map_err(|e| {
+        SettingsError {
+            path: format!("{what}.{}", e.path),
+            ..e
+        }
+        .into()
+    })
 }
 
 impl TracksConfig {

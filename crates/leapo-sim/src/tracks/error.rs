@@ -5,6 +5,9 @@ use leapo_core::predictor::PredictorError;
 /// Anything that stops `eval-tracks`.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TracksError {
+    /// A settings file or table with an unknown key or a bad value.
+    #[error(transparent)]
+    SettingsFile(#[from] crate::settings_loader::SettingsError),
     /// The file cannot be read.
     #[error("{path}: cannot read: {reason}")]
     Io {
