@@ -245,9 +245,10 @@ enum Command {
         /// Predicted points per window (the predictor's horizon).
         #[arg(long, default_value_t = 12)]
         pred: usize,
-        /// The predictor (constant velocity is always evaluated beside it).
-        #[arg(long, value_enum, default_value = "gru")]
-        predictor: PredictorKind,
+        /// The predictor (constant velocity is always evaluated beside it). Default: the
+        /// recommended pedestrian predictor's (`gp`, see `TracksConfig::recommended`).
+        #[arg(long, value_enum)]
+        predictor: Option<PredictorKind>,
         /// strict: a fresh predictor sees only the last `obs` points; online: one predictor
         /// per track sees all of its past.
         #[arg(long, value_enum, default_value = "strict")]
@@ -271,17 +272,20 @@ enum Command {
         /// Scene-level combination of the predictor's mean with constant velocity's, weighted
         /// by the realised predictions of every pedestrian so far (causal; before the scene
         /// calibration).
-        #[arg(long, value_enum, default_value = "none")]
-        scene_combination: SceneCombinationArg,
+        /// Default: the recommended pedestrian predictor's.
+        #[arg(long, value_enum)]
+        scene_combination: Option<SceneCombinationArg>,
         /// Scene-level damping of the predictor's displacements from the last observed
         /// position, fitted to the realised predictions of every pedestrian so far (causal;
         /// after the combination, before the scene calibration).
-        #[arg(long, value_enum, default_value = "none")]
-        scene_damping: SceneDampingArg,
+        /// Default: the recommended pedestrian predictor's.
+        #[arg(long, value_enum)]
+        scene_damping: Option<SceneDampingArg>,
         /// Scene-level calibration of both predictors' boxes from the realised predictions of
         /// every pedestrian so far (causal).
-        #[arg(long, value_enum, default_value = "none")]
-        scene_calibration: SceneCalibrationArg,
+        /// Default: the recommended pedestrian predictor's.
+        #[arg(long, value_enum)]
+        scene_calibration: Option<SceneCalibrationArg>,
         /// Seed of the GRU's initial weights.
         #[arg(long, default_value_t = 0)]
         seed: u64,
@@ -350,11 +354,13 @@ fn run(cli: Cli) -> Result<(), SimError> {
                     SettingsOverrides::parse(&name, &text)?
                 }
             };
+            // Without flags, the recommended pedestrian predictor; each flag overrides one part.
+            let recommended = TracksConfig::recommended();
             let config = TracksConfig {
                 dt,
                 obs,
                 pred,
-                kind: predictor,
+                kind: predictor.unwrap_or(recommended.kind),
                 protocol,
                 confidence,
                 preset,
@@ -364,18 +370,22 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 threads: threads
                     .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
                 overrides,
-                scene_combination: match scene_combination {
-                    SceneCombinationArg::None => SceneCombination::None,
-                    SceneCombinationArg::WithCv => SceneCombination::WITH_CV,
-                },
-                scene_damping: match scene_damping {
+                scene_combination: scene_combination.map_or(recommended.scene_combination, |c| {
+                    match c {
+                        SceneCombinationArg::None => SceneCombination::None,
+                        SceneCombinationArg::WithCv => SceneCombination::WITH_CV,
+                    }
+                }),
+                scene_damping: scene_damping.map_or(recommended.scene_damping, |d| match d {
                     SceneDampingArg::None => SceneDamping::None,
                     SceneDampingArg::Fitted => SceneDamping::FITTED,
-                },
-                scene_calibration: match scene_calibration {
-                    SceneCalibrationArg::None => SceneCalibration::None,
-                    SceneCalibrationArg::Conformal => SceneCalibration::CONFORMAL,
-                },
+                }),
+                scene_calibration: scene_calibration.map_or(recommended.scene_calibration, |c| {
+                    match c {
+                        SceneCalibrationArg::None => SceneCalibration::None,
+                        SceneCalibrationArg::Conformal => SceneCalibration::CONFORMAL,
+                    }
+                }),
             };
             let report = eval_tracks(&input, &config)?;
             if json {

@@ -201,3 +201,68 @@ fn bad_options_and_files_are_errors() {
     .to_string();
     assert!(e.starts_with(&format!("{}:2:", dup.display())), "{e}");
 }
+
+/// Issue 14: `eval-tracks --input F --json` with no other flag runs the recommended pedestrian
+/// predictor (`TracksConfig::recommended`), and `--predictor gru` with the scene options off
+/// still gives the old default's figures.
+#[test]
+fn eval_tracks_without_flags_is_the_recommended_predictor() {
+    // Three walkers turning gently, long enough for many windows.
+    let walker = |id: u32, turn: f64| {
+        let p: Vec<(f64, f64)> = (0..60)
+            .map(|k| {
+                let a = turn * k as f64;
+                (
+                    id as f64 + 8.0 * a.sin(),
+                    0.5 * id as f64 + 8.0 * (1.0 - a.cos()),
+                )
+            })
+            .collect();
+        lines(id, 0, 10, &p)
+    };
+    let path = temp_file(
+        "walkers.txt",
+        &(walker(1, 0.02) + &walker(2, -0.03) + &walker(3, 0.01)),
+    );
+    let cli = |extra: &[&str]| -> serde_json::Value {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+            .args(["eval-tracks", "--input", path.to_str().unwrap(), "--json"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let library = |config: &TracksConfig| {
+        serde_json::to_value(eval_tracks(std::slice::from_ref(&path), config).unwrap()).unwrap()
+    };
+    // Everything but the timings.
+    let scores = |v: &serde_json::Value| {
+        let mut files = v["files"].clone();
+        for f in files.as_array_mut().unwrap() {
+            f.as_object_mut().unwrap().remove("predict_us");
+        }
+        (files, v["predictor"].clone())
+    };
+    let recommended = library(&TracksConfig::recommended());
+    assert_eq!(scores(&cli(&[])), scores(&recommended));
+    let old = cli(&[
+        "--predictor",
+        "gru",
+        "--scene-combination",
+        "none",
+        "--scene-damping",
+        "none",
+        "--scene-calibration",
+        "none",
+    ]);
+    assert_eq!(
+        scores(&old),
+        scores(&library(&TracksConfig::new(PredictorKind::Gru)))
+    );
+    assert_ne!(scores(&old), scores(&recommended));
+}
