@@ -9,7 +9,9 @@ import json
 import statistics
 import subprocess
 
-BIN = "target/release/leapo-sim"
+from cargo_target import sim_binary
+
+BIN = str(sim_binary())  # honours CARGO_TARGET_DIR and $LEAPO_SIM_BIN
 # The peer's README, "Figures measured on this machine" (sklearn GP + CasADi/IPOPT, seeds 0-9).
 PEER = {
     "circle": dict(collision_runs=0, clearance="3.57 (2.32)", tracking=5.23, plan_ms=11.0),

@@ -8,7 +8,9 @@ import argparse
 import json
 import subprocess
 
-BIN = "target/release/leapo-sim"
+from cargo_target import sim_binary
+
+BIN = str(sim_binary())  # honours CARGO_TARGET_DIR and $LEAPO_SIM_BIN
 
 
 def run(scenario, predictor, propagation, calibration, seeds):

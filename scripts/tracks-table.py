@@ -12,7 +12,9 @@ import json
 import os
 import subprocess
 
-BIN = "target/release/leapo-sim"
+from cargo_target import sim_binary
+
+BIN = str(sim_binary())  # honours CARGO_TARGET_DIR and $LEAPO_SIM_BIN
 DATA = os.path.join("..", "shared", "data", "ethucy")
 SCENES = ["biwi_hotel.txt", "crowds_zara01.txt", "students001.txt"]
 # Strict 8 + 12 constant velocity, as published elsewhere (ADE / FDE, m).

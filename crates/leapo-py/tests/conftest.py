@@ -1,7 +1,7 @@
 """Shared helpers of the leapo tests: the Rust command line for agreement tests."""
 
+import importlib.util
 import json
-import os
 import subprocess
 from pathlib import Path
 
@@ -11,12 +11,18 @@ import pytest
 ROOT = Path(__file__).resolve().parents[3]
 
 
+def _cargo_target():
+    """scripts/cargo_target.py (where cargo puts the binary), loaded by path."""
+    spec = importlib.util.spec_from_file_location("cargo_target", ROOT / "scripts" / "cargo_target.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def sim_binary() -> Path:
-    """The release `leapo-sim` binary: $LEAPO_SIM_BIN, else <target>/release/leapo-sim."""
-    if "LEAPO_SIM_BIN" in os.environ:
-        return Path(os.environ["LEAPO_SIM_BIN"])
-    target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    return target / "release" / "leapo-sim"
+    """The release `leapo-sim` binary: $LEAPO_SIM_BIN, else <cargo's target dir>/release/leapo-sim
+    (CARGO_TARGET_DIR and cargo's configuration honoured: cargo metadata is asked)."""
+    return _cargo_target().sim_binary()
 
 
 @pytest.fixture(scope="session")

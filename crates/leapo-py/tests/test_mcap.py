@@ -1,7 +1,7 @@
 """The MCAP log of `leapo-sim run`, read with the `mcap` package from PyPI (a reader this
 project does not write) and validated against Foxglove's published JSON schemas.
 
-Needs the release binary target/release/leapo-sim (scripts/test-all.sh builds it with
+Needs the release binary <target>/release/leapo-sim (scripts/test-all.sh builds it with
 `cargo test --release` before pytest); without it the test fails and says how to build it.
 Foxglove's schemas are read from ../shared/foxglove-schemas beside the repository (or
 $LEAPO_FOXGLOVE_SCHEMAS); without them the schema validation is skipped, visibly.
@@ -16,10 +16,11 @@ from pathlib import Path
 
 import jsonschema
 import pytest
+from conftest import sim_binary
 from mcap.reader import make_reader
 
 ROOT = Path(__file__).resolve().parents[3]
-BINARY = ROOT / "target" / "release" / "leapo-sim"
+BINARY = sim_binary()
 SCHEMAS = Path(os.environ.get("LEAPO_FOXGLOVE_SCHEMAS", ROOT.parent / "shared" / "foxglove-schemas"))
 
 # Topic -> (schema name, has a message at the final, observed-only step).
