@@ -101,3 +101,17 @@ pub fn to_python<'py>(py: Python<'py>, value: &impl Serialize) -> PyResult<Bound
         .map_err(|e| raise_class(py, "SolverError", format!("cannot serialise: {e}")))?;
     py.import("json")?.call_method1("loads", (text,))
 }
+
+/// The enum value whose serde name is `name` (the names the Rust type itself accepts); `what`
+/// names the argument in the error.
+///
+/// # Errors
+/// `InvalidInputError` listing the accepted names.
+pub fn by_name<T: serde::de::DeserializeOwned>(
+    py: Python<'_>,
+    what: &str,
+    name: &str,
+) -> PyResult<T> {
+    leapo_sim::settings_loader::enum_from_name(name)
+        .map_err(|e| invalid_input(py, format!("{what} {name:?} is not valid: {e}")))
+}

@@ -11,7 +11,10 @@ use nalgebra::Vector2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
-use crate::errors::{invalid_input, predictor_error};
+use crate::{
+    convert::by_name,
+    errors::{invalid_input, predictor_error},
+};
 
 /// A (H, 2) float64 array from H vectors.
 pub(crate) fn rows<'py>(
@@ -34,16 +37,9 @@ impl From<Prediction> for PredictionPy {
     }
 }
 
-/// `propagation=`: "joint" or "independent".
+/// `propagation=`: "joint" or "independent" (the serde names of `Propagation`).
 pub(crate) fn propagation_of(py: Python<'_>, name: &str) -> PyResult<Propagation> {
-    match name {
-        "joint" => Ok(Propagation::Joint),
-        "independent" => Ok(Propagation::Independent),
-        other => Err(invalid_input(
-            py,
-            format!("propagation must be 'joint' or 'independent', got {other:?}"),
-        )),
-    }
+    by_name(py, "propagation", name)
 }
 
 /// `calibration=`: "miss_floor" (the default floor of the variance by recent misses) or
@@ -130,16 +126,7 @@ impl ObstaclePredictorPy {
             usize::try_from(v)
                 .map_err(|_| invalid_input(py, format!("{name} must be >= 0, got {v}")))
         };
-        let mean = match mean {
-            "gru" => MeanFunction::Gru,
-            "constant" => MeanFunction::Constant,
-            other => {
-                return Err(invalid_input(
-                    py,
-                    format!("mean must be 'gru' or 'constant', got {other:?}"),
-                ));
-            }
-        };
+        let mean: MeanFunction = by_name(py, "mean", mean)?;
         let propagation = propagation_of(py, propagation)?;
         let calibration = calibration_of(py, calibration)?;
         let seed = u64::try_from(seed)

@@ -18,7 +18,7 @@ use pyo3::{
 };
 
 use crate::{
-    convert::{to_json, to_python, type_name},
+    convert::{by_name, to_json, to_python, type_name},
     errors::{invalid_input, raise_class, sim_error},
     planner_py::PlanPy,
     predictor_py::PredictionPy,
@@ -52,22 +52,7 @@ fn scenario_from(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Scenar
 }
 
 pub(crate) fn predictor_kind(py: Python<'_>, name: &str) -> PyResult<PredictorKind> {
-    PredictorKind::ALL
-        .into_iter()
-        .find(|k| k.name() == name)
-        .ok_or_else(|| {
-            let known: Vec<String> = PredictorKind::ALL
-                .iter()
-                .map(|k| format!("{:?}", k.name()))
-                .collect();
-            invalid_input(
-                py,
-                format!(
-                    "predictor must be one of {}, got {name:?}",
-                    known.join(", ")
-                ),
-            )
-        })
+    by_name(py, "predictor", name)
 }
 
 /// `planner=`: a preset name, or a mapping of `PlannerConfig` fields (missing ones default).
@@ -82,17 +67,7 @@ pub enum PlannerArg<'py> {
 fn planner_config(py: Python<'_>, planner: &PlannerArg<'_>) -> PyResult<(PlannerConfig, String)> {
     match planner {
         PlannerArg::Name(name) => {
-            let preset = [PlannerPreset::Default, PlannerPreset::Reference]
-                .into_iter()
-                .find(|p| p.name() == name)
-                .ok_or_else(|| {
-                    invalid_input(
-                        py,
-                        format!(
-                            "planner must be \"default\", \"reference\" or a dict of planner settings, got {name:?}"
-                        ),
-                    )
-                })?;
+            let preset: PlannerPreset = by_name(py, "planner (a preset name, or a dict)", name)?;
             Ok((preset.config(), preset.name().to_string()))
         }
         PlannerArg::Settings(mapping) => Ok((

@@ -136,8 +136,8 @@ def test_numpy_values_in_the_dict():
     [
         ({"scenario": "nowhere"}, "unknown scenario `nowhere`"),
         ({"scenario": "missing.toml"}, "cannot read scenario file missing.toml"),
-        ({"predictor": "lstm"}, "predictor must be one of"),
-        ({"planner": "fast"}, "planner must be"),
+        ({"predictor": "lstm"}, r'predictor "lstm" is not valid: unknown variant `lstm`, expected one of `gru`, `gp`, `cv`, `oracle`'),
+        ({"planner": "fast"}, r'planner \(a preset name, or a dict\) "fast" is not valid: unknown variant `fast`, expected `default` or `reference`'),
         ({"planner": {"scp": {"max_iter": 3}}}, r"planner: invalid setting `scp.max_iter`: unknown field"),
         ({"planner": {"horizon": "eight"}}, r"planner: invalid setting `horizon`: invalid type"),
         ({"planner": {"scp": {"time_budget_ms": -1.0}}}, "time_budget_ms"),
@@ -215,7 +215,7 @@ def test_predict_eval_report():
     "kwargs, message",
     [
         ({"scenario": "nowhere"}, "unknown scenario"),
-        ({"predictor": "lstm"}, "predictor must be one of"),
+        ({"predictor": "lstm"}, r'predictor "lstm" is not valid: unknown variant `lstm`, expected one of `gru`, `gp`, `cv`, `oracle`'),
         ({"seeds": 0}, "seeds must be >= 1"),
         ({"horizon": -1}, "horizon must be >= 1"),
         ({"propagation": "exact"}, "propagation"),

@@ -21,7 +21,7 @@ use leapo_sim::{
     plot::{BatchPlotData, ScenarioPlotOptions, write_batch_plots, write_scenario_svg},
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::{Scenario, builtin_names, builtin_toml},
-    settings_loader::settings_file,
+    settings_loader::{enum_from_name, settings_file},
     tracks::{
         Preset, Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
         TracksConfig, TracksError, eval_tracks,
@@ -37,12 +37,6 @@ use leapo_sim::{
 struct Cli {
     #[command(subcommand)]
     command: Command,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum PropagationArg {
-    Independent,
-    Joint,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -93,10 +87,10 @@ enum RecoveryArg {
 #[derive(clap::Args)]
 struct LoopArgs {
     /// The predictor of every obstacle.
-    #[arg(long, value_enum, default_value = "gru")]
+    #[arg(long, value_parser = by_name::<PredictorKind>, default_value = "gru")]
     predictor: PredictorKind,
     /// Planner preset: `default` (measured best) or `reference` (the paper code's NLP).
-    #[arg(long, value_enum, default_value = "default")]
+    #[arg(long, value_parser = by_name::<PlannerPreset>, default_value = "default")]
     planner: PlannerPreset,
     /// A TOML file of planner settings (fields of `PlannerConfig`; missing ones default), used
     /// instead of the preset.
@@ -209,11 +203,11 @@ enum Command {
         #[arg(long, default_value = "circle")]
         scenario: String,
         /// The predictor.
-        #[arg(long, value_enum, default_value = "gru")]
+        #[arg(long, value_parser = by_name::<PredictorKind>, default_value = "gru")]
         predictor: PredictorKind,
         /// Variance propagation.
-        #[arg(long, value_enum, default_value = "joint")]
-        propagation: PropagationArg,
+        #[arg(long, value_parser = by_name::<Propagation>, default_value = "joint")]
+        propagation: Propagation,
         /// Number of seeds (0..N).
         #[arg(long, default_value_t = 50)]
         seeds: u64,
@@ -247,24 +241,24 @@ enum Command {
         pred: usize,
         /// The predictor (constant velocity is always evaluated beside it). Default: the
         /// recommended pedestrian predictor's (`gp`, see `TracksConfig::recommended`).
-        #[arg(long, value_enum)]
+        #[arg(long, value_parser = by_name::<PredictorKind>)]
         predictor: Option<PredictorKind>,
         /// strict: a fresh predictor sees only the last `obs` points; online: one predictor
         /// per track sees all of its past.
-        #[arg(long, value_enum, default_value = "strict")]
+        #[arg(long, value_parser = by_name::<Protocol>, default_value = "strict")]
         protocol: Protocol,
         /// Confidence γ of the boxes, in (0, 1).
         #[arg(long, default_value_t = 0.95)]
         confidence: f64,
         /// Settings the predictors start from.
-        #[arg(long, value_enum, default_value = "pedestrian")]
+        #[arg(long, value_parser = by_name::<Preset>, default_value = "pedestrian")]
         preset: Preset,
         /// Overrides the preset's box calibration (GP-based predictors).
         #[arg(long, value_enum)]
         calibration: Option<CalibrationArg>,
         /// Overrides the preset's variance propagation (GP-based predictors).
-        #[arg(long, value_enum)]
-        propagation: Option<PropagationArg>,
+        #[arg(long, value_parser = by_name::<Propagation>)]
+        propagation: Option<Propagation>,
         /// A TOML file of overrides over the preset: tables `[predictor]` (PredictorSettings
         /// fields, e.g. `gru_min_points = 5`, `[predictor.gp.initial]`) and `[cv]`.
         #[arg(long)]
@@ -298,11 +292,9 @@ enum Command {
     },
 }
 
-fn propagation(p: PropagationArg) -> Propagation {
-    match p {
-        PropagationArg::Independent => Propagation::Independent,
-        PropagationArg::Joint => Propagation::Joint,
-    }
+/// A command-line value by the serde name of its Rust type (`enum_from_name`).
+fn by_name<T: serde::de::DeserializeOwned>(name: &str) -> Result<T, String> {
+    enum_from_name(name)
 }
 
 fn calibration(c: CalibrationArg) -> Calibration {
@@ -365,7 +357,7 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 confidence,
                 preset,
                 calibration: calibration_arg.map(calibration),
-                propagation: propagation_arg.map(propagation),
+                propagation: propagation_arg,
                 seed,
                 threads: threads
                     .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
@@ -558,15 +550,9 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 kind: predictor,
                 horizon,
                 dt: scenario.dt,
-                propagation: match propagation {
-                    PropagationArg::Independent => Propagation::Independent,
-                    PropagationArg::Joint => Propagation::Joint,
-                },
+                propagation,
                 confidence: ConfidenceSchedule::Constant(confidence),
-                calibration: match calibration {
-                    CalibrationArg::Model => Calibration::Model,
-                    CalibrationArg::MissFloor => Calibration::default(),
-                },
+                calibration: self::calibration(calibration),
                 seed: 0,
             };
             let report = predict_eval(&scenario, &config, seeds)?;

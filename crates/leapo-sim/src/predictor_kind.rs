@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use crate::{OraclePredictor, scenario::ObstacleSpec};
 
 /// The predictors the simulator can run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PredictorKind {
     /// LEAP-O: GP whose mean is the online GRU.

@@ -32,12 +32,36 @@ pub fn settings_over<T: Serialize + DeserializeOwned>(
     over: &Table,
     source_name: &str,
 ) -> Result<T, SettingsError> {
+    load(base, over, &[], source_name)
+}
+
+/// `base` merged with `over`, then the keys at `cleared` removed (so that they take their serde
+/// default), then deserialised.
+fn load<T: Serialize + DeserializeOwned>(
+    base: &T,
+    over: &Table,
+    cleared: &[Vec<String>],
+    source_name: &str,
+) -> Result<T, SettingsError> {
     let mut merged = Value::try_from(base).map_err(|e| SettingsError {
         source_name: source_name.into(),
         path: ".".into(),
         reason: format!("the base settings do not serialise: {e}"),
     })?;
     merge(&mut merged, &Value::Table(over.clone()));
+    for path in cleared {
+        if let Some((last, parents)) = path.split_last() {
+            let mut table = merged.as_table_mut();
+            for key in parents {
+                table = table
+                    .and_then(|t| t.get_mut(key))
+                    .and_then(Value::as_table_mut);
+            }
+            if let Some(t) = table {
+                t.remove(last);
+            }
+        }
+    }
     serde_path_to_error::deserialize(merged).map_err(|e| SettingsError {
         source_name: source_name.into(),
         path: e.path().to_string(),
@@ -45,22 +69,65 @@ pub fn settings_over<T: Serialize + DeserializeOwned>(
     })
 }
 
-/// As [`settings_over`], with `over` any serde value of a map (a Python dict as JSON, say).
+/// The value of the enum `T` whose serde name is `name`, hyphens read as underscores (so that
+/// the command line's `head-on` style and the files' `head_on` name the same): how the command
+/// line and the Python bindings map names to enums, so that the accepted names are the Rust
+/// types' own.
 ///
 /// # Errors
-/// [`SettingsError`] for a value that is not a map of TOML-representable values (no nulls),
-/// an unknown key or a bad value.
+/// Serde's message, which lists the accepted names (`unknown variant `lstm`, expected one of
+/// `gru`, `gp`, ...`).
+pub fn enum_from_name<T: DeserializeOwned>(name: &str) -> Result<T, String> {
+    let name = name.replace('-', "_");
+    T::deserialize(serde::de::value::StrDeserializer::<serde::de::value::Error>::new(&name))
+        .map_err(|e| e.to_string())
+}
+
+/// As [`settings_over`], with `over` any serde value of a map (a Python dict as JSON, say); a
+/// null clears its key, which then takes its default (`None` for an optional setting).
+///
+/// # Errors
+/// [`SettingsError`] for a value that is not a map, an unknown key or a bad value.
 pub fn settings_from_value<T: Serialize + DeserializeOwned>(
     base: &T,
     over: &impl Serialize,
     source_name: &str,
 ) -> Result<T, SettingsError> {
-    let over = Table::try_from(over).map_err(|e| SettingsError {
+    let not_a_map = |e: String| SettingsError {
         source_name: source_name.into(),
         path: ".".into(),
         reason: format!("not a map of settings: {e}"),
-    })?;
-    settings_over(base, &over, source_name)
+    };
+    let mut over = serde_json::to_value(over).map_err(|e| not_a_map(e.to_string()))?;
+    // TOML has no null: a null (Python's None) clears its key instead.
+    let mut cleared = Vec::new();
+    take_nulls(&mut over, &mut Vec::new(), &mut cleared);
+    let over = Table::try_from(over).map_err(|e| not_a_map(e.to_string()))?;
+    load(base, &over, &cleared, source_name)
+}
+
+/// Removes every null of `value` (at `path`), recording where it was into `cleared`.
+fn take_nulls(
+    value: &mut serde_json::Value,
+    path: &mut Vec<String>,
+    cleared: &mut Vec<Vec<String>>,
+) {
+    if let serde_json::Value::Object(map) = value {
+        map.retain(|k, v| {
+            if v.is_null() {
+                let mut at = path.clone();
+                at.push(k.clone());
+                cleared.push(at);
+                return false;
+            }
+            true
+        });
+        for (k, v) in map.iter_mut() {
+            path.push(k.clone());
+            take_nulls(v, path, cleared);
+            path.pop();
+        }
+    }
 }
 
 /// As [`settings_over`], with `over` a TOML text.

@@ -79,3 +79,23 @@ fn the_command_line_rejects_a_misspelt_key_naming_its_path() {
     assert!(err.contains("`predictor.gp.max_iteratons`"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A map from Python (as JSON): keys replace the base's, a null clears its key to the default.
+#[test]
+fn a_value_map_merges_and_null_clears() {
+    let mut base = PlannerConfig::reference();
+    base.input_rate_weight_no_obstacle = Some([3.0, 3.0]);
+    let over = serde_json::json!({"horizon": 5, "input_rate_weight_no_obstacle": null, "scp": {"max_iterations": 2}});
+    let c: PlannerConfig =
+        leapo_sim::settings_loader::settings_from_value(&base, &over, "d").unwrap();
+    assert_eq!((c.horizon, c.scp.max_iterations), (5, 2));
+    assert_eq!(c.input_rate_weight_no_obstacle, None);
+    assert_eq!(c.risk, base.risk);
+    let e = leapo_sim::settings_loader::settings_from_value(
+        &base,
+        &serde_json::json!({"scp": {"tol": 1}}),
+        "d",
+    )
+    .unwrap_err();
+    assert_eq!(e.path, "scp.tol");
+}

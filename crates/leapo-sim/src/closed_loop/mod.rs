@@ -31,7 +31,7 @@ use crate::{
 };
 
 /// The planner settings a run can be given by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PlannerPreset {
     /// [`PlannerConfig::default`].

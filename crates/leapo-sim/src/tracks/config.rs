@@ -19,7 +19,7 @@ use crate::{
 };
 
 /// What the predictor is allowed to see at a window.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Protocol {
     /// A fresh predictor sees only the window's `obs` points (the literature's setting).
@@ -40,7 +40,7 @@ impl Protocol {
 }
 
 /// Which settings the predictors start from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Preset {
     /// [`pedestrian_settings`] and [`pedestrian_cv_settings`].
