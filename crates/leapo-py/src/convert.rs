@@ -115,3 +115,37 @@ pub fn by_name<T: serde::de::DeserializeOwned>(
     leapo_sim::settings_loader::enum_from_name(name)
         .map_err(|e| invalid_input(py, format!("{what} {name:?} is not valid: {e}")))
 }
+
+/// A robot state from 4 numbers (x, y, theta, v).
+///
+/// # Errors
+/// `InvalidInputError` for another count.
+pub fn robot_state(py: Python<'_>, state: &[f64]) -> PyResult<leapo_core::robot::RobotState> {
+    let [x, y, theta, v] = state[..] else {
+        return Err(invalid_input(
+            py,
+            format!(
+                "state must have 4 elements (x, y, theta, v), got {}",
+                state.len()
+            ),
+        ));
+    };
+    Ok(leapo_core::robot::RobotState::new(x, y, theta, v))
+}
+
+/// A position from 2 numbers (x, y).
+///
+/// # Errors
+/// `InvalidInputError` for another count.
+pub fn position(py: Python<'_>, position: &[f64]) -> PyResult<nalgebra::Vector2<f64>> {
+    let [x, y] = position[..] else {
+        return Err(invalid_input(
+            py,
+            format!(
+                "position must have 2 elements (x, y), got {}",
+                position.len()
+            ),
+        ));
+    };
+    Ok(nalgebra::Vector2::new(x, y))
+}

@@ -11,17 +11,16 @@ use leapo_core::{
         ConstantVelocityPredictor, ConstantVelocitySettings, MeanFunction, ObstaclePredictor,
         Predictor,
     },
-    robot::RobotState,
     runtime::{
         Decision, InputSource, Navigator, NavigatorSettings, PredictorFactory, TrackedObject,
     },
 };
 use leapo_sim::PredictorKind;
-use nalgebra::Vector2;
 use numpy::{PyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 use crate::{
+    convert::robot_state,
     errors::{invalid_input, predictor_error},
     planner_py::{ObstaclePy, PlanPy, points},
 };
@@ -50,20 +49,12 @@ impl TrackedObjectPy {
     fn new(py: Python<'_>, id: i64, time: f64, position: Vec<f64>, radius: f64) -> PyResult<Self> {
         let id = u64::try_from(id)
             .map_err(|_| invalid_input(py, format!("id must be >= 0, got {id}")))?;
-        let [x, y] = position[..] else {
-            return Err(invalid_input(
-                py,
-                format!(
-                    "position must have 2 elements (x, y), got {}",
-                    position.len()
-                ),
-            ));
-        };
+        let position = crate::convert::position(py, &position)?;
         Ok(Self {
             inner: TrackedObject {
                 id,
                 time,
-                position: Vector2::new(x, y),
+                position,
                 radius,
             },
         })
@@ -263,16 +254,7 @@ impl NavigatorPy {
         reference: PyReadonlyArray2<'_, f64>,
         objects: Vec<PyRef<'_, TrackedObjectPy>>,
     ) -> PyResult<DecisionPy> {
-        let [x, y, theta, v] = state[..] else {
-            return Err(invalid_input(
-                py,
-                format!(
-                    "state must have 4 elements (x, y, theta, v), got {}",
-                    state.len()
-                ),
-            ));
-        };
-        let state = RobotState::new(x, y, theta, v);
+        let state = robot_state(py, &state)?;
         let reference = points(py, "reference", &reference)?;
         let objects: Vec<TrackedObject> = objects.iter().map(|o| o.inner).collect();
         let inner = self.inner.get_mut().unwrap_or_else(PoisonError::into_inner);

@@ -3,7 +3,6 @@
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{Plan, Planner, PlannerConfig, PlannerError, RiskCost},
-    robot::RobotState,
 };
 use leapo_sim::settings_loader::settings_from_value;
 use nalgebra::Vector2;
@@ -11,7 +10,7 @@ use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::{prelude::*, types::PyMapping};
 
 use crate::{
-    convert::to_json,
+    convert::{robot_state, to_json},
     errors::{invalid_input, raise_class},
 };
 
@@ -289,18 +288,9 @@ impl PlannerPy {
         reference: PyReadonlyArray2<'_, f64>,
         obstacles: Vec<PyRef<'_, ObstaclePy>>,
     ) -> PyResult<PlanPy> {
-        let [x, y, theta, v] = state[..] else {
-            return Err(invalid_input(
-                py,
-                format!(
-                    "state must have 4 elements (x, y, theta, v), got {}",
-                    state.len()
-                ),
-            ));
-        };
+        let state = robot_state(py, &state)?;
         let reference = points(py, "reference", &reference)?;
         let obstacles: Vec<InflatedObstacle> = obstacles.iter().map(|o| o.inner.clone()).collect();
-        let state = RobotState { x, y, theta, v };
         let inner = &mut self.inner;
         let plan = py
             .detach(|| inner.plan(&state, &reference, &obstacles))

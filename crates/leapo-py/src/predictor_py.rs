@@ -150,17 +150,9 @@ impl ObstaclePredictorPy {
     /// Adds the obstacle's centre `position` (2 numbers) observed at `time` (seconds) and
     /// updates the model.
     fn observe(&mut self, py: Python<'_>, time: f64, position: Vec<f64>) -> PyResult<()> {
-        let [x, y] = position[..] else {
-            return Err(invalid_input(
-                py,
-                format!(
-                    "position must have 2 elements (x, y), got {}",
-                    position.len()
-                ),
-            ));
-        };
+        let position = crate::convert::position(py, &position)?;
         let inner = &mut self.inner;
-        py.detach(|| inner.observe(time, Vector2::new(x, y)))
+        py.detach(|| inner.observe(time, position))
             .map_err(|e| predictor_error(py, e))
     }
 
