@@ -6,4 +6,5 @@ mod gru;
 mod planner;
 mod predictor;
 mod robot;
+mod runtime;
 mod wild;

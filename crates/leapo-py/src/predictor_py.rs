@@ -11,7 +11,10 @@ use nalgebra::Vector2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
-use crate::errors::{invalid_input, predictor_error};
+use crate::{
+    convert::by_name,
+    errors::{invalid_input, predictor_error},
+};
 
 /// A (H, 2) float64 array from H vectors.
 pub(crate) fn rows<'py>(
@@ -34,16 +37,9 @@ impl From<Prediction> for PredictionPy {
     }
 }
 
-/// `propagation=`: "joint" or "independent".
+/// `propagation=`: "joint" or "independent" (the serde names of `Propagation`).
 pub(crate) fn propagation_of(py: Python<'_>, name: &str) -> PyResult<Propagation> {
-    match name {
-        "joint" => Ok(Propagation::Joint),
-        "independent" => Ok(Propagation::Independent),
-        other => Err(invalid_input(
-            py,
-            format!("propagation must be 'joint' or 'independent', got {other:?}"),
-        )),
-    }
+    by_name(py, "propagation", name)
 }
 
 /// `calibration=`: "miss_floor" (the default floor of the variance by recent misses) or
@@ -131,17 +127,7 @@ impl ObstaclePredictorPy {
             usize::try_from(v)
                 .map_err(|_| invalid_input(py, format!("{name} must be >= 0, got {v}")))
         };
-        let mean = match mean {
-            "linear_dynamics" => MeanFunction::LinearDynamics,
-            "gru" => MeanFunction::Gru,
-            "constant" => MeanFunction::Constant,
-            other => {
-                return Err(invalid_input(
-                    py,
-                    format!("mean must be 'linear_dynamics', 'gru' or 'constant', got {other:?}"),
-                ));
-            }
-        };
+        let mean: MeanFunction = by_name(py, "mean", mean)?;
         let propagation = propagation_of(py, propagation)?;
         let calibration = calibration_of(py, calibration)?;
         let seed = u64::try_from(seed)
@@ -165,17 +151,9 @@ impl ObstaclePredictorPy {
     /// Adds the obstacle's centre `position` (2 numbers) observed at `time` (seconds) and
     /// updates the model.
     fn observe(&mut self, py: Python<'_>, time: f64, position: Vec<f64>) -> PyResult<()> {
-        let [x, y] = position[..] else {
-            return Err(invalid_input(
-                py,
-                format!(
-                    "position must have 2 elements (x, y), got {}",
-                    position.len()
-                ),
-            ));
-        };
+        let position = crate::convert::position(py, &position)?;
         let inner = &mut self.inner;
-        py.detach(|| inner.observe(time, Vector2::new(x, y)))
+        py.detach(|| inner.observe(time, position))
             .map_err(|e| predictor_error(py, e))
     }
 

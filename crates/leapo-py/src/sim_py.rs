@@ -6,7 +6,7 @@ use std::{sync::OnceLock, time::Instant};
 use leapo_core::{chance::ConfidenceSchedule, planner::PlannerConfig};
 use leapo_sim::{
     PredictorConfig, PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset, Recovery, RunRecord, run_closed_loop},
+    closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
     predict_eval::predict_eval as rust_predict_eval,
     scenario::{Scenario, builtin_names},
 };
@@ -18,7 +18,7 @@ use pyo3::{
 };
 
 use crate::{
-    convert::{to_json, to_python, type_name},
+    convert::{by_name, to_json, to_python, type_name},
     errors::{invalid_input, raise_class, sim_error},
     planner_py::PlanPy,
     predictor_py::PredictionPy,
@@ -51,23 +51,8 @@ pub(crate) fn scenario_from(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyRe
     )))
 }
 
-fn predictor_kind(py: Python<'_>, name: &str) -> PyResult<PredictorKind> {
-    PredictorKind::ALL
-        .into_iter()
-        .find(|k| k.name() == name)
-        .ok_or_else(|| {
-            let known: Vec<String> = PredictorKind::ALL
-                .iter()
-                .map(|k| format!("{:?}", k.name()))
-                .collect();
-            invalid_input(
-                py,
-                format!(
-                    "predictor must be one of {}, got {name:?}",
-                    known.join(", ")
-                ),
-            )
-        })
+pub(crate) fn predictor_kind(py: Python<'_>, name: &str) -> PyResult<PredictorKind> {
+    by_name(py, "predictor", name)
 }
 
 /// `planner=`: a preset name, or a mapping of `PlannerConfig` fields (missing ones default).
@@ -82,17 +67,7 @@ pub enum PlannerArg<'py> {
 fn planner_config(py: Python<'_>, planner: &PlannerArg<'_>) -> PyResult<(PlannerConfig, String)> {
     match planner {
         PlannerArg::Name(name) => {
-            let preset = [PlannerPreset::Default, PlannerPreset::Reference]
-                .into_iter()
-                .find(|p| p.name() == name)
-                .ok_or_else(|| {
-                    invalid_input(
-                        py,
-                        format!(
-                            "planner must be \"default\", \"reference\" or a dict of planner settings, got {name:?}"
-                        ),
-                    )
-                })?;
+            let preset: PlannerPreset = by_name(py, "planner (a preset name, or a dict)", name)?;
             Ok((preset.config(), preset.name().to_string()))
         }
         PlannerArg::Settings(mapping) => Ok((
@@ -169,7 +144,7 @@ pub fn simulate(
     config.confidence = confidence_of(py, confidence)?;
     config.rk4_substeps = count(py, "rk4_substeps", rk4_substeps, 1)?;
     if !recovery {
-        config.recovery = Recovery::Off;
+        config.recovery = false;
     }
     let (record, interval) = py
         .detach(|| {

@@ -10,16 +10,18 @@ use std::{
 use clap::{Parser, Subcommand, ValueEnum};
 use leapo_core::{
     chance::ConfidenceSchedule,
+    planner::PlannerConfig,
     predictor::{Calibration, Propagation},
 };
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
     batch::{BatchReport, run_batch_observed},
-    closed_loop::{LoopConfig, PlannerPreset, Recovery, RunRecord, run_closed_loop},
+    closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
     mcap_log::{LogSummary, write_run_file},
     plot::{BatchPlotData, ScenarioPlotOptions, write_batch_plots, write_scenario_svg},
     predict_eval::{PredictEvalReport, TABLE_STEPS, predict_eval},
     scenario::{Scenario, builtin_names, builtin_toml},
+    settings_loader::{enum_from_name, settings_file},
     tracks::{
         Preset, Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
         TracksConfig, TracksError, eval_tracks,
@@ -35,12 +37,6 @@ use leapo_sim::{
 struct Cli {
     #[command(subcommand)]
     command: Command,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum PropagationArg {
-    Independent,
-    Joint,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -91,10 +87,10 @@ enum RecoveryArg {
 #[derive(clap::Args)]
 struct LoopArgs {
     /// The predictor of every obstacle.
-    #[arg(long, value_enum, default_value = "lds")]
+    #[arg(long, value_parser = by_name::<PredictorKind>, default_value = "lds")]
     predictor: PredictorKind,
     /// Planner preset: `default` (measured best) or `reference` (the paper code's NLP).
-    #[arg(long, value_enum, default_value = "default")]
+    #[arg(long, value_parser = by_name::<PlannerPreset>, default_value = "default")]
     planner: PlannerPreset,
     /// A TOML file of planner settings (fields of `PlannerConfig`; missing ones default), used
     /// instead of the preset.
@@ -116,18 +112,12 @@ impl LoopArgs {
     fn config(&self, seed: u64) -> Result<LoopConfig, SimError> {
         let mut config = LoopConfig::new(self.predictor, self.planner, self.horizon, seed);
         if let Some(path) = &self.planner_config {
-            let text = std::fs::read_to_string(path).map_err(|e| SimError::InvalidOption {
-                option: "--planner-config",
-                reason: format!("cannot read {path}: {e}"),
-            })?;
-            config.planner = toml::from_str(&text).map_err(|e| SimError::InvalidOption {
-                option: "--planner-config",
-                reason: format!("{path}: {e}"),
-            })?;
+            // Missing fields default (the preset's real-time budget too, as the file says).
+            config.planner = settings_file(&PlannerConfig::default(), Path::new(path))?;
             config.planner_name = path.clone();
         }
         if let RecoveryArg::Off = self.recovery {
-            config.recovery = Recovery::Off;
+            config.recovery = false;
         }
         if let Some(ms) = self.time_budget_ms {
             config.planner.scp.time_budget_ms = ms;
@@ -213,11 +203,11 @@ enum Command {
         #[arg(long, default_value = "circle")]
         scenario: String,
         /// The predictor.
-        #[arg(long, value_enum, default_value = "lds")]
+        #[arg(long, value_parser = by_name::<PredictorKind>, default_value = "lds")]
         predictor: PredictorKind,
         /// Variance propagation.
-        #[arg(long, value_enum, default_value = "joint")]
-        propagation: PropagationArg,
+        #[arg(long, value_parser = by_name::<Propagation>, default_value = "joint")]
+        propagation: Propagation,
         /// Number of seeds (0..N).
         #[arg(long, default_value_t = 50)]
         seeds: u64,
@@ -249,25 +239,26 @@ enum Command {
         /// Predicted points per window (the predictor's horizon).
         #[arg(long, default_value_t = 12)]
         pred: usize,
-        /// The predictor (constant velocity is always evaluated beside it).
-        #[arg(long, value_enum, default_value = "gru")]
-        predictor: PredictorKind,
+        /// The predictor (constant velocity is always evaluated beside it). Default: the
+        /// recommended pedestrian predictor's (`gp`, see `TracksConfig::recommended`).
+        #[arg(long, value_parser = by_name::<PredictorKind>)]
+        predictor: Option<PredictorKind>,
         /// strict: a fresh predictor sees only the last `obs` points; online: one predictor
         /// per track sees all of its past.
-        #[arg(long, value_enum, default_value = "strict")]
+        #[arg(long, value_parser = by_name::<Protocol>, default_value = "strict")]
         protocol: Protocol,
         /// Confidence γ of the boxes, in (0, 1).
         #[arg(long, default_value_t = 0.95)]
         confidence: f64,
         /// Settings the predictors start from.
-        #[arg(long, value_enum, default_value = "pedestrian")]
+        #[arg(long, value_parser = by_name::<Preset>, default_value = "pedestrian")]
         preset: Preset,
         /// Overrides the preset's box calibration (GP-based predictors).
         #[arg(long, value_enum)]
         calibration: Option<CalibrationArg>,
         /// Overrides the preset's variance propagation (GP-based predictors).
-        #[arg(long, value_enum)]
-        propagation: Option<PropagationArg>,
+        #[arg(long, value_parser = by_name::<Propagation>)]
+        propagation: Option<Propagation>,
         /// A TOML file of overrides over the preset: tables `[predictor]` (PredictorSettings
         /// fields, e.g. `gru_min_points = 5`, `[predictor.gp.initial]`) and `[cv]`.
         #[arg(long)]
@@ -275,17 +266,20 @@ enum Command {
         /// Scene-level combination of the predictor's mean with constant velocity's, weighted
         /// by the realised predictions of every pedestrian so far (causal; before the scene
         /// calibration).
-        #[arg(long, value_enum, default_value = "none")]
-        scene_combination: SceneCombinationArg,
+        /// Default: the recommended pedestrian predictor's.
+        #[arg(long, value_enum)]
+        scene_combination: Option<SceneCombinationArg>,
         /// Scene-level damping of the predictor's displacements from the last observed
         /// position, fitted to the realised predictions of every pedestrian so far (causal;
         /// after the combination, before the scene calibration).
-        #[arg(long, value_enum, default_value = "none")]
-        scene_damping: SceneDampingArg,
+        /// Default: the recommended pedestrian predictor's.
+        #[arg(long, value_enum)]
+        scene_damping: Option<SceneDampingArg>,
         /// Scene-level calibration of both predictors' boxes from the realised predictions of
         /// every pedestrian so far (causal).
-        #[arg(long, value_enum, default_value = "none")]
-        scene_calibration: SceneCalibrationArg,
+        /// Default: the recommended pedestrian predictor's.
+        #[arg(long, value_enum)]
+        scene_calibration: Option<SceneCalibrationArg>,
         /// Seed of the GRU's initial weights.
         #[arg(long, default_value_t = 0)]
         seed: u64,
@@ -298,11 +292,9 @@ enum Command {
     },
 }
 
-fn propagation(p: PropagationArg) -> Propagation {
-    match p {
-        PropagationArg::Independent => Propagation::Independent,
-        PropagationArg::Joint => Propagation::Joint,
-    }
+/// A command-line value by the serde name of its Rust type (`enum_from_name`).
+fn by_name<T: serde::de::DeserializeOwned>(name: &str) -> Result<T, String> {
+    enum_from_name(name)
 }
 
 fn calibration(c: CalibrationArg) -> Calibration {
@@ -354,32 +346,38 @@ fn run(cli: Cli) -> Result<(), SimError> {
                     SettingsOverrides::parse(&name, &text)?
                 }
             };
+            // Without flags, the recommended pedestrian predictor; each flag overrides one part.
+            let recommended = TracksConfig::recommended();
             let config = TracksConfig {
                 dt,
                 obs,
                 pred,
-                kind: predictor,
+                kind: predictor.unwrap_or(recommended.kind),
                 protocol,
                 confidence,
                 preset,
                 calibration: calibration_arg.map(calibration),
-                propagation: propagation_arg.map(propagation),
+                propagation: propagation_arg,
                 seed,
                 threads: threads
                     .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
                 overrides,
-                scene_combination: match scene_combination {
-                    SceneCombinationArg::None => SceneCombination::None,
-                    SceneCombinationArg::WithCv => SceneCombination::WITH_CV,
-                },
-                scene_damping: match scene_damping {
+                scene_combination: scene_combination.map_or(recommended.scene_combination, |c| {
+                    match c {
+                        SceneCombinationArg::None => SceneCombination::None,
+                        SceneCombinationArg::WithCv => SceneCombination::WITH_CV,
+                    }
+                }),
+                scene_damping: scene_damping.map_or(recommended.scene_damping, |d| match d {
                     SceneDampingArg::None => SceneDamping::None,
                     SceneDampingArg::Fitted => SceneDamping::FITTED,
-                },
-                scene_calibration: match scene_calibration {
-                    SceneCalibrationArg::None => SceneCalibration::None,
-                    SceneCalibrationArg::Conformal => SceneCalibration::CONFORMAL,
-                },
+                }),
+                scene_calibration: scene_calibration.map_or(recommended.scene_calibration, |c| {
+                    match c {
+                        SceneCalibrationArg::None => SceneCalibration::None,
+                        SceneCalibrationArg::Conformal => SceneCalibration::CONFORMAL,
+                    }
+                }),
             };
             let report = eval_tracks(&input, &config)?;
             if json {
@@ -552,15 +550,9 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 kind: predictor,
                 horizon,
                 dt: scenario.dt,
-                propagation: match propagation {
-                    PropagationArg::Independent => Propagation::Independent,
-                    PropagationArg::Joint => Propagation::Joint,
-                },
+                propagation,
                 confidence: ConfidenceSchedule::Constant(confidence),
-                calibration: match calibration {
-                    CalibrationArg::Model => Calibration::Model,
-                    CalibrationArg::MissFloor => Calibration::default(),
-                },
+                calibration: self::calibration(calibration),
                 seed: 0,
             };
             let report = predict_eval(&scenario, &config, seeds)?;

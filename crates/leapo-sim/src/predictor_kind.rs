@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use crate::{OraclePredictor, scenario::ObstacleSpec};
 
 /// The predictors the simulator can run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PredictorKind {
     /// LEAP-O with the learned linear dynamics of the velocity as the GP's mean.
@@ -74,11 +74,12 @@ pub struct PredictorConfig {
 }
 
 impl PredictorConfig {
-    /// A fresh predictor for obstacle `spec`.
+    /// A fresh predictor for obstacle `spec`: its true motion, which only the oracle reads
+    /// (`None` outside a simulation).
     ///
     /// # Errors
-    /// [`PredictorError`] naming an invalid setting.
-    pub fn build(&self, spec: &ObstacleSpec) -> Result<Box<dyn Predictor>, PredictorError> {
+    /// [`PredictorError`] naming an invalid setting, or for the oracle without `spec`.
+    pub fn build(&self, spec: Option<&ObstacleSpec>) -> Result<Box<dyn Predictor>, PredictorError> {
         Ok(match self.build_concrete(spec)? {
             Built::Leapo(p) => p,
             Built::Cv(p) => Box::new(p),
@@ -91,7 +92,10 @@ impl PredictorConfig {
     ///
     /// # Errors
     /// [`PredictorError`] naming an invalid setting.
-    pub fn build_sim(&self, spec: &ObstacleSpec) -> Result<Box<dyn SimPredictor>, PredictorError> {
+    pub fn build_sim(
+        &self,
+        spec: Option<&ObstacleSpec>,
+    ) -> Result<Box<dyn SimPredictor>, PredictorError> {
         Ok(match self.build_concrete(spec)? {
             Built::Leapo(p) => p,
             Built::Cv(p) => Box::new(p),
@@ -100,7 +104,7 @@ impl PredictorConfig {
         })
     }
 
-    fn build_concrete(&self, spec: &ObstacleSpec) -> Result<Built, PredictorError> {
+    fn build_concrete(&self, spec: Option<&ObstacleSpec>) -> Result<Built, PredictorError> {
         let leapo = |mean| {
             let mut s = PredictorSettings {
                 horizon: self.horizon,
@@ -137,6 +141,10 @@ impl PredictorConfig {
             }
             PredictorKind::Oracle => {
                 self.confidence.validate()?;
+                let spec = spec.ok_or_else(|| PredictorError::InvalidSettings {
+                    field: "predictor",
+                    reason: "the oracle needs the obstacle's true motion (simulation only)".into(),
+                })?;
                 Built::Oracle(OraclePredictor::new(
                     spec.clone(),
                     self.horizon,

@@ -6,12 +6,15 @@ The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with nu
 from ._batch import batch
 from ._errors import InvalidInputError, LeapoError, SolverError
 from ._leapo import (
+    Decision,
+    Navigator,
     Obstacle,
     ObstaclePredictor,
     Plan,
     Planner,
     Prediction,
     SimulationResult,
+    TrackedObject,
     __version__,
     predict_eval,
     scenarios,
@@ -19,8 +22,10 @@ from ._leapo import (
 )
 
 __all__ = [
+    "Decision",
     "InvalidInputError",
     "LeapoError",
+    "Navigator",
     "Obstacle",
     "ObstaclePredictor",
     "Plan",
@@ -28,6 +33,7 @@ __all__ = [
     "Prediction",
     "SimulationResult",
     "SolverError",
+    "TrackedObject",
     "__version__",
     "batch",
     "predict_eval",

@@ -48,7 +48,7 @@ def run_unit(unit: Mapping[str, Any]) -> dict[str, Any]:
 def batch(
     scenarios: Sequence[Union[str, "os.PathLike[str]", Mapping[str, Any]]],
     seeds: int = 100,
-    predictor: str = "gru",
+    predictor: str = "lds",
     planner: Union[str, Mapping[str, Any]] = "default",
     horizon: int = 8,
     executor: Optional[Executor] = None,

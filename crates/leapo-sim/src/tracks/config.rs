@@ -14,10 +14,13 @@ use super::{
     SceneCalibration, SceneCombination, SceneDamping, TracksError, pedestrian_ct_settings,
     pedestrian_cv_settings, pedestrian_settings,
 };
-use crate::PredictorKind;
+use crate::{
+    PredictorKind,
+    settings_loader::{SettingsError, settings_over},
+};
 
 /// What the predictor is allowed to see at a window.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Protocol {
     /// A fresh predictor sees only the window's `obs` points (the literature's setting).
@@ -38,7 +41,7 @@ impl Protocol {
 }
 
 /// Which settings the predictors start from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Preset {
     /// [`pedestrian_settings`] and [`pedestrian_cv_settings`].
@@ -140,32 +143,21 @@ impl SettingsOverrides {
     }
 }
 
-fn merge(base: &mut toml::Table, over: &toml::Table) {
-    for (k, v) in over {
-        match (base.get_mut(k), v) {
-            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
-            _ => {
-                base.insert(k.clone(), v.clone());
-            }
-        }
-    }
-}
-
+/// `base` with the overrides `over` (the file's table `what`) merged in, through the one
+/// settings loader; an error names the key's full path in the file (`predictor.gp.initial`).
 fn apply<T: Serialize + serde::de::DeserializeOwned>(
     base: T,
     over: Option<&toml::Table>,
     what: &str,
 ) -> Result<T, TracksError> {
     let Some(over) = over else { return Ok(base) };
-    let bad = |reason: String| TracksError::InvalidOption {
-        option: "--settings",
-        reason: format!("[{what}]: {reason}"),
-    };
-    let mut table = toml::Table::try_from(&base).map_err(|e| bad(e.to_string()))?;
-    merge(&mut table, over);
-    table
-        .try_into()
-        .map_err(|e: toml::de::Error| bad(e.to_string()))
+    settings_over(&base, over, "--settings").map_err(|e| {
+        SettingsError {
+            path: format!("{what}.{}", e.path),
+            ..e
+        }
+        .into()
+    })
 }
 
 impl TracksConfig {
