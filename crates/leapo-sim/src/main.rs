@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{Calibration, Propagation},
+    robot::RobotShape,
 };
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
@@ -180,6 +181,16 @@ enum Command {
         /// Draw no picture.
         #[arg(long)]
         no_plot: bool,
+        /// After the run, serve it live to the Foxglove app (WebSocket on 127.0.0.1), paced at
+        /// its simulated time; starts when a client subscribes, ends with the run.
+        #[arg(long)]
+        live: bool,
+        /// Port of the live view (0: any free port; the one used is printed).
+        #[arg(long, default_value_t = 8765, requires = "live")]
+        port: u16,
+        /// Simulated seconds per wall-clock second of the live view.
+        #[arg(long, default_value_t = 1.0, requires = "live")]
+        speed: f64,
     },
     /// Many seeds of several scenarios in closed loop, in parallel.
     Batch {
@@ -322,6 +333,32 @@ fn main() -> ExitCode {
     }
 }
 
+/// `run --live`: serves the finished run to the Foxglove app.
+#[cfg(feature = "live")]
+fn serve_live(run: &RunRecord, shape: &RobotShape, port: u16, speed: f64) -> Result<(), SimError> {
+    let settings = leapo_sim::mcap_log::LiveSettings { port, speed };
+    let summary = leapo_sim::mcap_log::serve_run(run, shape, &settings, |port| {
+        println!(
+            "  live: ws://127.0.0.1:{port} (Foxglove: Open connection, Foxglove WebSocket); \
+             waiting for a client to subscribe"
+        );
+    })?;
+    println!(
+        "  live: {} messages in {:.1} s at {speed}x, server stopped",
+        summary.messages,
+        summary.playback_time.as_secs_f64()
+    );
+    Ok(())
+}
+
+#[cfg(not(feature = "live"))]
+fn serve_live(_: &RunRecord, _: &RobotShape, _: u16, _: f64) -> Result<(), SimError> {
+    Err(SimError::InvalidOption {
+        option: "--live",
+        reason: "this leapo-sim was built without the `live` feature".into(),
+    })
+}
+
 fn run(cli: Cli) -> Result<(), SimError> {
     match cli.command {
         Command::EvalTracks {
@@ -403,6 +440,9 @@ fn run(cli: Cli) -> Result<(), SimError> {
             no_mcap,
             plot,
             no_plot,
+            live,
+            port,
+            speed,
         } => {
             let scenario = Scenario::load(config.as_deref().unwrap_or(&scenario))?;
             let loop_config = options.config(seed)?;
@@ -450,6 +490,9 @@ fn run(cli: Cli) -> Result<(), SimError> {
                 if let Some((path, time)) = &picture {
                     println!("  picture: {} ({:.1} ms)", path.display(), ms(*time));
                 }
+            }
+            if live {
+                serve_live(&run, &shape, port, speed)?;
             }
             Ok(())
         }

@@ -2,12 +2,16 @@
 
 use std::{collections::BTreeMap, io::Cursor};
 
+use foxglove::{
+    messages::{FrameTransform, PoseInFrame, SceneUpdate},
+    prost_types::FileDescriptorSet,
+};
 use leapo_sim::{
     PredictorKind,
     closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
     mcap_log::{
-        LogError, MESSAGE_ENCODING, SCHEMA_ENCODING, TOPICS, messages::Payload, run_messages,
-        write_run, write_run_file,
+        LogError, MESSAGE_ENCODING, Payload, SCHEMA_ENCODING, TOPICS, run_messages, write_run,
+        write_run_file,
     },
     scenario::Scenario,
 };
@@ -23,24 +27,27 @@ pub(crate) fn short_run() -> (RunRecord, LoopConfig) {
     (record, config)
 }
 
-/// Whether two JSON values are equal, numbers up to a relative 1e-12 (serde_json's default
-/// float parsing may differ from the written value in the last bit).
-fn json_close(a: &serde_json::Value, b: &serde_json::Value) -> bool {
-    use serde_json::Value;
-    match (a, b) {
-        (Value::Number(x), Value::Number(y)) => {
-            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
-            (x - y).abs() <= 1e-12 * x.abs().max(y.abs()).max(1.0)
+/// Whether the protobuf `FileDescriptorSet` `data` defines the message `full_name`
+/// (`package.Message`).
+fn defines_message(data: &[u8], full_name: &str) -> bool {
+    let set = <FileDescriptorSet as prost::Message>::decode(data).unwrap();
+    set.file.iter().any(|f| {
+        f.message_type
+            .iter()
+            .any(|m| format!("{}.{}", f.package(), m.name()) == full_name)
+    })
+}
+
+/// `payload` decoded from `data` with the SDK's decoder where it has one (Foxglove's types);
+/// the derived `leapo.*` types have none, and are compared by their encoding.
+fn decodes_to(payload: &Payload, data: &[u8]) -> bool {
+    match payload {
+        Payload::FrameTransform(m) => {
+            <FrameTransform as foxglove::Decode>::decode(data).unwrap() == *m
         }
-        (Value::Array(x), Value::Array(y)) => {
-            x.len() == y.len() && x.iter().zip(y).all(|(x, y)| json_close(x, y))
-        }
-        (Value::Object(x), Value::Object(y)) => {
-            x.len() == y.len()
-                && x.iter()
-                    .all(|(k, v)| y.get(k).is_some_and(|w| json_close(v, w)))
-        }
-        _ => a == b,
+        Payload::PoseInFrame(m) => <PoseInFrame as foxglove::Decode>::decode(data).unwrap() == *m,
+        Payload::SceneUpdate(m) => <SceneUpdate as foxglove::Decode>::decode(data).unwrap() == *m,
+        Payload::PlannerStats(_) | Payload::PredictorStats(_) => true,
     }
 }
 
@@ -66,10 +73,13 @@ fn a_run_round_trips_through_the_mcap_crate() {
             .unwrap_or_else(|| panic!("no channel {}", topic.name));
         assert_eq!(channel.message_encoding, MESSAGE_ENCODING);
         let schema = channel.schema.as_ref().expect("a schema");
-        assert_eq!(schema.name, topic.schema.name);
+        assert_eq!(schema.name, topic.schema_name);
         assert_eq!(schema.encoding, SCHEMA_ENCODING);
-        let text: serde_json::Value = serde_json::from_slice(&schema.data).unwrap();
-        assert_eq!(text["title"], topic.schema.name);
+        assert!(
+            defines_message(&schema.data, topic.schema_name),
+            "{}",
+            topic.name
+        );
     }
     let stats = summary.stats.as_ref().expect("statistics");
     assert_eq!(stats.message_count, count);
@@ -89,7 +99,7 @@ fn a_run_round_trips_through_the_mcap_crate() {
     assert_eq!(meta.metadata["scenario"], "circle");
     assert_eq!(meta.metadata["predictor"], "gru");
 
-    // Every message decodes into its typed payload and equals what was written.
+    // Every message is what was encoded, and Foxglove's types decode into what was written.
     let mut last_time: BTreeMap<String, u64> = BTreeMap::new();
     let mut counts: BTreeMap<String, usize> = BTreeMap::new();
     let mut n = 0;
@@ -102,13 +112,14 @@ fn a_run_round_trips_through_the_mcap_crate() {
             (want.log_time, want.log_time)
         );
         let schema = message.channel.schema.as_ref().unwrap();
-        let decoded = Payload::from_json(&schema.name, &message.data).unwrap();
-        assert_eq!(decoded.schema_name(), want.payload.schema_name());
-        let (a, b): (serde_json::Value, serde_json::Value) = (
-            serde_json::from_slice(&decoded.to_json()).unwrap(),
-            serde_json::from_slice(&want.payload.to_json()).unwrap(),
+        assert_eq!(schema.name, want.payload.schema_name());
+        assert_eq!(
+            *message.data,
+            *want.payload.encode().unwrap(),
+            "{}",
+            want.topic
         );
-        assert!(json_close(&a, &b), "{}: {a} != {b}", want.topic);
+        assert!(decodes_to(&want.payload, &message.data), "{}", want.topic);
         if let Some(&t) = last_time.get(want.topic) {
             assert!(
                 message.log_time > t,

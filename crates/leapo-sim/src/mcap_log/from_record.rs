@@ -6,11 +6,19 @@ use leapo_core::{
 };
 use nalgebra::Vector2;
 
-use super::messages::{
-    Axes, Color, CubePrimitive, CylinderPrimitive, DeletionType, FrameTransform, Hyperparameters,
-    InputStats, LinePrimitive, LineType, ModelStats, ObstaclePredictorStats, Payload, PlannerStats,
-    Pose, PoseInFrame, PredictorStats, Quaternion, SceneEntity, SceneEntityDeletion, SceneUpdate,
-    SpherePrimitive, Time, Vector3, finite,
+use foxglove::messages::{
+    Color, CubePrimitive, CylinderPrimitive, FrameTransform, LinePrimitive, Point3, Pose,
+    PoseInFrame, Quaternion, SceneEntity, SceneEntityDeletion, SceneUpdate, SpherePrimitive,
+    Timestamp, Vector3, line_primitive::Type as LineType,
+    scene_entity_deletion::Type as DeletionType,
+};
+
+use super::{
+    payload::Payload,
+    stats::{
+        AxisHyperparameters, AxisNll, Hyperparameters, InputStats, ModelStats,
+        ObstaclePredictorStats, PlannerStats, PredictorStats, finite,
+    },
 };
 use crate::closed_loop::{RunRecord, StepRecord};
 
@@ -19,41 +27,60 @@ pub const WORLD_FRAME: &str = "world";
 /// The robot's body frame, published on `/tf`.
 pub const ROBOT_FRAME: &str = "robot";
 
-const ROBOT_COLOR: Color = Color::rgba(0.12, 0.47, 0.71, 0.85);
-const REFERENCE_COLOR: Color = Color::rgba(0.5, 0.5, 0.5, 1.0);
-const OBSTACLE_TRACKED: Color = Color::rgba(0.84, 0.15, 0.16, 0.85);
-const OBSTACLE_UNTRACKED: Color = Color::rgba(0.6, 0.6, 0.6, 0.6);
-const PLAN_OK: Color = Color::rgba(0.17, 0.63, 0.17, 1.0);
-const PLAN_NOT_OK: Color = Color::rgba(1.0, 0.5, 0.05, 1.0);
-const PLAN_FALLBACK: Color = Color::rgba(0.84, 0.15, 0.16, 1.0);
+const ROBOT_COLOR: Color = rgba(0.12, 0.47, 0.71, 0.85);
+const REFERENCE_COLOR: Color = rgba(0.5, 0.5, 0.5, 1.0);
+const OBSTACLE_TRACKED: Color = rgba(0.84, 0.15, 0.16, 0.85);
+const OBSTACLE_UNTRACKED: Color = rgba(0.6, 0.6, 0.6, 0.6);
+const PLAN_OK: Color = rgba(0.17, 0.63, 0.17, 1.0);
+const PLAN_NOT_OK: Color = rgba(1.0, 0.5, 0.05, 1.0);
+const PLAN_FALLBACK: Color = rgba(0.84, 0.15, 0.16, 1.0);
 /// Height of the flat cubes and cylinders \[m\].
 const SLAB: f64 = 0.2;
 
-/// Scene coordinates are rounded to 0.1 mm and quaternions to 1e-6: far below what a viewer
-/// shows, and short decimals make the JSON smaller and faster to write and compress. The
-/// statistics topics keep full precision.
-fn round_to(x: f64, unit: f64) -> f64 {
-    (x / unit).round() * unit
+const fn rgba(r: f64, g: f64, b: f64, a: f64) -> Color {
+    Color { r, g, b, a }
 }
 
-fn v3(x: f64, y: f64, z: f64) -> Vector3 {
-    Vector3::new(round_to(x, 1e-4), round_to(y, 1e-4), round_to(z, 1e-4))
+fn v3(x: f64, y: f64, z: f64) -> Option<Vector3> {
+    Some(Vector3 { x, y, z })
 }
 
-fn quat(yaw: f64) -> Quaternion {
-    let q = Quaternion::yaw(yaw);
-    Quaternion {
+fn p3(x: f64, y: f64, z: f64) -> Point3 {
+    Point3 { x, y, z }
+}
+
+/// A rotation by `yaw` \[rad\] about z.
+fn yaw(yaw: f64) -> Option<Quaternion> {
+    let (s, c) = (0.5 * yaw).sin_cos();
+    Some(Quaternion {
         x: 0.0,
         y: 0.0,
-        z: round_to(q.z, 1e-6),
-        w: round_to(q.w, 1e-6),
+        z: s,
+        w: c,
+    })
+}
+
+/// A planar pose: (x, y, z) and a heading \[rad\].
+fn pose(x: f64, y: f64, z: f64, heading: f64) -> Option<Pose> {
+    Some(Pose {
+        position: v3(x, y, z),
+        orientation: yaw(heading),
+    })
+}
+
+fn entity(stamp: Timestamp, id: impl Into<String>) -> SceneEntity {
+    SceneEntity {
+        timestamp: Some(stamp),
+        frame_id: WORLD_FRAME.into(),
+        id: id.into(),
+        ..SceneEntity::default()
     }
 }
 
-fn pose(x: f64, y: f64, z: f64, yaw: f64) -> Pose {
-    Pose {
-        position: v3(x, y, z),
-        orientation: quat(yaw),
+fn scene(entities: Vec<SceneEntity>) -> SceneUpdate {
+    SceneUpdate {
+        deletions: Vec::new(),
+        entities,
     }
 }
 
@@ -73,21 +100,27 @@ pub fn step_nanos(step: &StepRecord) -> u64 {
     (step.time * 1e9).round().max(0.0) as u64
 }
 
+/// A timestamp `ns` nanoseconds after zero (saturating at `u32::MAX` seconds).
+fn timestamp(ns: u64) -> Timestamp {
+    let sec = u32::try_from(ns / 1_000_000_000).unwrap_or(u32::MAX);
+    Timestamp::new(sec, (ns % 1_000_000_000) as u32)
+}
+
 /// Every message of `record`, in time order (and in [`super::TOPICS`] order within a step).
 ///
 /// `shape` is the robot rectangle the run used (the record does not keep it).
 pub fn run_messages(record: &RunRecord, shape: &RobotShape) -> Vec<LogMessage> {
     // The reference r(t) = (x0 + speed t, y) is a straight line: its first and last points
     // are the whole path.
-    let reference_path: Vec<Vector3> = [record.steps.first(), record.steps.last()]
+    let reference_path: Vec<Point3> = [record.steps.first(), record.steps.last()]
         .into_iter()
         .flatten()
-        .map(|s| v3(s.reference.x, s.reference.y, 0.0))
+        .map(|s| p3(s.reference.x, s.reference.y, 0.0))
         .collect();
     let mut out = Vec::with_capacity(record.steps.len() * super::TOPICS.len());
     for step in &record.steps {
         let log_time = step_nanos(step);
-        let stamp = Time::from_nanos(log_time);
+        let stamp = timestamp(log_time);
         let mut push = |topic: &'static str, payload: Payload| {
             out.push(LogMessage {
                 topic,
@@ -100,7 +133,7 @@ pub fn run_messages(record: &RunRecord, shape: &RobotShape) -> Vec<LogMessage> {
         push(
             "/robot/pose",
             Payload::PoseInFrame(PoseInFrame {
-                timestamp: stamp,
+                timestamp: Some(stamp),
                 frame_id: WORLD_FRAME.into(),
                 pose: pose(s.x, s.y, 0.0, s.theta),
             }),
@@ -172,51 +205,46 @@ pub fn run_messages(record: &RunRecord, shape: &RobotShape) -> Vec<LogMessage> {
     out
 }
 
-fn transform(stamp: Time, s: &RobotState) -> FrameTransform {
+fn transform(stamp: Timestamp, s: &RobotState) -> FrameTransform {
     FrameTransform {
-        timestamp: stamp,
+        timestamp: Some(stamp),
         parent_frame_id: WORLD_FRAME.into(),
         child_frame_id: ROBOT_FRAME.into(),
         translation: v3(s.x, s.y, 0.0),
-        rotation: quat(s.theta),
+        rotation: yaw(s.theta),
     }
 }
 
-fn line(points: Vec<Vector3>, color: Color, thickness: f64, line_type: LineType) -> LinePrimitive {
+fn line(points: Vec<Point3>, color: Color, thickness: f64, line_type: LineType) -> LinePrimitive {
     LinePrimitive {
-        line_type,
-        pose: Pose::default(),
+        r#type: line_type as i32,
+        pose: pose(0.0, 0.0, 0.0, 0.0),
         thickness,
-        scale_invariant: false,
         points,
-        color,
-        colors: Vec::new(),
-        indices: Vec::new(),
+        color: Some(color),
+        ..LinePrimitive::default()
     }
 }
 
-fn footprint(stamp: Time, s: &RobotState, shape: &RobotShape) -> SceneUpdate {
-    let mut e = SceneEntity::new(stamp, WORLD_FRAME, "robot");
+fn footprint(stamp: Timestamp, s: &RobotState, shape: &RobotShape) -> SceneUpdate {
+    let mut e = entity(stamp, "robot");
     e.cubes.push(CubePrimitive {
         pose: pose(s.x, s.y, 0.5 * SLAB, s.theta),
         size: v3(2.0 * shape.half_length, 2.0 * shape.half_width, SLAB),
-        color: ROBOT_COLOR,
+        color: Some(ROBOT_COLOR),
     });
     let corners = shape
         .corners(s)
         .iter()
-        .map(|c| v3(c.x, c.y, SLAB))
+        .map(|c| p3(c.x, c.y, SLAB))
         .collect();
     e.lines
         .push(line(corners, ROBOT_COLOR, 0.08, LineType::LineLoop));
-    SceneUpdate {
-        deletions: Vec::new(),
-        entities: vec![e],
-    }
+    scene(vec![e])
 }
 
-fn reference(stamp: Time, path: &[Vector3], now: &Vector2<f64>) -> SceneUpdate {
-    let mut e = SceneEntity::new(stamp, WORLD_FRAME, "reference");
+fn reference(stamp: Timestamp, path: &[Point3], now: &Vector2<f64>) -> SceneUpdate {
+    let mut e = entity(stamp, "reference");
     e.lines.push(line(
         path.to_vec(),
         REFERENCE_COLOR,
@@ -226,43 +254,37 @@ fn reference(stamp: Time, path: &[Vector3], now: &Vector2<f64>) -> SceneUpdate {
     e.spheres.push(SpherePrimitive {
         pose: pose(now.x, now.y, 0.0, 0.0),
         size: v3(0.6, 0.6, 0.6),
-        color: REFERENCE_COLOR,
+        color: Some(REFERENCE_COLOR),
     });
-    SceneUpdate {
-        deletions: Vec::new(),
-        entities: vec![e],
-    }
+    scene(vec![e])
 }
 
-fn truth(stamp: Time, step: &StepRecord) -> SceneUpdate {
+fn truth(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
     let entities = step
         .obstacles
         .iter()
         .enumerate()
         .map(|(j, o)| {
-            let mut e = SceneEntity::new(stamp, WORLD_FRAME, format!("obstacle_{j}"));
+            let mut e = entity(stamp, format!("obstacle_{j}"));
             e.cylinders.push(CylinderPrimitive {
                 pose: pose(o.truth.x, o.truth.y, 0.5 * SLAB, 0.0),
                 size: v3(2.0 * o.radius, 2.0 * o.radius, SLAB),
                 bottom_scale: 1.0,
                 top_scale: 1.0,
-                color: if o.tracked {
+                color: Some(if o.tracked {
                     OBSTACLE_TRACKED
                 } else {
                     OBSTACLE_UNTRACKED
-                },
+                }),
             });
             e
         })
         .collect();
-    SceneUpdate {
-        deletions: Vec::new(),
-        entities,
-    }
+    scene(entities)
 }
 
-fn plan_scene(stamp: Time, step: &StepRecord) -> SceneUpdate {
-    let mut e = SceneEntity::new(stamp, WORLD_FRAME, "plan");
+fn plan_scene(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
+    let mut e = entity(stamp, "plan");
     if let Some(plan) = &step.plan {
         let color = if plan.is_fallback() {
             PLAN_FALLBACK
@@ -273,52 +295,46 @@ fn plan_scene(stamp: Time, step: &StepRecord) -> SceneUpdate {
         };
         let points = std::iter::once(&step.state)
             .chain(&plan.states)
-            .map(|s| v3(s.x, s.y, SLAB))
+            .map(|s| p3(s.x, s.y, SLAB))
             .collect();
         e.lines.push(line(points, color, 0.15, LineType::LineStrip));
     }
-    SceneUpdate {
-        deletions: Vec::new(),
-        entities: vec![e],
-    }
+    scene(vec![e])
 }
 
 /// One entity `prediction_<j>` per tracked obstacle: a cube per horizon step i = 1..H, the
 /// γ-box of the centre grown by the disc radius (what the planner keeps the robot out of,
 /// up to the rounded corners), fading with i, and the line of predicted centres. Untracked
 /// obstacles' entities are deleted.
-fn predictions(stamp: Time, step: &StepRecord) -> SceneUpdate {
-    let mut update = SceneUpdate {
-        deletions: Vec::new(),
-        entities: Vec::new(),
-    };
+fn predictions(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
+    let mut update = scene(Vec::new());
     for (j, o) in step.obstacles.iter().enumerate() {
         let id = format!("prediction_{j}");
         let Some(p) = &o.prediction else {
             update.deletions.push(SceneEntityDeletion {
-                timestamp: stamp,
-                deletion_type: DeletionType::MatchingId,
+                timestamp: Some(stamp),
+                r#type: DeletionType::MatchingId as i32,
                 id,
             });
             continue;
         };
-        let mut e = SceneEntity::new(stamp, WORLD_FRAME, id);
+        let mut e = entity(stamp, id);
         let h = p.mean().len().max(1) as f64;
         for (i, (m, d)) in p.mean().iter().zip(p.half_widths()).enumerate() {
             let fade = 1.0 - i as f64 / h;
             e.cubes.push(CubePrimitive {
                 pose: pose(m.x, m.y, 0.01 * (i + 1) as f64, 0.0),
                 size: v3(2.0 * (d.x + o.radius), 2.0 * (d.y + o.radius), 0.02),
-                color: Color::rgba(1.0, 0.5, 0.05, 0.08 + 0.22 * fade),
+                color: Some(rgba(1.0, 0.5, 0.05, 0.08 + 0.22 * fade)),
             });
         }
         let centres = std::iter::once(&o.truth)
             .chain(p.mean())
-            .map(|m| v3(m.x, m.y, SLAB))
+            .map(|m| p3(m.x, m.y, SLAB))
             .collect();
         e.lines.push(line(
             centres,
-            Color::rgba(1.0, 0.5, 0.05, 1.0),
+            rgba(1.0, 0.5, 0.05, 1.0),
             0.1,
             LineType::LineStrip,
         ));
@@ -341,11 +357,11 @@ fn model_stats(s: &CoreStats) -> ModelStats {
         }
         .into(),
         data_points: s.data_points as u32,
-        hyperparameters: Axes {
+        hyperparameters: AxisHyperparameters {
             x: hyp(0),
             y: hyp(1),
         },
-        nll: Axes {
+        nll: AxisNll {
             x: finite(s.nll[0]),
             y: finite(s.nll[1]),
         },

@@ -1,21 +1,28 @@
-//! MCAP logs of closed-loop runs, for Foxglove and the `mcap` readers.
+//! MCAP logs of closed-loop runs, for Foxglove and the `mcap` readers, and (feature `live`)
+//! the same run served live to the Foxglove app over its WebSocket protocol.
 //!
+//! Both go through Foxglove's SDK (the `foxglove` crate): its protobuf types for the
+//! well-known messages (`foxglove.SceneUpdate`, `foxglove.PoseInFrame`,
+//! `foxglove.FrameTransform`), protobuf encodings and schemas derived for the project's
+//! `leapo.PlannerStats` and `leapo.PredictorStats`, its MCAP writer and its WebSocket server.
 //! A log is written from a finished [`RunRecord`](crate::closed_loop::RunRecord), so logging
-//! costs nothing inside the control loop. Every channel is JSON-encoded with a `jsonschema`
-//! schema: Foxglove's well-known types (`foxglove.SceneUpdate`, `foxglove.PoseInFrame`,
-//! `foxglove.FrameTransform`) and the project's `leapo.PlannerStats` and
-//! `leapo.PredictorStats`. Log time = publish time = simulated time \[ns\]. See [`TOPICS`].
+//! costs nothing inside the control loop. Log time = publish time = simulated time \[ns\].
+//! See [`TOPICS`].
 
+mod channels;
 mod error;
 mod from_record;
-pub mod messages;
-mod schemas;
+#[cfg(feature = "live")]
+mod live;
+mod payload;
+pub mod stats;
+mod topics;
 mod writer;
 
 pub use error::LogError;
 pub use from_record::{LogMessage, ROBOT_FRAME, WORLD_FRAME, run_messages, step_nanos};
-pub use schemas::{
-    FRAME_TRANSFORM, MESSAGE_ENCODING, PLANNER_STATS, POSE_IN_FRAME, PREDICTOR_STATS, SCENE_UPDATE,
-    SCHEMA_ENCODING, Schema, TOPICS, Topic, topic,
-};
+#[cfg(feature = "live")]
+pub use live::{LiveSettings, LiveSummary, serve_run};
+pub use payload::Payload;
+pub use topics::{MESSAGE_ENCODING, SCHEMA_ENCODING, TOPICS, Topic, topic};
 pub use writer::{CHUNK_SIZE, LogSummary, write_run, write_run_file};

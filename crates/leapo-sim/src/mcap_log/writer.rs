@@ -1,5 +1,5 @@
-//! Writing a run's messages to an MCAP file: zstd-compressed chunks, message and chunk
-//! indexes, a summary section with schemas, channels and statistics, and a `leapo.run`
+//! Writing a run's messages to an MCAP file with the Foxglove SDK's writer: zstd-compressed
+//! chunks, message and chunk indexes, a summary section with schemas, channels and statistics, and a `leapo.run`
 //! metadata record (scenario, seed, predictor, planner, metrics).
 
 use std::{
@@ -10,13 +10,10 @@ use std::{
     time::{Duration, Instant},
 };
 
+use foxglove::{Context, FoxgloveError, McapCompression, McapWriteOptions, McapWriter};
 use leapo_core::robot::RobotShape;
-use mcap::{Compression, WriteOptions, records::MessageHeader};
 
-use super::{
-    LogError, MESSAGE_ENCODING, SCHEMA_ENCODING, TOPICS,
-    from_record::{LogMessage, run_messages},
-};
+use super::{LogError, TOPICS, channels::Channels, from_record::run_messages};
 use crate::closed_loop::RunRecord;
 
 /// Target uncompressed chunk size \[bytes\].
@@ -35,78 +32,50 @@ pub struct LogSummary {
     pub write_time: Duration,
 }
 
-fn mcap_err(stage: &'static str) -> impl Fn(mcap::McapError) -> LogError {
+fn sdk_err(stage: &'static str) -> impl Fn(FoxgloveError) -> LogError {
     move |e| LogError::Mcap {
         stage,
         reason: e.to_string(),
     }
 }
 
-/// Writes `record` as an MCAP log to `w`, and returns the stream (flushed) and the number of
-/// messages. `shape` is the robot rectangle the run used.
+/// Writes `record` as an MCAP log to `w` through the Foxglove SDK's MCAP writer, and returns
+/// the stream (flushed) and the number of messages. `shape` is the robot rectangle the run
+/// used.
 ///
 /// # Errors
 /// [`LogError::Mcap`] when the MCAP writer fails, including its `finish`.
-pub fn write_run<W: Write + Seek>(
+pub fn write_run<W: Write + Seek + Send + 'static>(
     w: W,
     record: &RunRecord,
     shape: &RobotShape,
 ) -> Result<(W, u64), LogError> {
     let messages = run_messages(record, shape);
-    let mut writer = WriteOptions::new()
-        .compression(Some(Compression::Zstd))
+    let options = McapWriteOptions::new()
+        .compression(Some(McapCompression::Zstd))
         // zstd level 1 on the calling thread: a log is small, and worker threads or higher
         // levels cost more time than they save bytes.
         .compression_level(1)
         .compression_threads(0)
-        // Chunks of about this many uncompressed bytes (a 70-step run is ~0.4 MB of JSON):
-        // several chunks, so a viewer seeking in time decompresses only a few.
+        // Chunks of about this many uncompressed bytes: several chunks, so a viewer seeking
+        // in time decompresses only a few.
         .chunk_size(Some(CHUNK_SIZE))
-        .profile("")
-        .library(concat!("leapo-sim ", env!("CARGO_PKG_VERSION")))
+        .profile("");
+    // A context of its own: the log sees only this run's channels.
+    let context = Context::new();
+    let writer = McapWriter::with_options(options)
+        .context(&context)
         .create(w)
-        .map_err(mcap_err("header"))?;
-    let mut channel_ids = BTreeMap::new();
-    for topic in &TOPICS {
-        let schema_id = writer
-            .add_schema(
-                topic.schema.name,
-                SCHEMA_ENCODING,
-                topic.schema.text.as_bytes(),
-            )
-            .map_err(mcap_err("schema"))?;
-        let channel_id = writer
-            .add_channel(schema_id, topic.name, MESSAGE_ENCODING, &BTreeMap::new())
-            .map_err(mcap_err("channel"))?;
-        channel_ids.insert(topic.name, channel_id);
-    }
-    let mut sequences: BTreeMap<&str, u32> = BTreeMap::new();
-    for LogMessage {
-        topic,
-        log_time,
-        payload,
-    } in &messages
-    {
-        let sequence = sequences.entry(topic).or_insert(0);
-        let header = MessageHeader {
-            channel_id: channel_ids[topic],
-            sequence: *sequence,
-            log_time: *log_time,
-            publish_time: *log_time,
-        };
-        *sequence += 1;
-        writer
-            .write_to_known_channel(&header, &payload.to_json())
-            .map_err(mcap_err("message"))?;
+        .map_err(sdk_err("header"))?;
+    let channels = Channels::new(&context)?;
+    for message in &messages {
+        channels.log(message)?;
     }
     writer
-        .write_metadata(&mcap::records::Metadata {
-            name: "leapo.run".into(),
-            metadata: run_metadata(record),
-        })
-        .map_err(mcap_err("metadata"))?;
-    writer.finish().map_err(mcap_err("finish"))?;
-    Ok((writer.into_inner(), messages.len() as u64))
+        .write_metadata("leapo.run", run_metadata(record))
+        .map_err(sdk_err("metadata"))?;
+    let w = writer.close().map_err(sdk_err("finish"))?;
+    Ok((w, messages.len() as u64))
 }
 
 fn run_metadata(record: &RunRecord) -> BTreeMap<String, String> {

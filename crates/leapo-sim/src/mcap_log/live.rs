@@ -1,0 +1,142 @@
+//! A run served live over the Foxglove WebSocket protocol (`foxglove.websocket.v1`), paced at
+//! its simulated time: the same channels and messages as its log.
+
+use std::{
+    sync::{Arc, Condvar, Mutex},
+    time::{Duration, Instant},
+};
+
+use foxglove::{
+    Context, WebSocketServer,
+    websocket::{Capability, ChannelView, Client, ServerListener},
+};
+use leapo_core::robot::RobotShape;
+
+use super::{LogError, channels::Channels, from_record::run_messages};
+use crate::closed_loop::RunRecord;
+
+/// Settings of a live view.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LiveSettings {
+    /// Port on 127.0.0.1 to listen on; 0 picks a free one. Default 8765 (Foxglove's).
+    pub port: u16,
+    /// Simulated seconds per wall-clock second. Default 1 (real time).
+    pub speed: f64,
+}
+
+impl Default for LiveSettings {
+    fn default() -> Self {
+        Self {
+            port: 8765,
+            speed: 1.0,
+        }
+    }
+}
+
+impl LiveSettings {
+    /// Checks the settings.
+    ///
+    /// # Errors
+    /// [`LogError::InvalidSetting`] naming `speed` unless it is finite and positive.
+    pub fn validate(&self) -> Result<(), LogError> {
+        if !(self.speed.is_finite() && self.speed > 0.0) {
+            return Err(LogError::InvalidSetting {
+                field: "speed",
+                reason: format!("must be finite and positive, got {}", self.speed),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// What serving a run did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LiveSummary {
+    /// Messages published.
+    pub messages: u64,
+    /// Wall time from the first subscription to the last message.
+    pub playback_time: Duration,
+}
+
+/// Wakes the playback when a client first subscribes to a channel, so that a viewer that
+/// connects after the server starts still sees the run from its beginning.
+#[derive(Default)]
+struct FirstSubscription {
+    subscribed: Mutex<bool>,
+    wake: Condvar,
+}
+
+impl ServerListener for FirstSubscription {
+    fn on_subscribe(&self, _client: Client, _channel: ChannelView) {
+        *self.subscribed.lock().unwrap_or_else(|e| e.into_inner()) = true;
+        self.wake.notify_all();
+    }
+}
+
+impl FirstSubscription {
+    fn wait(&self) {
+        let mut subscribed = self.subscribed.lock().unwrap_or_else(|e| e.into_inner());
+        while !*subscribed {
+            subscribed = self
+                .wake
+                .wait(subscribed)
+                .unwrap_or_else(|e| e.into_inner());
+        }
+    }
+}
+
+/// Serves `record` on `ws://127.0.0.1:<port>`: starts the server, calls `on_listening` with
+/// the port it listens on, waits for a client to subscribe, publishes every message of the
+/// log at its simulated time divided by `settings.speed` (and broadcasts that time), then
+/// stops the server. `shape` is the robot rectangle the run used.
+///
+/// # Errors
+/// [`LogError::InvalidSetting`] for bad settings, [`LogError::Server`] when the server cannot
+/// start (a port in use) or stop, [`LogError::Mcap`] if a message cannot be encoded.
+pub fn serve_run(
+    record: &RunRecord,
+    shape: &RobotShape,
+    settings: &LiveSettings,
+    on_listening: impl FnOnce(u16),
+) -> Result<LiveSummary, LogError> {
+    settings.validate()?;
+    let messages = run_messages(record, shape);
+    let context = Context::new();
+    let first_subscription = Arc::new(FirstSubscription::default());
+    let server = WebSocketServer::new()
+        .name(concat!("leapo-sim ", env!("CARGO_PKG_VERSION")))
+        .bind("127.0.0.1", settings.port)
+        .context(&context)
+        // The app's clock follows the simulated time the server broadcasts.
+        .capabilities([Capability::Time])
+        .listener(first_subscription.clone())
+        .start_blocking()
+        .map_err(|e| LogError::Server {
+            reason: e.to_string(),
+        })?;
+    let channels = Channels::new(&context)?;
+    on_listening(server.port());
+    first_subscription.wait();
+    let start = Instant::now();
+    let t0 = messages.first().map_or(0, |m| m.log_time);
+    let mut clock = None;
+    for message in &messages {
+        let due = Duration::from_secs_f64(
+            message.log_time.saturating_sub(t0) as f64 * 1e-9 / settings.speed,
+        );
+        if let Some(wait) = due.checked_sub(start.elapsed()) {
+            std::thread::sleep(wait);
+        }
+        if clock != Some(message.log_time) {
+            server.broadcast_time(message.log_time);
+            clock = Some(message.log_time);
+        }
+        channels.log(message)?;
+    }
+    let playback_time = start.elapsed();
+    server.stop().wait_blocking();
+    Ok(LiveSummary {
+        messages: messages.len() as u64,
+        playback_time,
+    })
+}
