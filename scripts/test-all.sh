@@ -25,8 +25,10 @@ cargo build --release -p leapo-sim -j "$jobs"
 echo "== python: build and install leapo into .venv-test"
 python3 -m venv .venv-test
 py=.venv-test/bin/python
-# distributed: the Dask LocalCluster of the leapo.batch cluster test (tests/test_batch.py)
-"$py" -m pip install --quiet --disable-pip-version-check pytest numpy mypy mcap jsonschema distributed
+# distributed: the Dask LocalCluster of the leapo.batch cluster test (tests/test_batch.py);
+# mcap-protobuf-support: decodes the logs' protobuf messages (tests/test_mcap.py);
+# websockets: the Foxglove WebSocket client of the live-view test (tests/test_live.py)
+"$py" -m pip install --quiet --disable-pip-version-check pytest numpy mypy mcap mcap-protobuf-support websockets distributed
 CARGO_BUILD_JOBS="$jobs" "$py" -m pip install --quiet --disable-pip-version-check ./crates/leapo-py
 echo "== pytest (includes the stub check, python -m mypy.stubtest leapo)"
 "$py" -m pytest crates/leapo-py/tests -q -rs
