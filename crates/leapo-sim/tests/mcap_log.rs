@@ -208,6 +208,25 @@ fn an_unwritable_log_path_is_a_typed_error() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+#[cfg(feature = "live")]
+#[test]
+fn a_live_view_with_a_bad_speed_is_a_typed_error_naming_it() {
+    use leapo_sim::mcap_log::{LiveSettings, serve_run};
+    let (record, config) = short_run();
+    for speed in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let settings = LiveSettings { port: 0, speed };
+        let err = serve_run(&record, &config.planner.shape, &settings, |_| {
+            panic!("no server for speed {speed}")
+        })
+        .unwrap_err();
+        assert!(
+            matches!(err, LogError::InvalidSetting { field: "speed", .. }),
+            "{err:?}"
+        );
+    }
+    assert!(LiveSettings::default().validate().is_ok());
+}
+
 #[test]
 fn run_command_writes_the_log_and_the_picture() {
     let dir = std::env::temp_dir().join(format!("leapo-run-cli-{}", std::process::id()));

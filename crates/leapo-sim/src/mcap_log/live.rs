@@ -54,41 +54,57 @@ impl LiveSettings {
 pub struct LiveSummary {
     /// Messages published.
     pub messages: u64,
-    /// Wall time from the first subscription to the last message.
+    /// Wall time from the start of the playback to the last message.
     pub playback_time: Duration,
 }
 
-/// Wakes the playback when a client first subscribes to a channel, so that a viewer that
-/// connects after the server starts still sees the run from its beginning.
+/// Starts the playback once a client has subscribed and its subscriptions have settled, so
+/// that a viewer that connects after the server starts still sees the run from its
+/// beginning on every topic it asked for (a client subscribes channel by channel).
 #[derive(Default)]
-struct FirstSubscription {
-    subscribed: Mutex<bool>,
+struct Subscriptions {
+    last: Mutex<Option<Instant>>,
     wake: Condvar,
 }
 
-impl ServerListener for FirstSubscription {
+/// How long subscriptions must be quiet before the playback starts.
+const SETTLE: Duration = Duration::from_millis(200);
+/// How long the server stays up after the last message: stopping drops what is still queued
+/// for a client.
+const LINGER: Duration = Duration::from_millis(500);
+
+impl ServerListener for Subscriptions {
     fn on_subscribe(&self, _client: Client, _channel: ChannelView) {
-        *self.subscribed.lock().unwrap_or_else(|e| e.into_inner()) = true;
+        *self.last.lock().unwrap_or_else(|e| e.into_inner()) = Some(Instant::now());
         self.wake.notify_all();
     }
 }
 
-impl FirstSubscription {
-    fn wait(&self) {
-        let mut subscribed = self.subscribed.lock().unwrap_or_else(|e| e.into_inner());
-        while !*subscribed {
-            subscribed = self
-                .wake
-                .wait(subscribed)
-                .unwrap_or_else(|e| e.into_inner());
+impl Subscriptions {
+    fn wait_until_settled(&self) {
+        let mut last = self.last.lock().unwrap_or_else(|e| e.into_inner());
+        loop {
+            last = match *last {
+                None => self.wake.wait(last).unwrap_or_else(|e| e.into_inner()),
+                Some(at) => match SETTLE.checked_sub(at.elapsed()) {
+                    Some(quiet_for) if !quiet_for.is_zero() => {
+                        self.wake
+                            .wait_timeout(last, quiet_for)
+                            .unwrap_or_else(|e| e.into_inner())
+                            .0
+                    }
+                    _ => return,
+                },
+            };
         }
     }
 }
 
 /// Serves `record` on `ws://127.0.0.1:<port>`: starts the server, calls `on_listening` with
-/// the port it listens on, waits for a client to subscribe, publishes every message of the
+/// the port it listens on, waits for a client to subscribe (and 0.2 s more for the rest of
+/// its subscriptions), publishes every message of the
 /// log at its simulated time divided by `settings.speed` (and broadcasts that time), then
-/// stops the server. `shape` is the robot rectangle the run used.
+/// stops the server 0.5 s after the last message. `shape` is the robot rectangle the run used.
 ///
 /// # Errors
 /// [`LogError::InvalidSetting`] for bad settings, [`LogError::Server`] when the server cannot
@@ -102,21 +118,21 @@ pub fn serve_run(
     settings.validate()?;
     let messages = run_messages(record, shape);
     let context = Context::new();
-    let first_subscription = Arc::new(FirstSubscription::default());
+    let subscriptions = Arc::new(Subscriptions::default());
     let server = WebSocketServer::new()
         .name(concat!("leapo-sim ", env!("CARGO_PKG_VERSION")))
         .bind("127.0.0.1", settings.port)
         .context(&context)
         // The app's clock follows the simulated time the server broadcasts.
         .capabilities([Capability::Time])
-        .listener(first_subscription.clone())
+        .listener(subscriptions.clone())
         .start_blocking()
         .map_err(|e| LogError::Server {
             reason: e.to_string(),
         })?;
     let channels = Channels::new(&context)?;
     on_listening(server.port());
-    first_subscription.wait();
+    subscriptions.wait_until_settled();
     let start = Instant::now();
     let t0 = messages.first().map_or(0, |m| m.log_time);
     let mut clock = None;
@@ -134,6 +150,7 @@ pub fn serve_run(
         channels.log(message)?;
     }
     let playback_time = start.elapsed();
+    std::thread::sleep(LINGER);
     server.stop().wait_blocking();
     Ok(LiveSummary {
         messages: messages.len() as u64,
