@@ -102,9 +102,9 @@ impl Subscriptions {
 
 /// Serves `record` on `ws://127.0.0.1:<port>`: starts the server, calls `on_listening` with
 /// the port it listens on, waits for a client to subscribe (and 0.2 s more for the rest of
-/// its subscriptions), publishes every message of the
-/// log at its simulated time divided by `settings.speed` (and broadcasts that time), then
-/// stops the server 0.5 s after the last message. `shape` is the robot rectangle the run used.
+/// its subscriptions), publishes every message of the log at its simulated time divided by
+/// `settings.speed` (and broadcasts that time), then stops the server 0.5 s after the last
+/// message. `shape` is the robot rectangle the run used.
 ///
 /// # Errors
 /// [`LogError::InvalidSetting`] for bad settings, [`LogError::Server`] when the server cannot
