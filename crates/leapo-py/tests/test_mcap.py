@@ -134,9 +134,9 @@ def test_every_message_decodes_with_the_schema_in_the_file(circle_log):
     assert [m.step for m in planner] == list(range(70))
     assert all(m.status and m.iterations >= 0 and m.solve_time_ms > 0 for m in planner)
     predictor = by_topic["/predictor/stats"]
-    assert all(m.predictor == "gru" and len(m.obstacles) == 1 for m in predictor)
+    assert all(m.predictor == "lds" and len(m.obstacles) == 1 for m in predictor)
     models = [o.model for m in predictor for o in m.obstacles if o.tracked]
-    assert models and all(mo.mean_source in ("prior", "constant", "gru") for mo in models)
+    assert models and all(mo.mean_source in ("prior", "constant", "linear_dynamics") for mo in models)
     assert all(mo.hyperparameters.x.length_scale > 0 for mo in models)
     # A non-finite statistic is absent (proto3 optional), never NaN.
     assert all(m.HasField("cost") for m in planner)
