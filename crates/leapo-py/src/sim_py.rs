@@ -64,16 +64,28 @@ pub enum PlannerArg<'py> {
     Settings(Bound<'py, PyMapping>),
 }
 
-fn planner_config(py: Python<'_>, planner: &PlannerArg<'_>) -> PyResult<(PlannerConfig, String)> {
+/// The loop for `planner`: a preset as `LoopConfig::new` makes it (the real-time budget lifted, so
+/// that a seed gives the same run on any machine, as `leapo-sim run` does), or settings over the
+/// default planner (their own budget, as `leapo-sim run --planner-config` reads a file).
+fn loop_config(
+    py: Python<'_>,
+    planner: &PlannerArg<'_>,
+    predictor: PredictorKind,
+    horizon: usize,
+    seed: u64,
+) -> PyResult<LoopConfig> {
     match planner {
         PlannerArg::Name(name) => {
             let preset: PlannerPreset = by_name(py, "planner (a preset name, or a dict)", name)?;
-            Ok((preset.config(), preset.name().to_string()))
+            Ok(LoopConfig::new(predictor, preset, horizon, seed))
         }
-        PlannerArg::Settings(mapping) => Ok((
-            crate::planner_py::settings_over(py, PlannerConfig::default(), mapping, "planner")?,
-            "custom".to_string(),
-        )),
+        PlannerArg::Settings(mapping) => {
+            let mut config = LoopConfig::new(predictor, PlannerPreset::Default, horizon, seed);
+            config.planner =
+                crate::planner_py::settings_over(py, PlannerConfig::default(), mapping, "planner")?;
+            config.planner_name = "custom".to_string();
+            Ok(config)
+        }
     }
 }
 
@@ -132,15 +144,13 @@ pub fn simulate(
     let scenario = scenario_from(py, scenario)?;
     let seed = u64::try_from(seed)
         .map_err(|_| invalid_input(py, format!("seed must be >= 0, got {seed}")))?;
-    let (planner, planner_name) = planner_config(py, &planner)?;
-    let mut config = LoopConfig::new(
+    let mut config = loop_config(
+        py,
+        &planner,
         predictor_kind(py, predictor)?,
-        PlannerPreset::Default,
         count(py, "horizon", horizon, 1)?,
         seed,
-    );
-    config.planner = planner;
-    config.planner_name = planner_name;
+    )?;
     config.confidence = confidence_of(py, confidence)?;
     config.rk4_substeps = count(py, "rk4_substeps", rk4_substeps, 1)?;
     if !recovery {
