@@ -40,25 +40,17 @@ fn batch_is_reproducible_whatever_the_threads() {
 
 #[test]
 fn batch_json_from_the_command_line_has_the_fields() {
-    let out = Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
-        .args([
-            "batch",
-            "--scenario",
-            "circle,sine",
-            "--seeds",
-            "2",
-            "--predictor",
-            "cv",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let out = crate::run_cli([
+        "batch",
+        "--scenario",
+        "circle,sine",
+        "--seeds",
+        "2",
+        "--predictor",
+        "cv",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_slice(&out).unwrap();
     let scenarios = v["scenarios"].as_object().unwrap();
     assert_eq!(scenarios.len(), 2);
     for (name, s) in scenarios {

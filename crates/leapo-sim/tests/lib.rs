@@ -11,3 +11,18 @@ mod predict_eval;
 mod scenario;
 mod settings_loader;
 mod tracks;
+
+/// Runs the `leapo-sim` binary with `args`, asserts that it succeeded (showing its stderr if not)
+/// and returns its stdout.
+fn run_cli<S: AsRef<std::ffi::OsStr>>(args: impl IntoIterator<Item = S>) -> Vec<u8> {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}

@@ -231,19 +231,15 @@ fn a_live_view_with_a_bad_speed_is_a_typed_error_naming_it() {
 fn run_command_writes_the_log_and_the_picture() {
     let dir = std::env::temp_dir().join(format!("leapo-run-cli-{}", std::process::id()));
     let (log, svg) = (dir.join("logs").join("s.mcap"), dir.join("s.svg"));
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
-        .args(["run", "sine", "--mcap"])
-        .arg(&log)
-        .arg("--plot")
-        .arg(&svg)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let out = crate::run_cli([
+        "run".as_ref(),
+        "sine".as_ref(),
+        "--mcap".as_ref(),
+        log.as_os_str(),
+        "--plot".as_ref(),
+        svg.as_os_str(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out);
     // The summary names the log, its size and the time writing it took against the run's.
     assert!(
         stdout.contains("log: ") && stdout.contains("% of the run's time"),

@@ -225,17 +225,8 @@ fn eval_tracks_without_flags_is_the_recommended_predictor() {
         &(walker(1, 0.02) + &walker(2, -0.03) + &walker(3, 0.01)),
     );
     let cli = |extra: &[&str]| -> serde_json::Value {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
-            .args(["eval-tracks", "--input", path.to_str().unwrap(), "--json"])
-            .args(extra)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
+        let base = ["eval-tracks", "--input", path.to_str().unwrap(), "--json"];
+        serde_json::from_slice(&crate::run_cli(base.iter().chain(extra))).unwrap()
     };
     let library = |config: &TracksConfig| {
         serde_json::to_value(eval_tracks(std::slice::from_ref(&path), config).unwrap()).unwrap()
