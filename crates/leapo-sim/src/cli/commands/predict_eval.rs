@@ -1,0 +1,69 @@
+//! `leapo-sim predict-eval`: prediction accuracy and calibration with the robot on its
+//! reference.
+
+use leapo_core::{chance::ConfidenceSchedule, predictor::Propagation};
+use leapo_sim::{
+    PredictorConfig, PredictorKind, SimError, predict_eval::predict_eval, scenario::Scenario,
+};
+
+use crate::cli::{
+    args::{CalibrationArg, by_name, calibration},
+    printing::print_predict_eval,
+};
+
+#[derive(clap::Args)]
+pub struct PredictEvalArgs {
+    /// A built-in scenario (circle, sine, two) or a scenario TOML file.
+    #[arg(long, default_value = "circle")]
+    scenario: String,
+    /// The predictor.
+    #[arg(long, value_parser = by_name::<PredictorKind>, default_value = "lds")]
+    predictor: PredictorKind,
+    /// Variance propagation.
+    #[arg(long, value_parser = by_name::<Propagation>, default_value = "joint")]
+    propagation: Propagation,
+    /// Number of seeds (0..N).
+    #[arg(long, default_value_t = 50)]
+    seeds: u64,
+    /// Box calibration of the GP-based predictors.
+    #[arg(long, value_enum, default_value = "miss-floor")]
+    calibration: CalibrationArg,
+    /// Confidence γ of the boxes, in (0, 1).
+    #[arg(long, default_value_t = 0.95)]
+    confidence: f64,
+    /// Horizon H in steps.
+    #[arg(long, default_value_t = 8)]
+    horizon: usize,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn execute(args: PredictEvalArgs) -> Result<(), SimError> {
+    if args.seeds == 0 {
+        return Err(SimError::InvalidOption {
+            option: "--seeds",
+            reason: "must be at least 1".into(),
+        });
+    }
+    let scenario = Scenario::load(&args.scenario)?;
+    let config = PredictorConfig {
+        kind: args.predictor,
+        horizon: args.horizon,
+        dt: scenario.dt,
+        propagation: args.propagation,
+        confidence: ConfidenceSchedule::Constant(args.confidence),
+        calibration: calibration(args.calibration),
+        seed: 0,
+    };
+    let report = predict_eval(&scenario, &config, args.seeds)?;
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string(&report).expect("report serialises")
+        );
+    } else {
+        print_predict_eval(&report);
+    }
+    Ok(())
+}

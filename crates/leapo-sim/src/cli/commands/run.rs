@@ -1,0 +1,143 @@
+//! `leapo-sim run`: one closed-loop run, its log, picture and summary.
+
+use std::{
+    path::{Path, PathBuf},
+    time::Instant,
+};
+
+use leapo_core::robot::RobotShape;
+use leapo_sim::{
+    SimError,
+    closed_loop::{RunRecord, run_closed_loop},
+    mcap_log::write_run_file,
+    plot::{ScenarioPlotOptions, write_scenario_svg},
+    scenario::Scenario,
+};
+
+use crate::cli::{
+    args::LoopArgs,
+    printing::{ms, print_log, print_run},
+};
+
+#[derive(clap::Args)]
+pub struct RunArgs {
+    /// A built-in scenario (see `scenario list`) or a scenario TOML file.
+    #[arg(default_value = "circle")]
+    scenario: String,
+    /// A scenario TOML file (instead of the positional name).
+    #[arg(long, value_name = "FILE")]
+    config: Option<String>,
+    /// Seed of the obstacle noise and the GRU's initial weights.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    #[command(flatten)]
+    options: LoopArgs,
+    /// Print the run's metrics as one JSON object instead of a summary.
+    #[arg(long)]
+    json: bool,
+    /// Also write the whole run record (every step) as JSON to FILE.
+    #[arg(long, value_name = "FILE")]
+    record: Option<String>,
+    /// Where to write the run's MCAP log (default `out/<scenario>.mcap`).
+    #[arg(long, value_name = "PATH", conflicts_with = "no_mcap")]
+    mcap: Option<PathBuf>,
+    /// Write no MCAP log.
+    #[arg(long)]
+    no_mcap: bool,
+    /// Where to write the run's picture (default `out/<scenario>.svg`).
+    #[arg(long, value_name = "PATH", conflicts_with = "no_plot")]
+    plot: Option<PathBuf>,
+    /// Draw no picture.
+    #[arg(long)]
+    no_plot: bool,
+    /// After the run, serve it live to the Foxglove app (WebSocket on 127.0.0.1), paced at
+    /// its simulated time; starts when a client subscribes, ends with the run.
+    #[arg(long)]
+    live: bool,
+    /// Port of the live view (0: any free port; the one used is printed).
+    #[arg(long, default_value_t = 8765, requires = "live")]
+    port: u16,
+    /// Simulated seconds per wall-clock second of the live view.
+    #[arg(long, default_value_t = 1.0, requires = "live")]
+    speed: f64,
+}
+
+pub fn execute(args: RunArgs) -> Result<(), SimError> {
+    let scenario = Scenario::load(args.config.as_deref().unwrap_or(&args.scenario))?;
+    let loop_config = args.options.config(args.seed)?;
+    let shape = loop_config.planner.shape;
+    let start = Instant::now();
+    let run = run_closed_loop(&scenario, &loop_config)?;
+    let run_time = start.elapsed();
+    let out = |ext: &str| Path::new("out").join(format!("{}.{ext}", scenario.name));
+    let log = if args.no_mcap {
+        None
+    } else {
+        let path = args.mcap.unwrap_or_else(|| out("mcap"));
+        Some((write_run_file(&path, &run, &shape)?, path))
+    };
+    let picture = if args.no_plot {
+        None
+    } else {
+        let path = args.plot.unwrap_or_else(|| out("svg"));
+        let start = Instant::now();
+        let options = ScenarioPlotOptions {
+            shape,
+            ..ScenarioPlotOptions::default()
+        };
+        write_scenario_svg(&path, &run, &options)?;
+        Some((path, start.elapsed()))
+    };
+    if let Some(path) = args.record {
+        let text = serde_json::to_string(&run).expect("run record serialises");
+        std::fs::write(&path, text).map_err(|e| SimError::InvalidOption {
+            option: "--record",
+            reason: format!("cannot write {path}: {e}"),
+        })?;
+    }
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string(&run.metrics).expect("metrics serialise")
+        );
+    } else {
+        print_run(&run);
+        println!("  run time: {:.1} ms", ms(run_time));
+        if let Some((summary, path)) = &log {
+            print_log(path, summary, run_time);
+        }
+        if let Some((path, time)) = &picture {
+            println!("  picture: {} ({:.1} ms)", path.display(), ms(*time));
+        }
+    }
+    if args.live {
+        serve_live(&run, &shape, args.port, args.speed)?;
+    }
+    Ok(())
+}
+
+/// `run --live`: serves the finished run to the Foxglove app.
+#[cfg(feature = "live")]
+fn serve_live(run: &RunRecord, shape: &RobotShape, port: u16, speed: f64) -> Result<(), SimError> {
+    let settings = leapo_sim::mcap_log::LiveSettings { port, speed };
+    let summary = leapo_sim::mcap_log::serve_run(run, shape, &settings, |port| {
+        println!(
+            "  live: ws://127.0.0.1:{port} (Foxglove: Open connection, Foxglove WebSocket); \
+             waiting for a client to subscribe"
+        );
+    })?;
+    println!(
+        "  live: {} messages in {:.1} s at {speed}x, server stopped",
+        summary.messages,
+        summary.playback_time.as_secs_f64()
+    );
+    Ok(())
+}
+
+#[cfg(not(feature = "live"))]
+fn serve_live(_: &RunRecord, _: &RobotShape, _: u16, _: f64) -> Result<(), SimError> {
+    Err(SimError::InvalidOption {
+        option: "--live",
+        reason: "this leapo-sim was built without the `live` feature".into(),
+    })
+}

@@ -1,0 +1,58 @@
+//! The `leapo-sim` command line: the top-level parser, the options shared by subcommands
+//! (`args`), one module per subcommand (`commands`) and the human-readable summaries
+//! (`printing`).
+
+mod args;
+mod commands;
+mod printing;
+
+use clap::{Parser, Subcommand};
+use leapo_sim::SimError;
+
+use commands::{
+    batch::BatchArgs, eval_tracks::EvalTracksArgs, predict_eval::PredictEvalArgs, run::RunArgs,
+    scenario::ScenarioCommand,
+};
+
+#[derive(Parser)]
+#[command(
+    name = "leapo-sim",
+    version,
+    about = "LEAP-O simulator: scenarios, evaluations, logs"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// One closed-loop run: the robot, the obstacles, a predictor per obstacle and the planner.
+    Run(RunArgs),
+    /// Many seeds of several scenarios in closed loop, in parallel.
+    Batch(BatchArgs),
+    /// Built-in scenarios.
+    Scenario {
+        #[command(subcommand)]
+        command: ScenarioCommand,
+    },
+    /// Prediction accuracy and calibration with the robot on its reference (no planner).
+    PredictEval(PredictEvalArgs),
+    /// Prediction accuracy and calibration on recorded tracks (`frame ped_id x y` files, e.g.
+    /// ETH/UCY): every window of every track, the chosen predictor and constant velocity.
+    EvalTracks(EvalTracksArgs),
+}
+
+/// Runs the parsed command.
+///
+/// # Errors
+/// The command's [`SimError`], printed by `main`.
+pub fn execute(cli: Cli) -> Result<(), SimError> {
+    match cli.command {
+        Command::Run(args) => commands::run::execute(args),
+        Command::Batch(args) => commands::batch::execute(args),
+        Command::Scenario { command } => commands::scenario::execute(command),
+        Command::PredictEval(args) => commands::predict_eval::execute(args),
+        Command::EvalTracks(args) => commands::eval_tracks::execute(args),
+    }
+}
