@@ -3,6 +3,7 @@
 //! Scenarios, the simulated world, metrics and the `leapo-sim` command line for the LEAP-O
 //! method of [`leapo_core`].
 
+mod any_predictor_settings;
 pub mod batch;
 pub mod closed_loop;
 pub mod collision;
@@ -18,6 +19,7 @@ pub mod scenario;
 pub mod settings_loader;
 pub mod tracks;
 
+pub use any_predictor_settings::AnyPredictorSettings;
 pub use error::SimError;
 pub use oracle::OraclePredictor;
 pub use percentiles::Percentiles;

@@ -10,7 +10,7 @@ use leapo_core::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{OraclePredictor, scenario::ObstacleSpec};
+use crate::{AnyPredictorSettings, OraclePredictor, scenario::ObstacleSpec};
 
 /// The predictors the simulator can run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -74,37 +74,9 @@ pub struct PredictorConfig {
 }
 
 impl PredictorConfig {
-    /// A fresh predictor for obstacle `spec`: its true motion, which only the oracle reads
-    /// (`None` outside a simulation).
-    ///
-    /// # Errors
-    /// [`PredictorError`] naming an invalid setting, or for the oracle without `spec`.
-    pub fn build(&self, spec: Option<&ObstacleSpec>) -> Result<Box<dyn Predictor>, PredictorError> {
-        Ok(match self.build_concrete(spec)? {
-            Built::Leapo(p) => p,
-            Built::Cv(p) => Box::new(p),
-            Built::Ct(p) => Box::new(p),
-            Built::Oracle(p) => Box::new(p),
-        })
-    }
-
-    /// As [`Self::build`], as a [`SimPredictor`] that also reports the model's statistics.
-    ///
-    /// # Errors
-    /// [`PredictorError`] naming an invalid setting.
-    pub fn build_sim(
-        &self,
-        spec: Option<&ObstacleSpec>,
-    ) -> Result<Box<dyn SimPredictor>, PredictorError> {
-        Ok(match self.build_concrete(spec)? {
-            Built::Leapo(p) => p,
-            Built::Cv(p) => Box::new(p),
-            Built::Ct(p) => Box::new(p),
-            Built::Oracle(p) => Box::new(p),
-        })
-    }
-
-    fn build_concrete(&self, spec: Option<&ObstacleSpec>) -> Result<Built, PredictorError> {
+    /// The complete settings of the configured predictor: the core defaults with the shared
+    /// values set.
+    pub fn settings(&self) -> AnyPredictorSettings {
         let leapo = |mean| {
             let mut s = PredictorSettings {
                 horizon: self.horizon,
@@ -116,51 +88,52 @@ impl PredictorConfig {
                 ..PredictorSettings::default()
             };
             s.gru.seed = self.seed;
-            ObstaclePredictor::new(s)
+            AnyPredictorSettings::Gp(Box::new(s))
         };
-        Ok(match self.kind {
-            PredictorKind::Lds => Built::Leapo(Box::new(leapo(MeanFunction::LinearDynamics)?)),
-            PredictorKind::Gru => Built::Leapo(Box::new(leapo(MeanFunction::Gru)?)),
-            PredictorKind::Gp => Built::Leapo(Box::new(leapo(MeanFunction::Constant)?)),
-            PredictorKind::Cv => {
-                Built::Cv(ConstantVelocityPredictor::new(ConstantVelocitySettings {
-                    horizon: self.horizon,
-                    dt: self.dt,
-                    confidence: self.confidence,
-                    ..ConstantVelocitySettings::default()
-                })?)
-            }
-            PredictorKind::Ct => {
-                Built::Ct(CoordinatedTurnPredictor::new(CoordinatedTurnSettings {
-                    horizon: self.horizon,
-                    dt: self.dt,
-                    confidence: self.confidence,
-                    calibration: self.calibration,
-                    ..CoordinatedTurnSettings::default()
-                })?)
-            }
-            PredictorKind::Oracle => {
-                self.confidence.validate()?;
-                let spec = spec.ok_or_else(|| PredictorError::InvalidSettings {
-                    field: "predictor",
-                    reason: "the oracle needs the obstacle's true motion (simulation only)".into(),
-                })?;
-                Built::Oracle(OraclePredictor::new(
-                    spec.clone(),
-                    self.horizon,
-                    self.dt,
-                    self.confidence,
-                ))
-            }
-        })
+        match self.kind {
+            PredictorKind::Lds => leapo(MeanFunction::LinearDynamics),
+            PredictorKind::Gru => leapo(MeanFunction::Gru),
+            PredictorKind::Gp => leapo(MeanFunction::Constant),
+            PredictorKind::Cv => AnyPredictorSettings::Cv(ConstantVelocitySettings {
+                horizon: self.horizon,
+                dt: self.dt,
+                confidence: self.confidence,
+                ..ConstantVelocitySettings::default()
+            }),
+            PredictorKind::Ct => AnyPredictorSettings::Ct(CoordinatedTurnSettings {
+                horizon: self.horizon,
+                dt: self.dt,
+                confidence: self.confidence,
+                calibration: self.calibration,
+                ..CoordinatedTurnSettings::default()
+            }),
+            PredictorKind::Oracle => AnyPredictorSettings::Oracle {
+                horizon: self.horizon,
+                dt: self.dt,
+                confidence: self.confidence,
+            },
+        }
     }
-}
 
-enum Built {
-    Leapo(Box<ObstaclePredictor>),
-    Cv(ConstantVelocityPredictor),
-    Ct(CoordinatedTurnPredictor),
-    Oracle(OraclePredictor),
+    /// A fresh predictor for obstacle `spec`: its true motion, which only the oracle reads
+    /// (`None` outside a simulation).
+    ///
+    /// # Errors
+    /// [`PredictorError`] naming an invalid setting, or for the oracle without `spec`.
+    pub fn build(&self, spec: Option<&ObstacleSpec>) -> Result<Box<dyn Predictor>, PredictorError> {
+        self.settings().build(spec)
+    }
+
+    /// As [`Self::build`], as a [`SimPredictor`] that also reports the model's statistics.
+    ///
+    /// # Errors
+    /// [`PredictorError`] naming an invalid setting.
+    pub fn build_sim(
+        &self,
+        spec: Option<&ObstacleSpec>,
+    ) -> Result<Box<dyn SimPredictor>, PredictorError> {
+        self.settings().build_sim(spec)
+    }
 }
 
 /// A [`Predictor`] that can also say what its last update did (for run records).

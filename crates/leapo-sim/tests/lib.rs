@@ -1,5 +1,6 @@
 //! Behaviour tests of leapo-sim; the modules mirror `src/`.
 
+mod any_predictor_settings;
 mod batch;
 mod closed_loop;
 mod collision;

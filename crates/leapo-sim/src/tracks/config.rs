@@ -3,8 +3,7 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
-        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
-        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorError,
+        Calibration, ConstantVelocitySettings, CoordinatedTurnSettings, MeanFunction,
         PredictorSettings, Propagation,
     },
 };
@@ -15,7 +14,7 @@ use super::{
     pedestrian_cv_settings, pedestrian_settings,
 };
 use crate::{
-    PredictorKind,
+    AnyPredictorSettings, PredictorKind,
     settings_loader::{SettingsError, settings_over},
 };
 
@@ -235,9 +234,11 @@ impl TracksConfig {
         ConfidenceSchedule::Constant(self.confidence)
             .validate()
             .map_err(|e| TracksError::Settings(e.into()))?;
-        self.factory()?
-            .build(self.kind)
-            .map_err(TracksError::Settings)?;
+        for kind in [self.kind, PredictorKind::Cv] {
+            self.settings(kind)?
+                .build(None)
+                .map_err(TracksError::Settings)?;
+        }
         Ok(())
     }
 
@@ -307,54 +308,28 @@ impl TracksConfig {
         }
     }
 
-    /// The settings of every predictor of the run, resolved once.
+    /// The complete settings of the run's predictor of `kind` (the evaluated one or the
+    /// constant-velocity baseline).
     ///
     /// # Errors
     /// As [`Self::predictor_settings`] and [`Self::cv_settings`].
-    pub fn factory(&self) -> Result<PredictorFactory, TracksError> {
-        Ok(PredictorFactory {
-            lds: self.predictor_settings(MeanFunction::LinearDynamics)?,
-            gru: self.predictor_settings(MeanFunction::Gru)?,
-            gp: self.predictor_settings(MeanFunction::Constant)?,
-            cv: self.cv_settings()?,
-            ct: self.ct_settings(),
-        })
-    }
-}
-
-/// Builds the run's predictors from settings resolved once.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PredictorFactory {
-    /// LEAP-O (learned linear dynamics mean).
-    pub lds: PredictorSettings,
-    /// LEAP-O (GRU mean).
-    pub gru: PredictorSettings,
-    /// GP with a constant mean.
-    pub gp: PredictorSettings,
-    /// Constant velocity.
-    pub cv: ConstantVelocitySettings,
-    /// Coordinated turn.
-    pub ct: CoordinatedTurnSettings,
-}
-
-impl PredictorFactory {
-    /// A fresh predictor of `kind`.
-    ///
-    /// # Errors
-    /// [`PredictorError`] naming an invalid setting (the oracle is one).
-    pub fn build(&self, kind: PredictorKind) -> Result<Box<dyn Predictor>, PredictorError> {
+    pub fn settings(&self, kind: PredictorKind) -> Result<AnyPredictorSettings, TracksError> {
+        let gp = |mean| -> Result<_, TracksError> {
+            Ok(AnyPredictorSettings::Gp(Box::new(
+                self.predictor_settings(mean)?,
+            )))
+        };
         Ok(match kind {
-            PredictorKind::Lds => Box::new(ObstaclePredictor::new(self.lds.clone())?),
-            PredictorKind::Gru => Box::new(ObstaclePredictor::new(self.gru.clone())?),
-            PredictorKind::Gp => Box::new(ObstaclePredictor::new(self.gp.clone())?),
-            PredictorKind::Cv => Box::new(ConstantVelocityPredictor::new(self.cv.clone())?),
-            PredictorKind::Ct => Box::new(CoordinatedTurnPredictor::new(self.ct.clone())?),
-            PredictorKind::Oracle => {
-                return Err(PredictorError::InvalidSettings {
-                    field: "kind",
-                    reason: "the oracle needs the simulated motion".into(),
-                });
-            }
+            PredictorKind::Lds => gp(MeanFunction::LinearDynamics)?,
+            PredictorKind::Gru => gp(MeanFunction::Gru)?,
+            PredictorKind::Gp => gp(MeanFunction::Constant)?,
+            PredictorKind::Cv => AnyPredictorSettings::Cv(self.cv_settings()?),
+            PredictorKind::Ct => AnyPredictorSettings::Ct(self.ct_settings()),
+            PredictorKind::Oracle => AnyPredictorSettings::Oracle {
+                horizon: self.pred,
+                dt: self.dt,
+                confidence: ConfidenceSchedule::Constant(self.confidence),
+            },
         })
     }
 }

@@ -8,8 +8,8 @@ use std::{
 use leapo_core::predictor::{Prediction, PredictorError};
 use nalgebra::Vector2;
 
-use super::{PredictorFactory, Protocol, Track, TracksConfig, window_ends};
-use crate::PredictorKind;
+use super::{Protocol, Track, TracksConfig, window_ends};
+use crate::AnyPredictorSettings;
 
 /// One scored prediction: made after observing point `end` of a track, for the next `pred`.
 #[derive(Debug, Clone, PartialEq)]
@@ -63,23 +63,22 @@ fn record(track: &Track, end: usize, prediction: &Prediction, predict_us: f64) -
     }
 }
 
-/// Every window of `track` predicted by a predictor of `kind` (built by `factory`) under
-/// `config.protocol`.
+/// Every window of `track` predicted by a fresh predictor built from `settings` (one per
+/// window, or one per track) under `config.protocol`.
 ///
 /// # Errors
 /// The predictor's first error.
 pub fn evaluate_track(
     track: &Track,
     config: &TracksConfig,
-    factory: &PredictorFactory,
-    kind: PredictorKind,
+    settings: &AnyPredictorSettings,
 ) -> Result<Vec<WindowRecord>, PredictorError> {
     let ends = window_ends(track.len(), config.obs, config.pred);
     let mut records = Vec::with_capacity(ends.len());
     match config.protocol {
         Protocol::Strict => {
             for end in ends {
-                let mut predictor = factory.build(kind)?;
+                let mut predictor = settings.build(None)?;
                 let start = Instant::now();
                 for j in end + 1 - config.obs..=end {
                     predictor.observe(track.times[j], track.positions[j])?;
@@ -93,7 +92,7 @@ pub fn evaluate_track(
             if ends.is_empty() {
                 return Ok(records);
             }
-            let mut predictor = factory.build(kind)?;
+            let mut predictor = settings.build(None)?;
             for j in 0..ends.end {
                 let start = Instant::now();
                 predictor.observe(track.times[j], track.positions[j])?;

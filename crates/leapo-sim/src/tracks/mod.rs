@@ -26,7 +26,7 @@ use std::path::PathBuf;
 
 pub use calibrate::{SceneCalibration, calibrate_scene};
 pub use combine::{SceneCombination, combine_scene};
-pub use config::{PredictorFactory, Preset, Protocol, SettingsOverrides, TracksConfig};
+pub use config::{Preset, Protocol, SettingsOverrides, TracksConfig};
 pub use damp::{SceneDamping, damp_scene};
 pub use error::TracksError;
 pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
@@ -72,7 +72,10 @@ pub fn predict_files(
     config: &TracksConfig,
 ) -> Result<Vec<FileRecords>, TracksError> {
     config.validate()?;
-    let factory = config.factory()?;
+    let (main_settings, cv_settings) = (
+        config.settings(config.kind)?,
+        config.settings(PredictorKind::Cv)?,
+    );
     if inputs.is_empty() {
         return Err(TracksError::InvalidOption {
             option: "--input",
@@ -104,11 +107,11 @@ pub fn predict_files(
             id: track.id,
             source,
         };
-        let main = evaluate_track(track, config, &factory, config.kind).map_err(failed)?;
+        let main = evaluate_track(track, config, &main_settings).map_err(failed)?;
         let cv = if config.kind == PredictorKind::Cv {
             main.clone()
         } else {
-            evaluate_track(track, config, &factory, PredictorKind::Cv).map_err(failed)?
+            evaluate_track(track, config, &cv_settings).map_err(failed)?
         };
         Ok((main, cv))
     });
@@ -154,7 +157,7 @@ pub fn predict_files(
 /// Scores the predictions of [`predict_files`] into the report.
 ///
 /// # Errors
-/// As [`TracksConfig::factory`].
+/// As [`TracksConfig::predictor_settings`].
 pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksReport, TracksError> {
     let scores = |pick: fn(&FileRecords) -> &Vec<Vec<WindowRecord>>, combined: bool| {
         let per_file: Vec<FileScores> = files

@@ -1,5 +1,5 @@
 use leapo_sim::{
-    PredictorKind,
+    AnyPredictorSettings, PredictorKind,
     tracks::{SceneCalibration, SettingsOverrides, TracksConfig, eval_tracks},
 };
 
@@ -62,21 +62,23 @@ fn settings_overrides_merge_over_the_preset() {
         overrides: o,
         ..TracksConfig::new(PredictorKind::Gru)
     };
-    let f = cfg.factory().unwrap();
-    assert_eq!(f.gru.gru_min_points, 4);
-    assert_eq!(f.gru.gp.initial.length_scale, 3.0);
+    let gru = |cfg: &TracksConfig| match cfg.settings(PredictorKind::Gru).unwrap() {
+        AnyPredictorSettings::Gp(s) => s,
+        other => panic!("gru builds an ObstaclePredictor, got {other:?}"),
+    };
+    let s = gru(&cfg);
+    assert_eq!(s.gru_min_points, 4);
+    assert_eq!(s.gp.initial.length_scale, 3.0);
     // Untouched fields keep the preset's values; the command line wins on horizon and step.
     assert_eq!(
-        f.gru.gp.bounds,
-        TracksConfig::new(PredictorKind::Gru)
-            .factory()
-            .unwrap()
-            .gru
-            .gp
-            .bounds
+        s.gp.bounds,
+        gru(&TracksConfig::new(PredictorKind::Gru)).gp.bounds
     );
-    assert_eq!((f.gru.horizon, f.gru.dt), (12, 0.4));
-    assert_eq!(f.cv.velocity_window, 2);
+    assert_eq!((s.horizon, s.dt), (12, 0.4));
+    let AnyPredictorSettings::Cv(cv) = cfg.settings(PredictorKind::Cv).unwrap() else {
+        panic!("cv builds a ConstantVelocityPredictor");
+    };
+    assert_eq!(cv.velocity_window, 2);
     assert!(SettingsOverrides::parse("s.toml", "[planner]\nx = 1\n").is_err());
     let typo = TracksConfig {
         overrides: SettingsOverrides::parse("s.toml", "[predictor]\nwindoww = 3\n").unwrap(),

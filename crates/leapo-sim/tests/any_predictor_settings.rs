@@ -1,0 +1,67 @@
+use leapo_core::{
+    chance::ConfidenceSchedule,
+    predictor::{PredictorError, Propagation},
+};
+use leapo_sim::{
+    AnyPredictorSettings, PredictorConfig, PredictorKind,
+    tracks::{Preset, TracksConfig},
+};
+
+/// The simulator's and `eval-tracks`' predictors come from the one builder: with the core
+/// preset and no overrides, `eval-tracks` resolves exactly the settings `PredictorConfig` does.
+#[test]
+fn eval_tracks_with_the_core_preset_resolves_the_simulators_settings() {
+    for kind in PredictorKind::ALL {
+        let tracks = TracksConfig {
+            preset: Preset::Core,
+            ..TracksConfig::new(kind)
+        };
+        let sim = PredictorConfig {
+            kind,
+            horizon: tracks.pred,
+            dt: tracks.dt,
+            propagation: Propagation::default(),
+            confidence: ConfidenceSchedule::Constant(tracks.confidence),
+            calibration: Default::default(),
+            seed: tracks.seed,
+        };
+        assert_eq!(tracks.settings(kind).unwrap(), sim.settings(), "{kind:?}");
+    }
+}
+
+#[test]
+fn the_oracle_without_the_true_motion_is_an_error_naming_the_predictor() {
+    let settings = AnyPredictorSettings::Oracle {
+        horizon: 8,
+        dt: 0.1,
+        confidence: ConfidenceSchedule::Constant(0.9),
+    };
+    match settings.build(None) {
+        Err(PredictorError::InvalidSettings { field, .. }) => assert_eq!(field, "predictor"),
+        Err(other) => panic!("expected InvalidSettings, got {other}"),
+        Ok(_) => panic!("an oracle without the true motion was built"),
+    }
+}
+
+#[test]
+fn a_bad_setting_is_an_error_from_every_kind() {
+    for kind in PredictorKind::ALL {
+        let mut config = PredictorConfig {
+            kind,
+            horizon: 8,
+            dt: 0.1,
+            propagation: Propagation::default(),
+            confidence: ConfidenceSchedule::Constant(1.5),
+            calibration: Default::default(),
+            seed: 0,
+        };
+        assert!(
+            config.settings().build(None).is_err(),
+            "{kind:?} took γ = 1.5"
+        );
+        config.confidence = ConfidenceSchedule::Constant(0.9);
+        if kind != PredictorKind::Oracle {
+            assert!(config.settings().build(None).is_ok(), "{kind:?}");
+        }
+    }
+}
