@@ -13,9 +13,12 @@ mod dot_product;
 mod error;
 pub mod gp;
 pub mod gru;
+mod invalid_setting;
 pub mod planner;
 pub mod predictor;
 pub mod robot;
 pub mod runtime;
 
 pub use error::Error;
+pub use invalid_setting::InvalidSetting;
+pub(crate) use invalid_setting::{MaybeInvalidSetting, nested};

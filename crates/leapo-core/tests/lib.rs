@@ -3,6 +3,7 @@
 mod chance;
 mod gp;
 mod gru;
+mod invalid_setting;
 mod planner;
 mod predictor;
 mod robot;

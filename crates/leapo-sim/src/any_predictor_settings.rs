@@ -2,6 +2,7 @@
 //! [`PredictorConfig::build`](crate::PredictorConfig::build) and `eval-tracks`.
 
 use leapo_core::{
+    InvalidSetting,
     chance::ConfidenceSchedule,
     predictor::{
         ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
@@ -75,9 +76,12 @@ impl AnyPredictorSettings {
                 confidence,
             } => {
                 confidence.validate()?;
-                let spec = spec.ok_or_else(|| PredictorError::InvalidSettings {
-                    field: "predictor",
-                    reason: "the oracle needs the obstacle's true motion (simulation only)".into(),
+                let spec = spec.ok_or_else(|| {
+                    PredictorError::from(InvalidSetting::new(
+                        "predictor",
+                        "oracle",
+                        "needs the obstacle's true motion (simulation only)",
+                    ))
                 })?;
                 Built::Oracle(OraclePredictor::new(
                     spec.clone(),

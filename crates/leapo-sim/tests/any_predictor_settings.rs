@@ -37,8 +37,8 @@ fn the_oracle_without_the_true_motion_is_an_error_naming_the_predictor() {
         confidence: ConfidenceSchedule::Constant(0.9),
     };
     match settings.build(None) {
-        Err(PredictorError::InvalidSettings { field, .. }) => assert_eq!(field, "predictor"),
-        Err(other) => panic!("expected InvalidSettings, got {other}"),
+        Err(PredictorError::InvalidSetting(s)) => assert_eq!(s.field, "predictor"),
+        Err(other) => panic!("expected InvalidSetting, got {other}"),
         Ok(_) => panic!("an oracle without the true motion was built"),
     }
 }

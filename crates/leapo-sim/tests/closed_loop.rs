@@ -1,4 +1,4 @@
-use leapo_core::planner::ScpStatus;
+use leapo_core::{planner::ScpStatus, runtime::RuntimeError};
 use leapo_sim::{
     PredictorKind, SimError,
     closed_loop::{LoopConfig, PlannerPreset, RunMetrics, run_closed_loop},
@@ -142,10 +142,13 @@ fn bad_loop_settings_are_typed_errors() {
     ));
     let mut config = LoopConfig::default();
     config.planner.tracking_weight = [f64::NAN, 1.0];
-    assert!(matches!(
-        run_closed_loop(&scenario, &config),
-        Err(SimError::Planner(_))
-    ));
+    // The loop's navigator names the field from its settings' root.
+    let err = run_closed_loop(&scenario, &config).unwrap_err();
+    assert!(
+        matches!(&err, SimError::Core(leapo_core::Error::Runtime(RuntimeError::InvalidSetting(s)))
+            if s.field == "planner.tracking_weight"),
+        "{err}"
+    );
     // A NaN robot start never reaches the planner.
     let mut scenario = scenario;
     scenario.robot_start = Some([0.0, f64::NAN, 0.0, 6.0]);

@@ -3,14 +3,10 @@
 /// What can go wrong when fitting or conditioning a GP.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GpError {
-    /// A setting is out of its valid range.
-    #[error("invalid GP setting `{field}`: {reason}")]
-    InvalidSettings {
-        /// The offending field, as a path (`bounds.lower.length_scale`).
-        field: String,
-        /// Why it is invalid.
-        reason: String,
-    },
+    /// A setting is out of its valid range (its path from [`GpSettings`](super::GpSettings),
+    /// e.g. `bounds.lower.length_scale`).
+    #[error("GP: {0}")]
+    InvalidSetting(#[from] crate::InvalidSetting),
     /// Training data is not usable.
     #[error("invalid GP data: {reason}")]
     InvalidData {
@@ -33,3 +29,5 @@ pub enum GpError {
         jitter: f64,
     },
 }
+
+crate::invalid_setting::maybe_invalid_setting!(GpError);

@@ -93,7 +93,7 @@ impl GpFitter {
     /// A fitter with no history.
     ///
     /// # Errors
-    /// [`GpError::InvalidSettings`] if `settings` does not validate.
+    /// [`GpError::InvalidSetting`] if `settings` does not validate.
     pub fn new(settings: GpSettings) -> Result<Self, GpError> {
         settings.validate()?;
         Ok(Self {

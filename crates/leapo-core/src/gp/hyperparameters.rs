@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{GpError, SquaredExponential};
+use crate::InvalidSetting;
 
 /// Hyperparameters of one axis' GP: squared-exponential kernel plus Gaussian noise.
 ///
@@ -61,7 +62,7 @@ impl GpHyperparameters {
     /// Checks that every value is finite and positive.
     ///
     /// # Errors
-    /// [`GpError::InvalidSettings`] naming the first bad field.
+    /// [`GpError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self, name: &'static str) -> Result<(), GpError> {
         for (field, v) in [
             ("signal_variance", self.signal_variance),
@@ -69,10 +70,12 @@ impl GpHyperparameters {
             ("noise_variance", self.noise_variance),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(GpError::InvalidSettings {
-                    field: format!("{name}.{field}"),
-                    reason: format!("must be finite and > 0, got {v}"),
-                });
+                return Err(InvalidSetting::new(
+                    format!("{name}.{field}"),
+                    v,
+                    "must be finite and > 0",
+                )
+                .into());
             }
         }
         Ok(())
@@ -110,18 +113,21 @@ impl GpBounds {
     /// Checks that both ends are valid and `lower <= upper` field by field.
     ///
     /// # Errors
-    /// [`GpError::InvalidSettings`] naming the bad field.
+    /// [`GpError::InvalidSetting`] naming the bad field.
     pub fn validate(&self) -> Result<(), GpError> {
         self.lower.validate("bounds.lower")?;
         self.upper.validate("bounds.upper")?;
         let names = ["signal_variance", "length_scale", "noise_variance"];
-        let (lo, hi) = (self.lower.to_log(), self.upper.to_log());
+        let values = |h: &GpHyperparameters| [h.signal_variance, h.length_scale, h.noise_variance];
+        let (lo, hi) = (values(&self.lower), values(&self.upper));
         for i in 0..3 {
             if lo[i] > hi[i] {
-                return Err(GpError::InvalidSettings {
-                    field: format!("bounds.{}", names[i]),
-                    reason: "lower bound exceeds upper bound".into(),
-                });
+                return Err(InvalidSetting::new(
+                    format!("bounds.lower.{}", names[i]),
+                    lo[i],
+                    format!("exceeds bounds.upper.{} = {}", names[i], hi[i]),
+                )
+                .into());
             }
         }
         Ok(())

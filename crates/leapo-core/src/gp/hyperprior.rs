@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{GpError, GpHyperparameters};
+use crate::InvalidSetting;
 
 /// Independent log-normal priors: log θ_j ~ N(log m_j, s_j²) for θ = (σ_f², ℓ, σ²).
 ///
@@ -42,7 +43,7 @@ impl GpHyperprior {
     /// Checks that the medians are finite and positive and every spread is positive (∞ allowed).
     ///
     /// # Errors
-    /// [`GpError::InvalidSettings`] naming the first bad field.
+    /// [`GpError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self) -> Result<(), GpError> {
         self.median.validate("prior.median")?;
         for (field, s) in [
@@ -51,10 +52,12 @@ impl GpHyperprior {
             ("noise_variance", self.log_std.noise_variance),
         ] {
             if s.is_nan() || s <= 0.0 {
-                return Err(GpError::InvalidSettings {
-                    field: format!("prior.log_std.{field}"),
-                    reason: format!("must be > 0 (infinity for no prior), got {s}"),
-                });
+                return Err(InvalidSetting::new(
+                    format!("prior.log_std.{field}"),
+                    s,
+                    "must be > 0 (infinity for no prior)",
+                )
+                .into());
             }
         }
         Ok(())

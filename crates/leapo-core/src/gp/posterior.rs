@@ -101,7 +101,7 @@ pub(crate) fn check_data(
 /// the profile likelihood (exact, by the envelope theorem).
 ///
 /// # Errors
-/// [`GpError::InvalidSettings`] for hyperparameters that are not finite and > 0;
+/// [`GpError::InvalidSetting`] for hyperparameters that are not finite and > 0;
 /// [`GpError::InvalidData`] for mismatched lengths, non-finite values or values beyond
 /// [`MAX_ABS_DATA`]; [`GpError::NotPositiveDefinite`] if even jitter cannot factor the
 /// covariance; [`GpError::NotFinite`] if the result overflows.
@@ -128,7 +128,7 @@ impl GpPosterior {
     /// Conditions the GP with `hyperparameters` on `(times, targets)`.
     ///
     /// # Errors
-    /// [`GpError::InvalidSettings`] for non-positive hyperparameters, otherwise as
+    /// [`GpError::InvalidSetting`] for non-positive hyperparameters, otherwise as
     /// [`negative_log_marginal_likelihood`].
     pub fn new(
         times: &[f64],

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{GpBounds, GpError, GpHyperparameters, GpHyperprior};
+use crate::InvalidSetting;
 
 /// How the GP hyperparameters are fitted at every new measurement.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -43,7 +44,7 @@ impl GpSettings {
     /// Checks every field.
     ///
     /// # Errors
-    /// [`GpError::InvalidSettings`] naming the first bad field.
+    /// [`GpError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self) -> Result<(), GpError> {
         self.initial.validate("initial")?;
         self.bounds.validate()?;
@@ -51,16 +52,15 @@ impl GpSettings {
             prior.validate()?;
         }
         if self.max_iterations == 0 {
-            return Err(GpError::InvalidSettings {
-                field: "max_iterations".into(),
-                reason: "must be at least 1".into(),
-            });
+            return Err(InvalidSetting::new("max_iterations", 0, "must be at least 1").into());
         }
         if !(self.gradient_tolerance.is_finite() && self.gradient_tolerance > 0.0) {
-            return Err(GpError::InvalidSettings {
-                field: "gradient_tolerance".into(),
-                reason: format!("must be finite and > 0, got {}", self.gradient_tolerance),
-            });
+            return Err(InvalidSetting::new(
+                "gradient_tolerance",
+                self.gradient_tolerance,
+                "must be finite and > 0",
+            )
+            .into());
         }
         Ok(())
     }

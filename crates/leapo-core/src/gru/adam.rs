@@ -1,6 +1,7 @@
 //! The Adam optimiser with global gradient-norm clipping.
 
 use super::error::GruError;
+use crate::InvalidSetting;
 
 /// Exponential decay rate β1 of the first-moment estimate.
 const BETA1: f64 = 0.9;
@@ -27,7 +28,7 @@ impl Adam {
     /// `learning_rate` and clipping norm `gradient_clip` (`f64::INFINITY`
     /// disables clipping).
     ///
-    /// Fails with [`GruError::InvalidSettings`] unless `learning_rate` is
+    /// Fails with [`GruError::InvalidSetting`] unless `learning_rate` is
     /// finite and positive and `gradient_clip` is positive.
     pub fn new(
         num_params: usize,
@@ -35,16 +36,20 @@ impl Adam {
         gradient_clip: f64,
     ) -> Result<Self, GruError> {
         if !(learning_rate.is_finite() && learning_rate > 0.0) {
-            return Err(GruError::InvalidSettings {
-                field: "learning_rate",
-                reason: "must be finite and positive",
-            });
+            return Err(InvalidSetting::new(
+                "learning_rate",
+                learning_rate,
+                "must be finite and positive",
+            )
+            .into());
         }
         if gradient_clip.is_nan() || gradient_clip <= 0.0 {
-            return Err(GruError::InvalidSettings {
-                field: "gradient_clip",
-                reason: "must be positive (infinity disables clipping)",
-            });
+            return Err(InvalidSetting::new(
+                "gradient_clip",
+                gradient_clip,
+                "must be positive (infinity disables clipping)",
+            )
+            .into());
         }
         Ok(Self {
             learning_rate,

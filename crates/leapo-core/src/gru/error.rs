@@ -10,14 +10,10 @@ pub enum GruError {
         /// Index of the offending displacement in the given slice.
         index: usize,
     },
-    /// A settings field is out of its allowed range.
-    #[error("invalid GRU setting `{field}`: {reason}")]
-    InvalidSettings {
-        /// Name of the field, as spelt in `GruSettings`.
-        field: &'static str,
-        /// Why the value is rejected.
-        reason: &'static str,
-    },
+    /// A settings field is out of its allowed range (its path from
+    /// [`GruSettings`](super::GruSettings)).
+    #[error("GRU: {0}")]
+    InvalidSetting(#[from] crate::InvalidSetting),
     /// Two slices that must agree in length do not.
     #[error("{what} has length {actual}, expected {expected}")]
     LengthMismatch {
@@ -29,3 +25,5 @@ pub enum GruError {
         actual: usize,
     },
 }
+
+crate::invalid_setting::maybe_invalid_setting!(GruError);

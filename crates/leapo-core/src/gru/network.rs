@@ -12,6 +12,7 @@ use super::error::GruError;
 use super::settings::MAX_WIDTH;
 use super::step_state::StepState;
 use super::{BpttWorkspace, ParamLayout};
+use crate::InvalidSetting;
 use crate::dot_product::dot;
 
 /// Initial bias b_u of the update gate. Negative, so u_k = σ(b_u) ≈ 0.27 at
@@ -49,20 +50,18 @@ impl GruNetwork {
     /// residual output W_o starts at 0, so the untrained network predicts
     /// "same displacement as now" instead of noise.
     ///
-    /// Fails with [`GruError::InvalidSettings`] unless
+    /// Fails with [`GruError::InvalidSetting`] unless
     /// 1 ≤ `hidden`, `dense` ≤ [`MAX_WIDTH`].
     pub fn new(hidden: usize, dense: usize, residual: bool, seed: u64) -> Result<Self, GruError> {
         if hidden == 0 || hidden > MAX_WIDTH {
-            return Err(GruError::InvalidSettings {
-                field: "hidden",
-                reason: "must be between 1 and MAX_WIDTH",
-            });
+            return Err(
+                InvalidSetting::new("hidden", hidden, "must be between 1 and MAX_WIDTH").into(),
+            );
         }
         if dense == 0 || dense > MAX_WIDTH {
-            return Err(GruError::InvalidSettings {
-                field: "dense",
-                reason: "must be between 1 and MAX_WIDTH",
-            });
+            return Err(
+                InvalidSetting::new("dense", dense, "must be between 1 and MAX_WIDTH").into(),
+            );
         }
         let layout = ParamLayout::new(hidden, dense);
         let mut params = vec![0.0; layout.num_params()];

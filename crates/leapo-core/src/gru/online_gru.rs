@@ -54,7 +54,7 @@ pub struct OnlineGru {
 impl OnlineGru {
     /// A trainer with freshly initialised parameters (from `settings.seed`).
     ///
-    /// Fails with [`GruError::InvalidSettings`] if `settings.validate()` does.
+    /// Fails with [`GruError::InvalidSetting`] if `settings.validate()` does.
     pub fn new(settings: GruSettings) -> Result<Self, GruError> {
         settings.validate()?;
         let network = GruNetwork::new(

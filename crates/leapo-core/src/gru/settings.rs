@@ -2,6 +2,7 @@
 
 use super::error::GruError;
 use super::representation::Representation;
+use crate::InvalidSetting;
 
 /// Largest accepted `hidden` or `dense` width; guards against absurd
 /// allocations from a mistyped configuration.
@@ -65,27 +66,38 @@ impl GruSettings {
     /// `learning_rate`, `epochs_per_update` ≥ 1, a positive (possibly infinite)
     /// `gradient_clip` and a finite positive `min_scale`.
     pub fn validate(&self) -> Result<(), GruError> {
-        let bad = |field, reason| Err(GruError::InvalidSettings { field, reason });
+        let bad = |field, value: &dyn std::fmt::Display, reason| {
+            Err(InvalidSetting::new(field, value, reason).into())
+        };
         if self.hidden == 0 || self.hidden > MAX_WIDTH {
-            return bad("hidden", "must be between 1 and MAX_WIDTH");
+            return bad("hidden", &self.hidden, "must be between 1 and MAX_WIDTH");
         }
         if self.dense == 0 || self.dense > MAX_WIDTH {
-            return bad("dense", "must be between 1 and MAX_WIDTH");
+            return bad("dense", &self.dense, "must be between 1 and MAX_WIDTH");
         }
         if !(self.learning_rate.is_finite() && self.learning_rate > 0.0) {
-            return bad("learning_rate", "must be finite and positive");
+            return bad(
+                "learning_rate",
+                &self.learning_rate,
+                "must be finite and positive",
+            );
         }
         if self.epochs_per_update == 0 {
-            return bad("epochs_per_update", "must be at least 1");
+            return bad(
+                "epochs_per_update",
+                &self.epochs_per_update,
+                "must be at least 1",
+            );
         }
         if self.gradient_clip.is_nan() || self.gradient_clip <= 0.0 {
             return bad(
                 "gradient_clip",
+                &self.gradient_clip,
                 "must be positive (infinity disables clipping)",
             );
         }
         if !(self.min_scale.is_finite() && self.min_scale > 0.0) {
-            return bad("min_scale", "must be finite and positive");
+            return bad("min_scale", &self.min_scale, "must be finite and positive");
         }
         Ok(())
     }

@@ -1,7 +1,10 @@
 use serde::{Deserialize, Serialize};
 
 use super::PlannerError;
-use crate::robot::{BicycleModel, RobotShape};
+use crate::{
+    InvalidSetting,
+    robot::{BicycleModel, RobotError, RobotShape},
+};
 
 /// The risk cost ℓ(α) of (19a) on each margin α_ij (the clearance the plan keeps to obstacle j
 /// at step i, beyond its inflated box and radius), and the range α may take.
@@ -59,7 +62,7 @@ impl RiskCost {
     /// Checks the parameters.
     ///
     /// # Errors
-    /// [`PlannerError::InvalidConfig`] naming the bad field.
+    /// [`PlannerError::InvalidSetting`] naming the bad field.
     pub fn validate(&self) -> Result<(), PlannerError> {
         let (weight, lo, hi, hi_name) = match *self {
             Self::Linear {
@@ -168,7 +171,7 @@ impl ScpSettings {
     /// Checks the settings.
     ///
     /// # Errors
-    /// [`PlannerError::InvalidConfig`] naming the bad field.
+    /// [`PlannerError::InvalidSetting`] naming the bad field.
     pub fn validate(&self) -> Result<(), PlannerError> {
         if self.max_iterations == 0 {
             return Err(bad("scp.max_iterations", 0.0, "must be >= 1"));
@@ -314,14 +317,18 @@ impl PlannerConfig {
     /// Checks every field.
     ///
     /// # Errors
-    /// [`PlannerError::InvalidConfig`] naming the first bad field, or [`PlannerError::Robot`].
+    /// [`PlannerError::InvalidSetting`] naming the first bad field, (`model.*` and `shape.*` for the robot's).
     pub fn validate(&self) -> Result<(), PlannerError> {
         if self.horizon == 0 {
             return Err(bad("horizon", 0.0, "must be >= 1"));
         }
         finite_pos("dt", self.dt)?;
-        self.model.validate()?;
-        self.shape.validate()?;
+        self.model
+            .validate()
+            .map_err(|RobotError::InvalidSetting(s)| s.within("model"))?;
+        self.shape
+            .validate()
+            .map_err(|RobotError::InvalidSetting(s)| s.within("shape"))?;
         let weights = [
             ("tracking_weight", self.tracking_weight),
             ("input_weight", self.input_weight),
@@ -341,12 +348,8 @@ impl PlannerConfig {
     }
 }
 
-fn bad(field: &'static str, value: f64, reason: &'static str) -> PlannerError {
-    PlannerError::InvalidConfig {
-        field,
-        value,
-        reason,
-    }
+fn bad(field: &str, value: f64, reason: &str) -> PlannerError {
+    InvalidSetting::new(field, value, reason).into()
 }
 
 fn finite_pos(field: &'static str, x: f64) -> Result<(), PlannerError> {

@@ -1,24 +1,15 @@
 use thiserror::Error;
 
-use crate::robot::{RobotError, RobotState};
+use crate::robot::RobotState;
 
 /// Bad configuration or bad input to the planner. Solver trouble is never an error: it is a
 /// [`ScpStatus`](super::ScpStatus) on the returned plan.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum PlannerError {
-    /// A configuration field is out of its valid range.
-    #[error("invalid planner setting `{field}` = {value}: {reason}")]
-    InvalidConfig {
-        /// Path of the offending field, e.g. `scp.trust_min`.
-        field: &'static str,
-        /// Its value (as f64; counts are converted).
-        value: f64,
-        /// What the valid range is.
-        reason: &'static str,
-    },
-    /// The robot model or shape in the configuration is invalid.
-    #[error(transparent)]
-    Robot(#[from] RobotError),
+    /// A configuration field is out of its valid range, by its full path from
+    /// [`PlannerConfig`](super::PlannerConfig) (`scp.trust_min`, `model.steer_max`).
+    #[error("planner: {0}")]
+    InvalidSetting(#[from] crate::InvalidSetting),
     /// The current state has a NaN or infinite component.
     #[error("robot state is not finite: {state:?}")]
     NonFiniteState {
@@ -64,3 +55,5 @@ pub enum PlannerError {
         reason: &'static str,
     },
 }
+
+crate::invalid_setting::maybe_invalid_setting!(PlannerError);

@@ -56,7 +56,7 @@ impl Planner {
     /// A planner with `config`.
     ///
     /// # Errors
-    /// [`PlannerError::InvalidConfig`] or [`PlannerError::Robot`] naming the bad field.
+    /// [`PlannerError::InvalidSetting`] naming the bad field.
     pub fn new(config: PlannerConfig) -> Result<Self, PlannerError> {
         config.validate()?;
         Ok(Self {

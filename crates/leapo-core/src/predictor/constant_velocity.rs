@@ -7,7 +7,7 @@ use super::{
     ObservationWindow, Prediction, Predictor, PredictorError, calibration::MissStatistics,
     pending_predictions::PendingPredictions,
 };
-use crate::chance::ConfidenceSchedule;
+use crate::{InvalidSetting, chance::ConfidenceSchedule};
 
 /// Settings of [`ConstantVelocityPredictor`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,32 +51,36 @@ impl ConstantVelocitySettings {
     /// Checks every field.
     ///
     /// # Errors
-    /// [`PredictorError::InvalidSettings`] or [`PredictorError::Chance`] naming the bad field.
+    /// [`PredictorError::InvalidSetting`] or [`PredictorError::Chance`] naming the bad field.
     pub fn validate(&self) -> Result<(), PredictorError> {
-        let bad = |field, reason: String| Err(PredictorError::InvalidSettings { field, reason });
+        let bad = |field, value: &dyn std::fmt::Display, reason: &str| {
+            Err(InvalidSetting::new(field, value, reason).into())
+        };
         if self.horizon == 0 {
-            return bad("horizon", "must be at least 1 step".into());
+            return bad("horizon", &self.horizon, "must be at least 1 step");
         }
         if !(self.dt.is_finite() && self.dt > 0.0) {
-            return bad("dt", format!("must be finite and > 0, got {}", self.dt));
+            return bad("dt", &self.dt, "must be finite and > 0");
         }
         if self.velocity_window == 0 {
-            return bad("velocity_window", "must be at least 1".into());
+            return bad(
+                "velocity_window",
+                &self.velocity_window,
+                "must be at least 1",
+            );
         }
         if self.error_window == 0 {
-            return bad("error_window", "must be at least 1".into());
+            return bad("error_window", &self.error_window, "must be at least 1");
         }
         if !(self.prior_speed_std.is_finite() && self.prior_speed_std > 0.0) {
             return bad(
                 "prior_speed_std",
-                format!("must be finite and > 0, got {}", self.prior_speed_std),
+                &self.prior_speed_std,
+                "must be finite and > 0",
             );
         }
         if !(self.min_std.is_finite() && self.min_std >= 0.0) {
-            return bad(
-                "min_std",
-                format!("must be finite and >= 0, got {}", self.min_std),
-            );
+            return bad("min_std", &self.min_std, "must be finite and >= 0");
         }
         self.confidence.validate()?;
         Ok(())

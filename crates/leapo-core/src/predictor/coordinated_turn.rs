@@ -8,7 +8,7 @@ use super::{
     Calibration, Prediction, Predictor, PredictorError, calibration::MissStatistics,
     pending_predictions::PendingPredictions,
 };
-use crate::chance::ConfidenceSchedule;
+use crate::{InvalidSetting, chance::ConfidenceSchedule};
 
 /// Settings of [`CoordinatedTurnPredictor`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -53,11 +53,13 @@ impl CoordinatedTurnSettings {
     /// Checks every field.
     ///
     /// # Errors
-    /// [`PredictorError::InvalidSettings`] or [`PredictorError::Chance`] naming the bad field.
+    /// [`PredictorError::InvalidSetting`] or [`PredictorError::Chance`] naming the bad field.
     pub fn validate(&self) -> Result<(), PredictorError> {
-        let bad = |field, reason: String| Err(PredictorError::InvalidSettings { field, reason });
+        let bad = |field, value: &dyn std::fmt::Display, reason: &str| {
+            Err(InvalidSetting::new(field, value, reason).into())
+        };
         if self.horizon == 0 {
-            return bad("horizon", "must be at least 1 step".into());
+            return bad("horizon", &self.horizon, "must be at least 1 step");
         }
         for (field, v) in [
             ("dt", self.dt),
@@ -65,7 +67,7 @@ impl CoordinatedTurnSettings {
             ("initial_turn_rate_std", self.initial_turn_rate_std),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return bad(field, format!("must be finite and > 0, got {v}"));
+                return bad(field, &v, "must be finite and > 0");
             }
         }
         for (field, v) in [
@@ -73,16 +75,13 @@ impl CoordinatedTurnSettings {
             ("turn_rate_diffusion", self.turn_rate_diffusion),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return bad(field, format!("must be finite and >= 0, got {v}"));
+                return bad(field, &v, "must be finite and >= 0");
             }
         }
         if let Calibration::MissFloor { window } = self.calibration
             && window < 5
         {
-            return bad(
-                "calibration.window",
-                format!("must keep at least 5 misses, got {window}"),
-            );
+            return bad("calibration.window", &window, "must keep at least 5 misses");
         }
         self.confidence.validate()?;
         Ok(())

@@ -83,14 +83,10 @@ pub enum PredictorError {
         /// Columns given.
         cols: usize,
     },
-    /// A setting out of its valid range.
-    #[error("invalid predictor setting `{field}`: {reason}")]
-    InvalidSettings {
-        /// The offending field.
-        field: &'static str,
-        /// Why it is invalid.
-        reason: String,
-    },
+    /// A setting out of its valid range, by its full path from the predictor's settings
+    /// (`gp.max_iterations`, `gru.hidden`).
+    #[error("predictor: {0}")]
+    InvalidSetting(#[from] crate::InvalidSetting),
     /// From the GP.
     #[error(transparent)]
     Gp(#[from] GpError),
@@ -101,3 +97,5 @@ pub enum PredictorError {
     #[error(transparent)]
     Chance(#[from] ChanceError),
 }
+
+crate::invalid_setting::maybe_invalid_setting!(PredictorError);

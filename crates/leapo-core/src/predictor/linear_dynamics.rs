@@ -4,6 +4,7 @@ use nalgebra::{DMatrix, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::PredictorError;
+use crate::InvalidSetting;
 
 /// Settings of [`LinearDynamics`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -53,26 +54,19 @@ impl LinearDynamicsSettings {
     /// Checks every field.
     ///
     /// # Errors
-    /// [`PredictorError::InvalidSettings`] naming the first bad field.
+    /// [`PredictorError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self) -> Result<(), PredictorError> {
-        let bad = |field, reason: String| Err(PredictorError::InvalidSettings { field, reason });
+        let bad = |field, value: &dyn std::fmt::Display, reason: &str| {
+            Err(InvalidSetting::new(field, value, reason).into())
+        };
         if !(1..=MAX_ORDER).contains(&self.order) {
-            return bad(
-                "linear_dynamics.order",
-                format!("must be in 1..={MAX_ORDER}, got {}", self.order),
-            );
+            return bad("order", &self.order, &format!("must be in 1..={MAX_ORDER}"));
         }
         if !(self.ridge.is_finite() && self.ridge > 0.0) {
-            return bad(
-                "linear_dynamics.ridge",
-                format!("must be finite and > 0, got {}", self.ridge),
-            );
+            return bad("ridge", &self.ridge, "must be finite and > 0");
         }
         if !(self.min_speed.is_finite() && self.min_speed > 0.0) {
-            return bad(
-                "linear_dynamics.min_speed",
-                format!("must be finite and > 0, got {}", self.min_speed),
-            );
+            return bad("min_speed", &self.min_speed, "must be finite and > 0");
         }
         Ok(())
     }

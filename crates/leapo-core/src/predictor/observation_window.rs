@@ -3,6 +3,7 @@
 use nalgebra::Vector2;
 
 use super::PredictorError;
+use crate::InvalidSetting;
 
 /// The largest |x| or |y| of an observed position \[m\] (10⁹ m, far beyond any map): beyond it,
 /// displacements and their squares lose precision or overflow, and predictions would not be finite.
@@ -74,14 +75,11 @@ impl ObservationWindow {
     /// [`PredictorError::NonFinitePosition`], [`PredictorError::PositionOutOfRange`] (beyond
     /// [`MAX_ABS_POSITION`]), [`PredictorError::NonFiniteTime`],
     /// [`PredictorError::NonIncreasingTime`], [`PredictorError::UnrepresentableDisplacement`],
-    /// or [`PredictorError::InvalidSettings`] for a window made with a `dt` that is not finite
+    /// or [`PredictorError::InvalidSetting`] for a window made with a `dt` that is not finite
     /// and > 0; the window is unchanged then.
     pub fn push(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
         if !(self.dt.is_finite() && self.dt > 0.0) {
-            return Err(PredictorError::InvalidSettings {
-                field: "dt",
-                reason: format!("must be finite and > 0, got {}", self.dt),
-            });
+            return Err(InvalidSetting::new("dt", self.dt, "must be finite and > 0").into());
         }
         check_observation(time, position, self.last.map(|(t0, _)| t0))?;
         if let Some((t0, p0)) = self.last {

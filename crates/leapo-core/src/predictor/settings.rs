@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Calibration, LinearDynamicsSettings, PredictorError, Propagation};
-use crate::{chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings};
+use crate::{InvalidSetting, chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings, nested};
 
 /// The prior mean of the GP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -68,11 +68,12 @@ impl Default for PredictorSettings {
     }
 }
 
-fn invalid(field: &'static str, reason: impl Into<String>) -> PredictorError {
-    PredictorError::InvalidSettings {
-        field,
-        reason: reason.into(),
-    }
+fn invalid(
+    field: &str,
+    value: impl std::fmt::Display,
+    reason: impl Into<String>,
+) -> PredictorError {
+    InvalidSetting::new(field, value, reason).into()
 }
 
 impl PredictorSettings {
@@ -82,36 +83,33 @@ impl PredictorSettings {
     /// [`PredictorError`] naming the first bad field.
     pub fn validate(&self) -> Result<(), PredictorError> {
         if self.horizon == 0 {
-            return Err(invalid("horizon", "must be at least 1 step"));
+            return Err(invalid("horizon", self.horizon, "must be at least 1 step"));
         }
         if !(self.dt.is_finite() && self.dt > 0.0) {
-            return Err(invalid(
-                "dt",
-                format!("must be finite and > 0, got {}", self.dt),
-            ));
+            return Err(invalid("dt", self.dt, "must be finite and > 0"));
         }
         if self.window < 2 {
             return Err(invalid(
                 "window",
-                format!("must keep at least 2 displacements, got {}", self.window),
+                self.window,
+                "must keep at least 2 displacements",
             ));
         }
         if self.mean != MeanFunction::Constant {
             if self.gru_min_points < 3 {
                 return Err(invalid(
                     "gru_min_points",
-                    format!(
-                        "the learned mean needs at least 3 displacements, got {}",
-                        self.gru_min_points
-                    ),
+                    self.gru_min_points,
+                    "the learned mean needs at least 3 displacements",
                 ));
             }
             if self.gru_min_points > self.window {
                 return Err(invalid(
                     "gru_min_points",
+                    self.gru_min_points,
                     format!(
-                        "{} exceeds the window of {} displacements, so the learned mean would never run",
-                        self.gru_min_points, self.window
+                        "exceeds the window of {} displacements, so the learned mean would never run",
+                        self.window
                     ),
                 ));
             }
@@ -121,13 +119,20 @@ impl PredictorSettings {
         {
             return Err(invalid(
                 "calibration.window",
-                format!("must keep at least 5 misses, got {window}"),
+                window,
+                "must keep at least 5 misses",
             ));
         }
         self.confidence.validate()?;
-        self.gp.validate()?;
-        self.gru.validate()?;
-        self.linear_dynamics.validate()?;
+        self.gp
+            .validate()
+            .map_err(nested("gp", PredictorError::InvalidSetting))?;
+        self.gru
+            .validate()
+            .map_err(nested("gru", PredictorError::InvalidSetting))?;
+        self.linear_dynamics
+            .validate()
+            .map_err(nested("linear_dynamics", PredictorError::InvalidSetting))?;
         Ok(())
     }
 }

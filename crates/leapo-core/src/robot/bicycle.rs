@@ -2,6 +2,7 @@ use nalgebra::{Matrix3, Matrix4, Matrix4x2, Vector4};
 use serde::{Deserialize, Serialize};
 
 use super::{RobotError, RobotInput, RobotState};
+use crate::InvalidSetting;
 
 /// Kinematic bicycle (paper (20)): ẋ = v cos θ, ẏ = v sin θ, θ̇ = v tan(β)/ℓ, v̇ = e, with bounds
 /// |β| <= β_max, e ∈ [e_min, e_max], v ∈ [v_min, v_max].
@@ -39,19 +40,15 @@ impl Default for BicycleModel {
     }
 }
 
-fn bad(field: &'static str, value: f64, reason: &'static str) -> RobotError {
-    RobotError::InvalidParameter {
-        field,
-        value,
-        reason,
-    }
+fn bad(field: &str, value: f64, reason: &str) -> RobotError {
+    InvalidSetting::new(field, value, reason).into()
 }
 
 impl BicycleModel {
     /// Checks the parameters.
     ///
     /// # Errors
-    /// [`RobotError::InvalidParameter`] naming the first bad field.
+    /// [`RobotError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self) -> Result<(), RobotError> {
         if !(self.wheelbase.is_finite() && self.wheelbase > 0.0) {
             return Err(bad("wheelbase", self.wheelbase, "must be finite and > 0"));

@@ -2,6 +2,7 @@ use nalgebra::{Matrix4x2, Rotation2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
 use super::{RobotError, RobotState};
+use crate::InvalidSetting;
 
 /// The robot's footprint, the polytope P = {z : A z <= b} of (2) in the body frame with
 /// A = [1 0; −1 0; 0 1; 0 −1] and b = (half_length, half_length, half_width, half_width),
@@ -30,18 +31,14 @@ impl RobotShape {
     /// Checks the parameters.
     ///
     /// # Errors
-    /// [`RobotError::InvalidParameter`] naming the first bad field.
+    /// [`RobotError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self) -> Result<(), RobotError> {
         for (field, value) in [
             ("half_length", self.half_length),
             ("half_width", self.half_width),
         ] {
             if !(value.is_finite() && value > 0.0) {
-                return Err(RobotError::InvalidParameter {
-                    field,
-                    value,
-                    reason: "must be finite and > 0",
-                });
+                return Err(InvalidSetting::new(field, value, "must be finite and > 0").into());
             }
         }
         Ok(())

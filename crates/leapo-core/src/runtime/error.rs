@@ -6,14 +6,10 @@ use thiserror::Error;
 /// as before it.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RuntimeError {
-    /// A setting is out of its valid range, or two settings disagree.
-    #[error("invalid navigator setting `{field}`: {reason}")]
-    InvalidSettings {
-        /// Path of the offending field, e.g. `forget_after` or `planner.horizon`.
-        field: String,
-        /// Why it is invalid.
-        reason: String,
-    },
+    /// A setting is out of its valid range, or two settings disagree, by its path from
+    /// [`NavigatorSettings`](super::NavigatorSettings) (`forget_after`, `predictor.horizon`).
+    #[error("navigator: {0}")]
+    InvalidSetting(#[from] crate::InvalidSetting),
     /// `now` is NaN or infinite.
     #[error("time `now` is not finite: {now}")]
     NonFiniteTime {
@@ -78,3 +74,5 @@ pub enum RuntimeError {
         got: usize,
     },
 }
+
+crate::invalid_setting::maybe_invalid_setting!(RuntimeError);

@@ -10,6 +10,7 @@ use super::{
 use crate::{
     Error,
     chance::InflatedObstacle,
+    nested,
     planner::{Planner, PlannerError},
     predictor::{ObstaclePredictor, Prediction, Predictor, PredictorError},
     robot::RobotState,
@@ -93,8 +94,15 @@ impl Navigator {
     /// A navigator whose tracks use LEAP-O's predictor with `settings.predictor`.
     ///
     /// # Errors
-    /// [`Error`] naming the first invalid setting (runtime, predictor or planner).
+    /// [`Error`] naming the first invalid setting (runtime, predictor or planner); an invalid
+    /// setting is a [`RuntimeError::InvalidSetting`] with its full path (`predictor.gp.max_iterations`).
     pub fn new(settings: NavigatorSettings) -> Result<Self, Error> {
+        settings
+            .predictor
+            .validate()
+            .map_err(nested("predictor", |s| {
+                Error::from(RuntimeError::InvalidSetting(s))
+            }))?;
         let prototype = ObstaclePredictor::new(settings.predictor.clone())?;
         Self::with_predictors(
             settings,
@@ -110,12 +118,16 @@ impl<P: ?Sized + Predictor> Navigator<P> {
     /// the planner's.
     ///
     /// # Errors
-    /// [`Error`] naming the first invalid setting (runtime or planner).
+    /// [`Error`] naming the first invalid setting (runtime or planner), as
+    /// [`RuntimeError::InvalidSetting`] with its full path (`planner.scp.trust_min`).
     pub fn with_predictors(
         settings: NavigatorSettings,
         make_predictor: PredictorFactory<P>,
     ) -> Result<Self, Error> {
         settings.validate()?;
+        settings.planner.validate().map_err(nested("planner", |s| {
+            Error::from(RuntimeError::InvalidSetting(s))
+        }))?;
         let planner = Planner::new(settings.planner)?;
         Ok(Self {
             recovery: Recovery::new(settings.recovery_settings),

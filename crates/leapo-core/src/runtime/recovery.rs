@@ -19,6 +19,7 @@ use serde::{Deserialize, Serialize};
 
 use super::RuntimeError;
 use crate::{
+    InvalidSetting,
     chance::InflatedObstacle,
     planner::{Plan, PlannerConfig, box_clearance},
     robot::{RobotInput, RobotState},
@@ -48,13 +49,12 @@ impl RecoverySettings {
     /// Checks every field.
     ///
     /// # Errors
-    /// [`RuntimeError::InvalidSettings`] for a clearance cap that is not finite.
+    /// [`RuntimeError::InvalidSetting`] for a clearance cap that is not finite.
     pub fn validate(&self) -> Result<(), RuntimeError> {
         if !self.clearance_cap.is_finite() {
-            return Err(RuntimeError::InvalidSettings {
-                field: "recovery_settings.clearance_cap".into(),
-                reason: format!("must be finite, got {}", self.clearance_cap),
-            });
+            return Err(
+                InvalidSetting::new("clearance_cap", self.clearance_cap, "must be finite").into(),
+            );
         }
         Ok(())
     }

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{RecoverySettings, RuntimeError};
-use crate::{planner::PlannerConfig, predictor::PredictorSettings};
+use crate::{InvalidSetting, nested, planner::PlannerConfig, predictor::PredictorSettings};
 
 /// Settings of [`Navigator`](super::Navigator): the predictor of every track, the planner, and
 /// the runtime's own policies. The defaults are LEAP-O's (H = 8, τ = 0.1 s, GP with GRU mean),
@@ -42,52 +42,49 @@ impl Default for NavigatorSettings {
     }
 }
 
-fn invalid(field: &str, reason: String) -> RuntimeError {
-    RuntimeError::InvalidSettings {
-        field: field.into(),
-        reason,
-    }
-}
-
 impl NavigatorSettings {
     /// Checks the runtime's own fields and that predictor and planner agree on H and τ (the
     /// predictor's and planner's own fields are checked when they are built).
     ///
     /// # Errors
-    /// [`RuntimeError::InvalidSettings`] naming the first bad field.
+    /// [`RuntimeError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self) -> Result<(), RuntimeError> {
         if self.predictor.horizon != self.planner.horizon {
-            return Err(invalid(
+            return Err(InvalidSetting::new(
                 "predictor.horizon",
-                format!(
-                    "{} differs from planner.horizon = {}",
-                    self.predictor.horizon, self.planner.horizon
-                ),
-            ));
+                self.predictor.horizon,
+                format!("differs from planner.horizon = {}", self.planner.horizon),
+            )
+            .into());
         }
         // τ must be the same number: predictions are made for the planner's step times.
         if self.predictor.dt != self.planner.dt {
-            return Err(invalid(
+            return Err(InvalidSetting::new(
                 "predictor.dt",
-                format!(
-                    "{} differs from planner.dt = {}",
-                    self.predictor.dt, self.planner.dt
-                ),
-            ));
+                self.predictor.dt,
+                format!("differs from planner.dt = {}", self.planner.dt),
+            )
+            .into());
         }
         if !(self.forget_after.is_finite() && self.forget_after > 0.0) {
-            return Err(invalid(
+            return Err(InvalidSetting::new(
                 "forget_after",
-                format!("must be finite and > 0, got {}", self.forget_after),
-            ));
+                self.forget_after,
+                "must be finite and > 0",
+            )
+            .into());
         }
         if !(self.fallback_spread.is_finite() && self.fallback_spread >= 0.0) {
-            return Err(invalid(
+            return Err(InvalidSetting::new(
                 "fallback_spread",
-                format!("must be finite and >= 0, got {}", self.fallback_spread),
-            ));
+                self.fallback_spread,
+                "must be finite and >= 0",
+            )
+            .into());
         }
-        self.recovery_settings.validate()
+        self.recovery_settings
+            .validate()
+            .map_err(nested("recovery_settings", RuntimeError::InvalidSetting))
     }
 
     /// The settings with horizon `horizon` and step `dt` for both predictor and planner.

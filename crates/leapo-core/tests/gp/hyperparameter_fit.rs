@@ -115,7 +115,7 @@ fn invalid_settings_name_the_field() {
     let mut s = GpSettings::default();
     s.bounds.lower.length_scale = 200.0;
     let err = GpFitter::new(s).unwrap_err().to_string();
-    assert!(err.contains("bounds.length_scale"), "{err}");
+    assert!(err.contains("bounds.lower.length_scale"), "{err}");
     let mut s = GpSettings::default();
     s.initial.noise_variance = -1.0;
     let err = GpFitter::new(s).unwrap_err().to_string();

@@ -7,8 +7,8 @@ use super::hyperparameter_fit::noisy_signal;
 
 fn field_of(err: GpError) -> String {
     match err {
-        GpError::InvalidSettings { field, .. } => field,
-        other => panic!("expected InvalidSettings, got {other:?}"),
+        GpError::InvalidSetting(s) => s.field,
+        other => panic!("expected InvalidSetting, got {other:?}"),
     }
 }
 

@@ -117,7 +117,7 @@ fn inverted_and_nan_bounds_are_refused_naming_the_field() {
     s.bounds.lower.length_scale = 50.0;
     s.bounds.upper.length_scale = 5.0;
     let err = GpFitter::new(s).unwrap_err().to_string();
-    assert!(err.contains("bounds.length_scale"), "{err}");
+    assert!(err.contains("bounds.lower.length_scale"), "{err}");
     let mut s = GpSettings::default();
     s.bounds.upper.noise_variance = f64::NAN;
     let err = GpFitter::new(s).unwrap_err().to_string();

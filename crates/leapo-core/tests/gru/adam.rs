@@ -70,17 +70,11 @@ fn reset_forgets_the_moments() {
 fn rejects_bad_settings_and_lengths() {
     assert!(matches!(
         Adam::new(1, 0.0, 1.0),
-        Err(GruError::InvalidSettings {
-            field: "learning_rate",
-            ..
-        })
+        Err(GruError::InvalidSetting(s)) if s.field == "learning_rate" && s.value == "0"
     ));
     assert!(matches!(
         Adam::new(1, 0.1, f64::NAN),
-        Err(GruError::InvalidSettings {
-            field: "gradient_clip",
-            ..
-        })
+        Err(GruError::InvalidSetting(s)) if s.field == "gradient_clip" && s.value == "NaN"
     ));
     let mut adam = Adam::new(2, 0.1, 1.0).expect("valid settings");
     assert!(matches!(

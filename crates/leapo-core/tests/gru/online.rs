@@ -240,7 +240,7 @@ fn divergence_is_recovered_and_never_yields_nan() {
 #[test]
 fn settings_validation_names_the_field() {
     let field_of = |s: GruSettings| match s.validate() {
-        Err(GruError::InvalidSettings { field, .. }) => field,
+        Err(GruError::InvalidSetting(s)) => s.field,
         other => panic!("expected invalid settings, got {other:?}"),
     };
     let d = GruSettings::default;
@@ -291,12 +291,14 @@ fn settings_validation_names_the_field() {
     );
     assert!(OnlineGru::new(GruSettings { hidden: 0, ..d() }).is_err());
     assert!(GruNetwork::new(0, 4, false, 0).is_err());
-    let message = GruError::InvalidSettings {
-        field: "hidden",
-        reason: "must be between 1 and MAX_WIDTH",
-    }
-    .to_string();
-    assert!(message.contains("hidden"));
+    let message = GruSettings { hidden: 0, ..d() }
+        .validate()
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        message,
+        "GRU: invalid setting `hidden` = 0: must be between 1 and MAX_WIDTH"
+    );
 }
 
 /// The predictor's path (one pass, the trainer's own buffers, reused) gives exactly what the

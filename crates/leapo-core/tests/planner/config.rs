@@ -1,13 +1,12 @@
 use leapo_core::{
     planner::{Planner, PlannerConfig, PlannerError, RiskCost},
-    robot::{RobotError, RobotState},
+    robot::RobotState,
 };
 use nalgebra::Vector2;
 
-fn field_of(cfg: PlannerConfig) -> Option<&'static str> {
+fn field_of(cfg: PlannerConfig) -> Option<String> {
     match Planner::new(cfg) {
-        Err(PlannerError::InvalidConfig { field, .. }) => Some(field),
-        Err(PlannerError::Robot(RobotError::InvalidParameter { field, .. })) => Some(field),
+        Err(PlannerError::InvalidSetting(s)) => Some(s.field),
         _ => None,
     }
 }
@@ -21,27 +20,30 @@ fn defaults_validate() {
 #[test]
 fn validate_names_the_bad_field() {
     let d = PlannerConfig::default();
-    assert_eq!(field_of(PlannerConfig { horizon: 0, ..d }), Some("horizon"));
-    assert_eq!(field_of(PlannerConfig { dt: -0.1, ..d }), Some("dt"));
+    assert_eq!(
+        field_of(PlannerConfig { horizon: 0, ..d }),
+        Some("horizon".into())
+    );
+    assert_eq!(field_of(PlannerConfig { dt: -0.1, ..d }), Some("dt".into()));
     assert_eq!(
         field_of(PlannerConfig {
             tracking_weight: [1.0, f64::NAN],
             ..d
         }),
-        Some("tracking_weight")
+        Some("tracking_weight".into())
     );
     let mut c = d;
     c.scp.trust_min = 0.0;
-    assert_eq!(field_of(c), Some("scp.trust_min"));
+    assert_eq!(field_of(c), Some("scp.trust_min".into()));
     let mut c = d;
     c.scp.max_total_iterations = 0;
-    assert_eq!(field_of(c), Some("scp.max_total_iterations"));
+    assert_eq!(field_of(c), Some("scp.max_total_iterations".into()));
     let mut c = d;
     c.scp.trust_init = 100.0;
-    assert_eq!(field_of(c), Some("scp.trust_init"));
+    assert_eq!(field_of(c), Some("scp.trust_init".into()));
     let mut c = d;
     c.model.wheelbase = 0.0;
-    assert_eq!(field_of(c), Some("wheelbase"));
+    assert_eq!(field_of(c), Some("model.wheelbase".into()));
     let c = PlannerConfig {
         risk: RiskCost::Linear {
             weight: 10.0,
@@ -50,7 +52,7 @@ fn validate_names_the_bad_field() {
         },
         ..d
     };
-    assert_eq!(field_of(c), Some("risk.alpha_max"));
+    assert_eq!(field_of(c), Some("risk.alpha_max".into()));
 }
 
 #[test]

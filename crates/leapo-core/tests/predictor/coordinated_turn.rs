@@ -75,8 +75,11 @@ fn boxes_grow_along_the_horizon_and_bad_input_is_rejected() {
         ..CoordinatedTurnSettings::default()
     };
     match CoordinatedTurnPredictor::new(bad) {
-        Err(PredictorError::InvalidSettings { field, .. }) => {
-            assert_eq!(field, "velocity_diffusion");
+        Err(PredictorError::InvalidSetting(s)) => {
+            assert_eq!(
+                (s.field.as_str(), s.value.as_str()),
+                ("velocity_diffusion", "-1")
+            );
         }
         other => panic!("{other:?}"),
     }

@@ -82,25 +82,25 @@ fn bad_settings_and_input_are_typed_errors() {
                 order: 0,
                 ..LinearDynamicsSettings::default()
             },
-            "linear_dynamics.order",
+            "order",
         ),
         (
             LinearDynamicsSettings {
                 ridge: 0.0,
                 ..LinearDynamicsSettings::default()
             },
-            "linear_dynamics.ridge",
+            "ridge",
         ),
         (
             LinearDynamicsSettings {
                 min_speed: f64::NAN,
                 ..LinearDynamicsSettings::default()
             },
-            "linear_dynamics.min_speed",
+            "min_speed",
         ),
     ] {
         match LinearDynamics::new(settings) {
-            Err(PredictorError::InvalidSettings { field: f, .. }) => assert_eq!(f, field),
+            Err(PredictorError::InvalidSetting(s)) => assert_eq!(s.field, field),
             other => panic!("{field}: {other:?}"),
         }
     }

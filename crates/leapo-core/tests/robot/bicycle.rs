@@ -132,14 +132,11 @@ fn default_is_paper_robot_and_validate_names_field() {
     };
     assert!(matches!(
         bad.validate(),
-        Err(RobotError::InvalidParameter {
-            field: "steer_max",
-            ..
-        })
+        Err(RobotError::InvalidSetting(s)) if s.field == "steer_max"
     ));
     let bad = BicycleModel { v_max: -20.0, ..m };
     assert!(matches!(
         bad.validate(),
-        Err(RobotError::InvalidParameter { field: "v_max", .. })
+        Err(RobotError::InvalidSetting(s)) if s.field == "v_max"
     ));
 }

@@ -5,7 +5,7 @@ use leapo_core::{
 
 fn rejected(settings: NavigatorSettings) -> String {
     match Navigator::new(settings) {
-        Err(Error::Runtime(RuntimeError::InvalidSettings { field, .. })) => field,
+        Err(Error::Runtime(RuntimeError::InvalidSetting(s))) => s.field,
         other => panic!("expected an invalid setting, got {other:?}"),
     }
 }
@@ -45,11 +45,11 @@ fn horizon_and_step_must_agree_and_forget_after_be_positive() {
 }
 
 #[test]
-fn an_invalid_predictor_or_planner_setting_is_the_module_s_error() {
+fn an_invalid_predictor_or_planner_setting_is_named_by_its_full_path() {
     let mut s = NavigatorSettings::default();
     s.predictor.window = 1;
-    assert!(matches!(Navigator::new(s), Err(Error::Predictor(_))));
+    assert_eq!(rejected(s), "predictor.window");
     let mut s = NavigatorSettings::default();
     s.planner.scp.trust_min = -1.0;
-    assert!(matches!(Navigator::new(s), Err(Error::Planner(_))));
+    assert_eq!(rejected(s), "planner.scp.trust_min");
 }

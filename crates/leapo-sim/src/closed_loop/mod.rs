@@ -12,6 +12,7 @@ mod metrics;
 mod record;
 
 use leapo_core::{
+    InvalidSetting,
     chance::ConfidenceSchedule,
     planner::PlannerConfig,
     predictor::{Calibration, PredictorError, Propagation},
@@ -165,10 +166,14 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
         settings,
         Box::new(move |id| {
             let spec = usize::try_from(id).ok().and_then(|j| specs.get(j));
-            predictors.build_sim(Some(spec.ok_or(PredictorError::InvalidSettings {
-                field: "id",
-                reason: format!("the scenario has no obstacle {id}"),
-            })?))
+            let spec = spec.ok_or_else(|| {
+                PredictorError::from(InvalidSetting::new(
+                    "id",
+                    id,
+                    "the scenario has no obstacle of this index",
+                ))
+            })?;
+            predictors.build_sim(Some(spec))
         }),
     )?;
     let truth = obstacle_trajectories(scenario, config.seed, scenario.steps);
