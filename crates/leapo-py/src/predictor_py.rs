@@ -42,19 +42,6 @@ pub(crate) fn propagation_of(py: Python<'_>, name: &str) -> PyResult<Propagation
     by_name(py, "propagation", name)
 }
 
-/// `calibration=`: "miss_floor" (the default floor of the variance by recent misses) or
-/// "model" (the model variance alone).
-pub(crate) fn calibration_of(py: Python<'_>, name: &str) -> PyResult<Calibration> {
-    match name {
-        "miss_floor" => Ok(Calibration::default()),
-        "model" => Ok(Calibration::Model),
-        other => Err(invalid_input(
-            py,
-            format!("calibration must be 'miss_floor' or 'model', got {other:?}"),
-        )),
-    }
-}
-
 #[pymethods]
 impl PredictionPy {
     /// Times of the predicted positions, shape (H,).
@@ -129,7 +116,7 @@ impl ObstaclePredictorPy {
         };
         let mean: MeanFunction = by_name(py, "mean", mean)?;
         let propagation = propagation_of(py, propagation)?;
-        let calibration = calibration_of(py, calibration)?;
+        let calibration: Calibration = by_name(py, "calibration", calibration)?;
         let seed = u64::try_from(seed)
             .map_err(|_| invalid_input(py, format!("seed must be >= 0, got {seed}")))?;
         let mut settings = PredictorSettings {

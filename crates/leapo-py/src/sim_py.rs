@@ -193,7 +193,7 @@ pub fn predict_eval<'py>(
         dt: scenario.dt,
         propagation: crate::predictor_py::propagation_of(py, propagation)?,
         confidence: ConfidenceSchedule::Constant(confidence_of(py, confidence)?),
-        calibration: crate::predictor_py::calibration_of(py, calibration)?,
+        calibration: by_name(py, "calibration", calibration)?,
         seed: 0,
     };
     let report = py

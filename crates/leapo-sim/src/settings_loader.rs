@@ -72,15 +72,63 @@ fn load<T: Serialize + DeserializeOwned>(
 /// The value of the enum `T` whose serde name is `name`, hyphens read as underscores (so that
 /// the command line's `head-on` style and the files' `head_on` name the same): how the command
 /// line and the Python bindings map names to enums, so that the accepted names are the Rust
-/// types' own.
+/// types' own. A variant with fields is named alone when each field has a serde default
+/// (`miss_floor` is `MissFloor { window: 25 }`), the same value a settings file gets from
+/// `{ miss_floor = {} }`.
 ///
 /// # Errors
 /// Serde's message, which lists the accepted names (`unknown variant `lstm`, expected one of
-/// `gru`, `gp`, ...`).
+/// `gru`, `gp`, ...`), or names the field a variant needs.
 pub fn enum_from_name<T: DeserializeOwned>(name: &str) -> Result<T, String> {
     let name = name.replace('-', "_");
-    T::deserialize(serde::de::value::StrDeserializer::<serde::de::value::Error>::new(&name))
-        .map_err(|e| e.to_string())
+    let unit_error = match T::deserialize(serde::de::value::StrDeserializer::<
+        serde::de::value::Error,
+    >::new(&name))
+    {
+        Ok(value) => return Ok(value),
+        Err(e) => e.to_string(),
+    };
+    if unit_error.starts_with("unknown variant") {
+        return Err(unit_error);
+    }
+    let with_defaults = serde_json::json!({ name.as_str(): {} });
+    T::deserialize(with_defaults).map_err(|e| format!("`{name}` needs its fields given: {e}"))
+}
+
+/// The serde names of the variants of the enum `T`, as the type declares them (for help
+/// texts); empty for a type that is not an enum.
+pub fn variant_names<T: DeserializeOwned>() -> &'static [&'static str] {
+    let mut names = VariantNames(&[]);
+    // The probe reports the names, then refuses the value, so the result is always an error.
+    let _ = T::deserialize(&mut names);
+    names.0
+}
+
+/// A deserializer that records the variant names an enum asks for and gives no value.
+struct VariantNames(&'static [&'static str]);
+
+impl<'de> serde::Deserializer<'de> for &mut VariantNames {
+    type Error = serde::de::value::Error;
+
+    fn deserialize_any<V: serde::de::Visitor<'de>>(self, _: V) -> Result<V::Value, Self::Error> {
+        Err(serde::de::Error::custom("not an enum"))
+    }
+
+    fn deserialize_enum<V: serde::de::Visitor<'de>>(
+        self,
+        _: &'static str,
+        variants: &'static [&'static str],
+        _: V,
+    ) -> Result<V::Value, Self::Error> {
+        self.0 = variants;
+        Err(serde::de::Error::custom("variant names only"))
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf
+        option unit unit_struct newtype_struct seq tuple tuple_struct map struct identifier
+        ignored_any
+    }
 }
 
 /// As [`settings_over`], with `over` any serde value of a map (a Python dict as JSON, say); a

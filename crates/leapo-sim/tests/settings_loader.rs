@@ -99,3 +99,65 @@ fn a_value_map_merges_and_null_clears() {
     .unwrap_err();
     assert_eq!(e.path, "scp.tol");
 }
+
+/// Names reach enums through serde alone: a variant with fields is named alone when its fields
+/// have serde defaults, and the same value comes from a file's `{ name = {} }`.
+#[test]
+fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
+    use leapo_core::predictor::Calibration;
+    use leapo_sim::{
+        settings_loader::{enum_from_name, settings_from_toml, variant_names},
+        tracks::{SceneCalibration, SceneCombination, SceneDamping},
+    };
+    assert_eq!(enum_from_name("miss_floor"), Ok(Calibration::default()));
+    assert_eq!(enum_from_name("miss-floor"), Ok(Calibration::default()));
+    assert_eq!(enum_from_name("model"), Ok(Calibration::Model));
+    assert_eq!(enum_from_name("with-cv"), Ok(SceneCombination::WITH_CV));
+    assert_eq!(enum_from_name("none"), Ok(SceneCombination::None));
+    assert_eq!(enum_from_name("fitted"), Ok(SceneDamping::FITTED));
+    assert_eq!(enum_from_name("conformal"), Ok(SceneCalibration::CONFORMAL));
+    let e = enum_from_name::<Calibration>("miss_flor").unwrap_err();
+    assert!(e.contains("`model`") && e.contains("`miss_floor`"), "{e}");
+    assert_eq!(variant_names::<Calibration>(), ["model", "miss_floor"]);
+    assert_eq!(variant_names::<SceneCombination>(), ["none", "with_cv"]);
+    assert!(variant_names::<f64>().is_empty());
+    let nav = NavigatorSettings::default();
+    let from_file: NavigatorSettings = settings_from_toml(
+        &NavigatorSettings {
+            predictor: leapo_core::predictor::PredictorSettings {
+                calibration: Calibration::Model,
+                ..nav.predictor.clone()
+            },
+            ..nav.clone()
+        },
+        "[predictor.calibration.miss_floor]\n",
+        "F",
+    )
+    .unwrap();
+    assert_eq!(from_file.predictor.calibration, Calibration::default());
+}
+
+/// The command line takes data-carrying enums by their serde names, and a wrong one is refused
+/// with the names the Rust type accepts.
+#[test]
+fn the_command_line_lists_the_rust_types_names() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["predict-eval", "--calibration", "floor"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("`model`") && err.contains("`miss_floor`"),
+        "{err}"
+    );
+    let help = String::from_utf8(super::run_cli(["eval-tracks", "--help"])).unwrap();
+    for names in [
+        "[possible values: model, miss_floor]",
+        "[possible values: none, with_cv]",
+        "[possible values: none, fitted]",
+        "[possible values: none, conformal]",
+    ] {
+        assert!(help.contains(names), "{names} not in\n{help}");
+    }
+}

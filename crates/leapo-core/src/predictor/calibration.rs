@@ -17,16 +17,23 @@ pub enum Calibration {
     /// ever widens the boxes: a model that has been missing by more than it claimed is not
     /// trusted until its misses shrink.
     MissFloor {
-        /// Misses kept per horizon step.
+        /// Misses kept per horizon step (25 when not given).
+        #[serde(default = "default_miss_window")]
         window: usize,
     },
+}
+
+fn default_miss_window() -> usize {
+    25
 }
 
 impl Default for Calibration {
     /// `MissFloor { window: 25 }`: the model variance alone under-covers, most of all soon after
     /// a detection and when the GRU takes over (README, coverage table).
     fn default() -> Self {
-        Self::MissFloor { window: 25 }
+        Self::MissFloor {
+            window: default_miss_window(),
+        }
     }
 }
 

@@ -1,46 +1,27 @@
-//! Arguments shared by several subcommands, and reading a value by its Rust type's name.
+//! Arguments shared by several subcommands, and reading a value by its Rust type's serde name.
 
-use std::path::Path;
+use std::{ffi::OsStr, marker::PhantomData, path::Path};
 
-use clap::ValueEnum;
-use leapo_core::{planner::PlannerConfig, predictor::Calibration};
+use clap::{
+    builder::{BoolishValueParser, PossibleValue, TypedValueParser},
+    error::ErrorKind,
+};
+use leapo_core::planner::PlannerConfig;
 use leapo_sim::{
     PredictorKind, SimError,
     closed_loop::{LoopConfig, PlannerPreset},
-    settings_loader::{enum_from_name, settings_file},
+    settings_loader::{enum_from_name, settings_file, variant_names},
 };
-
-#[derive(Clone, Copy, ValueEnum)]
-pub enum CalibrationArg {
-    /// Boxes from the model variance alone (Prop. 5.1).
-    Model,
-    /// Variance floored by the predictor's own recent misses (the default).
-    MissFloor,
-}
-
-pub fn calibration(c: CalibrationArg) -> Calibration {
-    match c {
-        CalibrationArg::Model => Calibration::Model,
-        CalibrationArg::MissFloor => Calibration::default(),
-    }
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-pub enum RecoveryArg {
-    /// The loop's recovery mode (the default).
-    On,
-    /// Apply the planner's first input whatever its status.
-    Off,
-}
+use serde::de::DeserializeOwned;
 
 /// Options shared by `run` and `batch`.
 #[derive(clap::Args)]
 pub struct LoopArgs {
     /// The predictor of every obstacle.
-    #[arg(long, value_parser = by_name::<PredictorKind>, default_value = "lds")]
+    #[arg(long, value_parser = ByName::<PredictorKind>::new(), default_value = "lds")]
     predictor: PredictorKind,
     /// Planner preset: `default` (measured best) or `reference` (the paper code's NLP).
-    #[arg(long, value_parser = by_name::<PlannerPreset>, default_value = "default")]
+    #[arg(long, value_parser = ByName::<PlannerPreset>::new(), default_value = "default")]
     planner: PlannerPreset,
     /// A TOML file of planner settings (fields of `PlannerConfig`; missing ones default), used
     /// instead of the preset.
@@ -49,9 +30,10 @@ pub struct LoopArgs {
     /// Horizon H in steps.
     #[arg(long, default_value_t = 8)]
     horizon: usize,
-    /// Recovery mode when the plan is not safe by the method's guarantee.
-    #[arg(long, value_enum, default_value = "on")]
-    recovery: RecoveryArg,
+    /// Recovery mode when the plan is not safe by the method's guarantee: `on`, or `off` to
+    /// apply the planner's first input whatever its status.
+    #[arg(long, value_name = "on|off", action = clap::ArgAction::Set, hide_possible_values = true, value_parser = BoolishValueParser::new(), default_value = "on")]
+    recovery: bool,
     /// The planner's real-time budget per period, ms. Default: none, so that the outcome of a
     /// run does not depend on the machine's load (a robot would use the planner's 50 ms).
     #[arg(long, value_name = "MS")]
@@ -67,9 +49,7 @@ impl LoopArgs {
             config.planner = settings_file(&PlannerConfig::default(), Path::new(path))?;
             config.planner_name = path.clone();
         }
-        if let RecoveryArg::Off = self.recovery {
-            config.recovery = false;
-        }
+        config.recovery &= self.recovery;
         if let Some(ms) = self.time_budget_ms {
             config.planner.scp.time_budget_ms = ms;
         }
@@ -77,7 +57,40 @@ impl LoopArgs {
     }
 }
 
-/// A command-line value by the serde name of its Rust type (`enum_from_name`).
-pub fn by_name<T: serde::de::DeserializeOwned>(name: &str) -> Result<T, String> {
-    enum_from_name(name)
+/// Parses a command-line value by the serde name of its Rust type ([`enum_from_name`]); the
+/// help lists the type's own variant names ([`variant_names`]).
+#[derive(Clone)]
+pub struct ByName<T>(PhantomData<fn() -> T>);
+
+impl<T> ByName<T> {
+    pub fn new() -> Self {
+        Self(PhantomData)
+    }
+}
+
+impl<T: DeserializeOwned + Clone + Send + Sync + 'static> TypedValueParser for ByName<T> {
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &OsStr,
+    ) -> Result<T, clap::Error> {
+        let name = value.to_string_lossy();
+        enum_from_name(&name).map_err(|reason| {
+            let arg = arg.map_or_else(|| "...".to_string(), ToString::to_string);
+            clap::Error::raw(
+                ErrorKind::InvalidValue,
+                format!("invalid value '{name}' for '{arg}': {reason}\n"),
+            )
+            .with_cmd(cmd)
+        })
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        let names = variant_names::<T>();
+        (!names.is_empty())
+            .then(|| Box::new(names.iter().map(PossibleValue::new)) as Box<dyn Iterator<Item = _>>)
+    }
 }

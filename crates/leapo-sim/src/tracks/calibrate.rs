@@ -33,20 +33,31 @@ pub enum SceneCalibration {
     None,
     /// Rolling split-conformal factor per horizon step over the scene's realised predictions.
     Conformal {
-        /// Latest scores kept per step.
+        /// Latest scores kept per step (500 when not given).
+        #[serde(default = "default_window")]
         window: usize,
-        /// Scores needed before a step is calibrated.
+        /// Scores needed before a step is calibrated (50 when not given).
+        #[serde(default = "default_min_scores")]
         min_scores: usize,
     },
+}
+
+const fn default_window() -> usize {
+    500
+}
+
+const fn default_min_scores() -> usize {
+    50
 }
 
 impl SceneCalibration {
     /// `Conformal { window: 500, min_scores: 50 }`. With 20, the first scores of a scene (from
     /// its first few pedestrians only) set factors that shrank the next ones' boxes to a few
-    /// centimetres (hotel: NLL 5.2 against −0.1 with 50).
+    /// centimetres (hotel: NLL 5.2 against −0.1 with 50). What the bare name `conformal`
+    /// means.
     pub const CONFORMAL: Self = Self::Conformal {
-        window: 500,
-        min_scores: 50,
+        window: default_window(),
+        min_scores: default_min_scores(),
     };
 
     /// Its name in reports.

@@ -32,14 +32,22 @@ pub enum SceneCombination {
     /// Per horizon step, the weight with constant velocity's mean that the scene's realised
     /// predictions favour.
     WithCv {
-        /// Realisations of a step before its weight is chosen (½ until then).
+        /// Realisations of a step before its weight is chosen (½ until then; 50 when not
+        /// given).
+        #[serde(default = "default_min_realised")]
         min_realised: usize,
     },
 }
 
+const fn default_min_realised() -> usize {
+    50
+}
+
 impl SceneCombination {
-    /// `WithCv { min_realised: 50 }`.
-    pub const WITH_CV: Self = Self::WithCv { min_realised: 50 };
+    /// `WithCv { min_realised: 50 }`, what the bare name `with_cv` means.
+    pub const WITH_CV: Self = Self::WithCv {
+        min_realised: default_min_realised(),
+    };
 
     /// Its name in reports.
     pub fn name(&self) -> &'static str {

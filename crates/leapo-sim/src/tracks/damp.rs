@@ -30,14 +30,22 @@ pub enum SceneDamping {
     None,
     /// Per horizon step, the factor that the scene's realised predictions favour.
     Fitted {
-        /// Realisations of a step before its factor is chosen (1 until then).
+        /// Realisations of a step before its factor is chosen (1 until then; 50 when not
+        /// given).
+        #[serde(default = "default_min_realised")]
         min_realised: usize,
     },
 }
 
+const fn default_min_realised() -> usize {
+    50
+}
+
 impl SceneDamping {
-    /// `Fitted { min_realised: 50 }`.
-    pub const FITTED: Self = Self::Fitted { min_realised: 50 };
+    /// `Fitted { min_realised: 50 }`, what the bare name `fitted` means.
+    pub const FITTED: Self = Self::Fitted {
+        min_realised: default_min_realised(),
+    };
 
     /// Its name in reports.
     pub fn name(&self) -> &'static str {

@@ -2,8 +2,7 @@
 
 use std::path::PathBuf;
 
-use clap::ValueEnum;
-use leapo_core::predictor::Propagation;
+use leapo_core::predictor::{Calibration, Propagation};
 use leapo_sim::{
     PredictorKind, SimError,
     tracks::{
@@ -12,35 +11,7 @@ use leapo_sim::{
     },
 };
 
-use crate::cli::args::{CalibrationArg, by_name, calibration};
-
-#[derive(Clone, Copy, ValueEnum)]
-enum SceneCalibrationArg {
-    /// The predictor's own boxes.
-    None,
-    /// Rolling split-conformal factor per step over the scene's realised predictions
-    /// (window 500, from 50 scores on).
-    Conformal,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum SceneCombinationArg {
-    /// The predictor's own mean.
-    None,
-    /// The predictor's mean and constant velocity's, weighted per step by the weight (of 0,
-    /// 0.05, ..., 1) with the least distance error over the scene's realised predictions
-    /// (½ until 50 per step).
-    WithCv,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum SceneDampingArg {
-    /// The displacements as predicted.
-    None,
-    /// The predicted displacement scaled per step by the factor (of 0.60, 0.61, ..., 1.10) with
-    /// the least distance error over the scene's realised predictions (1 until 50 per step).
-    Fitted,
-}
+use crate::cli::args::ByName;
 
 #[derive(clap::Args)]
 pub struct EvalTracksArgs {
@@ -58,23 +29,23 @@ pub struct EvalTracksArgs {
     pred: usize,
     /// The predictor (constant velocity is always evaluated beside it). Default: the
     /// recommended pedestrian predictor's (`gp`, see `TracksConfig::recommended`).
-    #[arg(long, value_parser = by_name::<PredictorKind>)]
+    #[arg(long, value_parser = ByName::<PredictorKind>::new())]
     predictor: Option<PredictorKind>,
     /// strict: a fresh predictor sees only the last `obs` points; online: one predictor
     /// per track sees all of its past.
-    #[arg(long, value_parser = by_name::<Protocol>, default_value = "strict")]
+    #[arg(long, value_parser = ByName::<Protocol>::new(), default_value = "strict")]
     protocol: Protocol,
     /// Confidence γ of the boxes, in (0, 1).
     #[arg(long, default_value_t = 0.95)]
     confidence: f64,
     /// Settings the predictors start from.
-    #[arg(long, value_parser = by_name::<Preset>, default_value = "pedestrian")]
+    #[arg(long, value_parser = ByName::<Preset>::new(), default_value = "pedestrian")]
     preset: Preset,
-    /// Overrides the preset's box calibration (GP-based predictors).
-    #[arg(long, value_enum)]
-    calibration: Option<CalibrationArg>,
+    /// Overrides the preset's box calibration (GP-based predictors): `model` or `miss_floor`.
+    #[arg(long, value_parser = ByName::<Calibration>::new())]
+    calibration: Option<Calibration>,
     /// Overrides the preset's variance propagation (GP-based predictors).
-    #[arg(long, value_parser = by_name::<Propagation>)]
+    #[arg(long, value_parser = ByName::<Propagation>::new())]
     propagation: Option<Propagation>,
     /// A TOML file of overrides over the preset: tables `[predictor]` (PredictorSettings
     /// fields, e.g. `gru_min_points = 5`, `[predictor.gp.initial]`) and `[cv]`.
@@ -83,20 +54,28 @@ pub struct EvalTracksArgs {
     /// Scene-level combination of the predictor's mean with constant velocity's, weighted
     /// by the realised predictions of every pedestrian so far (causal; before the scene
     /// calibration).
+    /// `with_cv`: weighted per step by the weight (of 0, 0.05, ..., 1) with the least distance
+    /// error over the scene's realised predictions (½ until 50 per step); `none`: the
+    /// predictor's own mean.
     /// Default: the recommended pedestrian predictor's.
-    #[arg(long, value_enum)]
-    scene_combination: Option<SceneCombinationArg>,
+    #[arg(long, value_parser = ByName::<SceneCombination>::new())]
+    scene_combination: Option<SceneCombination>,
     /// Scene-level damping of the predictor's displacements from the last observed
     /// position, fitted to the realised predictions of every pedestrian so far (causal;
     /// after the combination, before the scene calibration).
+    /// `fitted`: the predicted displacement scaled per step by the factor (of 0.60, 0.61, ...,
+    /// 1.10) with the least distance error over the scene's realised predictions (1 until 50
+    /// per step); `none`: as predicted.
     /// Default: the recommended pedestrian predictor's.
-    #[arg(long, value_enum)]
-    scene_damping: Option<SceneDampingArg>,
+    #[arg(long, value_parser = ByName::<SceneDamping>::new())]
+    scene_damping: Option<SceneDamping>,
     /// Scene-level calibration of both predictors' boxes from the realised predictions of
     /// every pedestrian so far (causal).
+    /// `conformal`: a rolling split-conformal factor per step (window 500, from 50 scores on);
+    /// `none`: the predictor's own boxes.
     /// Default: the recommended pedestrian predictor's.
-    #[arg(long, value_enum)]
-    scene_calibration: Option<SceneCalibrationArg>,
+    #[arg(long, value_parser = ByName::<SceneCalibration>::new())]
+    scene_calibration: Option<SceneCalibration>,
     /// Seed of the GRU's initial weights.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -122,41 +101,29 @@ pub fn execute(args: EvalTracksArgs) -> Result<(), SimError> {
     };
     // Without flags, the recommended pedestrian predictor; each flag overrides one part.
     let recommended = TracksConfig::recommended();
-    let config =
-        TracksConfig {
-            dt: args.dt,
-            obs: args.obs,
-            pred: args.pred,
-            kind: args.predictor.unwrap_or(recommended.kind),
-            protocol: args.protocol,
-            confidence: args.confidence,
-            preset: args.preset,
-            calibration: args.calibration.map(calibration),
-            propagation: args.propagation,
-            seed: args.seed,
-            threads: args
-                .threads
-                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
-            overrides,
-            scene_combination: args
-                .scene_combination
-                .map_or(recommended.scene_combination, |c| match c {
-                    SceneCombinationArg::None => SceneCombination::None,
-                    SceneCombinationArg::WithCv => SceneCombination::WITH_CV,
-                }),
-            scene_damping: args
-                .scene_damping
-                .map_or(recommended.scene_damping, |d| match d {
-                    SceneDampingArg::None => SceneDamping::None,
-                    SceneDampingArg::Fitted => SceneDamping::FITTED,
-                }),
-            scene_calibration: args
-                .scene_calibration
-                .map_or(recommended.scene_calibration, |c| match c {
-                    SceneCalibrationArg::None => SceneCalibration::None,
-                    SceneCalibrationArg::Conformal => SceneCalibration::CONFORMAL,
-                }),
-        };
+    let config = TracksConfig {
+        dt: args.dt,
+        obs: args.obs,
+        pred: args.pred,
+        kind: args.predictor.unwrap_or(recommended.kind),
+        protocol: args.protocol,
+        confidence: args.confidence,
+        preset: args.preset,
+        calibration: args.calibration,
+        propagation: args.propagation,
+        seed: args.seed,
+        threads: args
+            .threads
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+        overrides,
+        scene_combination: args
+            .scene_combination
+            .unwrap_or(recommended.scene_combination),
+        scene_damping: args.scene_damping.unwrap_or(recommended.scene_damping),
+        scene_calibration: args
+            .scene_calibration
+            .unwrap_or(recommended.scene_calibration),
+    };
     let report = eval_tracks(&args.input, &config)?;
     if args.json {
         println!(

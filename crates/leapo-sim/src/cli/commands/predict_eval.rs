@@ -1,15 +1,15 @@
 //! `leapo-sim predict-eval`: prediction accuracy and calibration with the robot on its
 //! reference.
 
-use leapo_core::{chance::ConfidenceSchedule, predictor::Propagation};
+use leapo_core::{
+    chance::ConfidenceSchedule,
+    predictor::{Calibration, Propagation},
+};
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError, predict_eval::predict_eval, scenario::Scenario,
 };
 
-use crate::cli::{
-    args::{CalibrationArg, by_name, calibration},
-    printing::print_predict_eval,
-};
+use crate::cli::{args::ByName, printing::print_predict_eval};
 
 #[derive(clap::Args)]
 pub struct PredictEvalArgs {
@@ -17,17 +17,18 @@ pub struct PredictEvalArgs {
     #[arg(long, default_value = "circle")]
     scenario: String,
     /// The predictor.
-    #[arg(long, value_parser = by_name::<PredictorKind>, default_value = "lds")]
+    #[arg(long, value_parser = ByName::<PredictorKind>::new(), default_value = "lds")]
     predictor: PredictorKind,
     /// Variance propagation.
-    #[arg(long, value_parser = by_name::<Propagation>, default_value = "joint")]
+    #[arg(long, value_parser = ByName::<Propagation>::new(), default_value = "joint")]
     propagation: Propagation,
     /// Number of seeds (0..N).
     #[arg(long, default_value_t = 50)]
     seeds: u64,
-    /// Box calibration of the GP-based predictors.
-    #[arg(long, value_enum, default_value = "miss-floor")]
-    calibration: CalibrationArg,
+    /// Box calibration of the GP-based predictors: `model` (Prop. 5.1 alone) or `miss_floor`
+    /// (the variance floored by the predictor's own recent misses).
+    #[arg(long, value_parser = ByName::<Calibration>::new(), default_value = "miss_floor")]
+    calibration: Calibration,
     /// Confidence γ of the boxes, in (0, 1).
     #[arg(long, default_value_t = 0.95)]
     confidence: f64,
@@ -53,7 +54,7 @@ pub fn execute(args: PredictEvalArgs) -> Result<(), SimError> {
         dt: scenario.dt,
         propagation: args.propagation,
         confidence: ConfidenceSchedule::Constant(args.confidence),
-        calibration: calibration(args.calibration),
+        calibration: args.calibration,
         seed: 0,
     };
     let report = predict_eval(&scenario, &config, args.seeds)?;
