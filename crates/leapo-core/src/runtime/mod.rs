@@ -8,10 +8,15 @@
 //! conservative constant-velocity box, shifts the planner's warm start by the periods that
 //! elapsed, and runs the [`Recovery`] mode (resetting the planner after a recovery input).
 //!
+//! [`Navigator::step_published`] also hands the period's messages (the decision, every track's
+//! last observation, prediction and predictor) to a [`NavigatorSink`] the caller implements, for
+//! a robot stack that publishes them on its own server or log.
+//!
 //! Time is passed in, never read from a clock; there is no I/O.
 
 mod decision;
 mod error;
+mod messages;
 mod navigator;
 mod recovery;
 mod settings;
@@ -20,6 +25,7 @@ mod tracked_object;
 
 pub use decision::{Decision, InputSource};
 pub use error::RuntimeError;
+pub use messages::{NavigatorMessages, NavigatorSink, TrackMessage};
 pub use navigator::{MAX_COORDINATE, Navigator, PredictorFactory};
 pub use recovery::{Recovery, RecoverySettings};
 pub use settings::NavigatorSettings;

@@ -5,7 +5,8 @@ use std::{collections::BTreeMap, fmt};
 use nalgebra::Vector2;
 
 use super::{
-    Decision, InputSource, NavigatorSettings, Recovery, RuntimeError, TrackedObject, track::Track,
+    Decision, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
+    RuntimeError, TrackMessage, TrackedObject, track::Track,
 };
 use crate::{
     Error,
@@ -304,6 +305,50 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             obstacles,
             predictor_failures,
         })
+    }
+
+    /// As [`Self::step`], then hands the period's messages (what it was given, the decision
+    /// and every track) to `sink`, which publishes or logs them; a rejected step publishes
+    /// nothing.
+    ///
+    /// # Errors
+    /// As [`Self::step`].
+    pub fn step_published(
+        &mut self,
+        now: f64,
+        state: &RobotState,
+        reference: &[Vector2<f64>],
+        objects: &[TrackedObject],
+        sink: &mut impl NavigatorSink<P>,
+    ) -> Result<Decision, Error> {
+        let decision = self.step(now, state, reference, objects)?;
+        sink.publish(&self.messages(now, state, reference, &decision));
+        Ok(decision)
+    }
+
+    /// The messages of the period that ended in `decision`.
+    fn messages<'a>(
+        &'a self,
+        now: f64,
+        state: &'a RobotState,
+        reference: &'a [Vector2<f64>],
+        decision: &'a Decision,
+    ) -> NavigatorMessages<'a, P> {
+        NavigatorMessages {
+            now,
+            state,
+            reference,
+            decision,
+            tracks: self
+                .tracks
+                .iter()
+                .map(|(id, t)| TrackMessage {
+                    object: t.object(*id),
+                    prediction: t.model().as_ref(),
+                    predictor: t.predictor(),
+                })
+                .collect(),
+        }
     }
 
     /// Whether `object` starts a track: a new id, or one whose track lapsed before `object`

@@ -69,6 +69,16 @@ impl<P: ?Sized + Predictor> Track<P> {
         self.last
     }
 
+    /// The latest observation as the object `id` reported it.
+    pub(crate) fn object(&self, id: u64) -> TrackedObject {
+        TrackedObject {
+            id,
+            time: self.last.time,
+            position: self.last.position,
+            radius: self.radius,
+        }
+    }
+
     pub(crate) fn predictor(&self) -> &P {
         &self.predictor
     }
