@@ -211,14 +211,12 @@ fn an_unwritable_log_path_is_a_typed_error() {
 #[cfg(feature = "live")]
 #[test]
 fn a_live_view_with_a_bad_speed_is_a_typed_error_naming_it() {
-    use leapo_sim::mcap_log::{LiveSettings, serve_run};
-    let (record, config) = short_run();
+    use leapo_sim::mcap_log::{LiveSettings, LiveView};
     for speed in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let settings = LiveSettings { port: 0, speed };
-        let err = serve_run(&record, &config.planner.shape, &settings, |_| {
-            panic!("no server for speed {speed}")
-        })
-        .unwrap_err();
+        let Err(err) = LiveView::start(&settings, |_| panic!("no server for speed {speed}")) else {
+            panic!("a live view at speed {speed}");
+        };
         assert!(
             matches!(err, LogError::InvalidSetting { field: "speed", .. }),
             "{err:?}"

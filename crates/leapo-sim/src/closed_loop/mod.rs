@@ -15,8 +15,8 @@ use leapo_core::{
     InvalidSetting,
     chance::ConfidenceSchedule,
     planner::PlannerConfig,
-    predictor::{Calibration, PredictorError, Propagation},
-    runtime::{InputSource, Navigator, NavigatorSettings},
+    predictor::{Calibration, Prediction, PredictorError, PredictorStats, Propagation},
+    runtime::{InputSource, Navigator, NavigatorMessages, NavigatorSettings},
 };
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
@@ -143,11 +143,25 @@ impl LoopConfig {
 /// Runs `scenario` in closed loop with `config`.
 ///
 /// # Errors
+/// As [`run_closed_loop_observed`].
+pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRecord, SimError> {
+    run_closed_loop_observed(scenario, config, &mut |_| {})
+}
+
+/// As [`run_closed_loop`], calling `on_step` with each step's record as soon as the step is
+/// done (before the next one is computed): how `leapo-sim run --live` publishes while the loop
+/// runs.
+///
+/// # Errors
 /// [`SimError`] for an invalid scenario or setting ([`SimError::InvalidOption`] for a zero
 /// horizon or sub-step count), a predictor or planner rejecting its input (a non-finite state,
 /// say), or [`SimError::StartsInCollision`] when an obstacle overlaps the robot at t = 0.
 /// Solver trouble is never an error: it is the plan's status, and the run goes on.
-pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRecord, SimError> {
+pub fn run_closed_loop_observed(
+    scenario: &Scenario,
+    config: &LoopConfig,
+    on_step: &mut dyn FnMut(&StepRecord),
+) -> Result<RunRecord, SimError> {
     scenario.validate()?;
     if config.horizon == 0 {
         return Err(SimError::InvalidOption {
@@ -216,35 +230,46 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
                 navigator.forget(id);
             }
         }
+        // What the navigator publishes of its tracks: the prediction and model statistics of
+        // each track observed this period.
+        let mut published: Vec<(u64, Option<Prediction>, Option<PredictorStats>)> = Vec::new();
         let decision = if k < scenario.steps {
             let reference: Vec<Vector2<f64>> = (1..=h)
                 .map(|i| scenario.reference.at(t + i as f64 * dt))
                 .collect();
-            Some(navigator.step(t, &state, &reference, &observed)?)
+            let mut sink = |m: &NavigatorMessages<'_, dyn SimPredictor>| {
+                published = m
+                    .tracks
+                    .iter()
+                    .filter(|track| observed.iter().any(|o| o.id == track.object.id))
+                    .map(|track| {
+                        let prediction = track.prediction.ok().cloned();
+                        let stats = prediction.as_ref().and(track.predictor.model_stats());
+                        (track.object.id, prediction, stats)
+                    })
+                    .collect();
+            };
+            Some(navigator.step_published(t, &state, &reference, &observed, &mut sink)?)
         } else {
             // The final state: observed, but no plan is made from it.
             None
         };
         for (j, (centre, spec)) in centres.zip(&scenario.obstacles).enumerate() {
-            let id = j as u64;
-            let prediction = match &decision {
-                Some(_) if observed.iter().any(|o| o.id == id) => {
-                    navigator.prediction(id).and_then(Result::ok).cloned()
-                }
-                _ => None,
+            let (prediction, stats) = match published.iter_mut().find(|p| p.0 == j as u64) {
+                Some((_, prediction, stats)) => (prediction.take(), stats.take()),
+                None => (None, None),
             };
             record.obstacles.push(ObstacleStep {
                 truth: centre,
                 radius: spec.radius,
                 tracked: prediction.is_some(),
                 clearance: robot_disc_clearance(&shape, &state, &centre, spec.radius),
-                stats: prediction
-                    .as_ref()
-                    .and_then(|_| navigator.predictor(id)?.model_stats()),
+                stats,
                 prediction,
             });
         }
         let Some(decision) = decision else {
+            on_step(&record);
             steps.push(record);
             break;
         };
@@ -257,6 +282,7 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
         record.input = Some(decision.input);
         record.recovery = decision.source == InputSource::Recovery;
         record.plan = Some(decision.plan);
+        on_step(&record);
         steps.push(record);
         state = next;
     }

@@ -112,97 +112,111 @@ fn timestamp(ns: u64) -> Timestamp {
 pub fn run_messages(record: &RunRecord, shape: &RobotShape) -> Vec<LogMessage> {
     // The reference r(t) = (x0 + speed t, y) is a straight line: its first and last points
     // are the whole path.
-    let reference_path: Vec<Point3> = [record.steps.first(), record.steps.last()]
-        .into_iter()
-        .flatten()
-        .map(|s| p3(s.reference.x, s.reference.y, 0.0))
-        .collect();
+    let (Some(first), Some(last)) = (record.steps.first(), record.steps.last()) else {
+        return Vec::new();
+    };
+    let reference_path = [first.reference, last.reference];
     let mut out = Vec::with_capacity(record.steps.len() * super::TOPICS.len());
     for step in &record.steps {
-        let log_time = step_nanos(step);
-        let stamp = timestamp(log_time);
-        let mut push = |topic: &'static str, payload: Payload| {
-            out.push(LogMessage {
-                topic,
-                log_time,
-                payload,
-            })
-        };
-        let s = &step.state;
-        push("/tf", Payload::FrameTransform(transform(stamp, s)));
-        push(
-            "/robot/pose",
-            Payload::PoseInFrame(PoseInFrame {
-                timestamp: Some(stamp),
-                frame_id: WORLD_FRAME.into(),
-                pose: pose(s.x, s.y, 0.0, s.theta),
-            }),
-        );
-        push(
-            "/robot/footprint",
-            Payload::SceneUpdate(footprint(stamp, s, shape)),
-        );
-        push(
-            "/reference",
-            Payload::SceneUpdate(reference(stamp, &reference_path, &step.reference)),
-        );
-        push("/obstacles/truth", Payload::SceneUpdate(truth(stamp, step)));
-        let Some(plan) = &step.plan else { continue };
-        push("/robot/plan", Payload::SceneUpdate(plan_scene(stamp, step)));
-        push(
-            "/obstacles/prediction",
-            Payload::SceneUpdate(predictions(stamp, step)),
-        );
-        let true_clearance = step
-            .obstacles
-            .iter()
-            .map(|o| o.clearance)
-            .fold(f64::INFINITY, f64::min);
-        let input = step.input.unwrap_or_default();
-        push(
-            "/planner/stats",
-            Payload::PlannerStats(PlannerStats {
-                timestamp: stamp,
-                step: step.step as u32,
-                status: plan.status.name().into(),
-                ok: plan.ok(),
-                fallback: plan.is_fallback(),
-                recovery: step.recovery,
-                iterations: plan.iterations as u32,
-                solve_time_ms: plan.solve_time.as_secs_f64() * 1e3,
-                cost: finite(plan.cost),
-                max_violation: finite(plan.max_violation),
-                planned_clearance: finite(plan.min_clearance()),
-                true_clearance: finite(true_clearance),
-                planned_obstacles: step.planned_obstacles.len() as u32,
-                input: InputStats {
-                    steer: input.steer,
-                    accel: input.accel,
-                },
-                speed: s.v,
-                tracking_error: (s.position() - step.reference).norm(),
-            }),
-        );
-        push(
-            "/predictor/stats",
-            Payload::PredictorStats(PredictorStats {
-                timestamp: stamp,
-                step: step.step as u32,
-                predictor: record.predictor.clone(),
-                obstacles: step
-                    .obstacles
-                    .iter()
-                    .enumerate()
-                    .map(|(j, o)| ObstaclePredictorStats {
-                        obstacle: j as u32,
-                        tracked: o.tracked,
-                        model: o.stats.as_ref().map(model_stats),
-                    })
-                    .collect(),
-            }),
-        );
+        step_messages(step, &record.predictor, &reference_path, shape, &mut out);
     }
     out
+}
+
+/// The messages of one step of a run, appended to `out` in [`super::TOPICS`] order: what
+/// [`run_messages`] gives for the step, available as soon as the step is done (for a live
+/// view). `predictor` names the run's predictor, `reference_path` is the first and last point
+/// of the reference line, `shape` the robot rectangle.
+pub fn step_messages(
+    step: &StepRecord,
+    predictor: &str,
+    reference_path: &[Vector2<f64>; 2],
+    shape: &RobotShape,
+    out: &mut Vec<LogMessage>,
+) {
+    let reference_path: Vec<Point3> = reference_path.iter().map(|r| p3(r.x, r.y, 0.0)).collect();
+    let log_time = step_nanos(step);
+    let stamp = timestamp(log_time);
+    let mut push = |topic: &'static str, payload: Payload| {
+        out.push(LogMessage {
+            topic,
+            log_time,
+            payload,
+        })
+    };
+    let s = &step.state;
+    push("/tf", Payload::FrameTransform(transform(stamp, s)));
+    push(
+        "/robot/pose",
+        Payload::PoseInFrame(PoseInFrame {
+            timestamp: Some(stamp),
+            frame_id: WORLD_FRAME.into(),
+            pose: pose(s.x, s.y, 0.0, s.theta),
+        }),
+    );
+    push(
+        "/robot/footprint",
+        Payload::SceneUpdate(footprint(stamp, s, shape)),
+    );
+    push(
+        "/reference",
+        Payload::SceneUpdate(reference(stamp, &reference_path, &step.reference)),
+    );
+    push("/obstacles/truth", Payload::SceneUpdate(truth(stamp, step)));
+    let Some(plan) = &step.plan else { return };
+    push("/robot/plan", Payload::SceneUpdate(plan_scene(stamp, step)));
+    push(
+        "/obstacles/prediction",
+        Payload::SceneUpdate(predictions(stamp, step)),
+    );
+    let true_clearance = step
+        .obstacles
+        .iter()
+        .map(|o| o.clearance)
+        .fold(f64::INFINITY, f64::min);
+    let input = step.input.unwrap_or_default();
+    push(
+        "/planner/stats",
+        Payload::PlannerStats(PlannerStats {
+            timestamp: stamp,
+            step: step.step as u32,
+            status: plan.status.name().into(),
+            ok: plan.ok(),
+            fallback: plan.is_fallback(),
+            recovery: step.recovery,
+            iterations: plan.iterations as u32,
+            solve_time_ms: plan.solve_time.as_secs_f64() * 1e3,
+            cost: finite(plan.cost),
+            max_violation: finite(plan.max_violation),
+            planned_clearance: finite(plan.min_clearance()),
+            true_clearance: finite(true_clearance),
+            planned_obstacles: step.planned_obstacles.len() as u32,
+            input: InputStats {
+                steer: input.steer,
+                accel: input.accel,
+            },
+            speed: s.v,
+            tracking_error: (s.position() - step.reference).norm(),
+        }),
+    );
+    push(
+        "/predictor/stats",
+        Payload::PredictorStats(PredictorStats {
+            timestamp: stamp,
+            step: step.step as u32,
+            predictor: predictor.into(),
+            obstacles: step
+                .obstacles
+                .iter()
+                .enumerate()
+                .map(|(j, o)| ObstaclePredictorStats {
+                    obstacle: j as u32,
+                    tracked: o.tracked,
+                    model: o.stats.as_ref().map(model_stats),
+                })
+                .collect(),
+        }),
+    );
 }
 
 fn transform(stamp: Timestamp, s: &RobotState) -> FrameTransform {

@@ -1,5 +1,5 @@
-//! A run served live over the Foxglove WebSocket protocol (`foxglove.websocket.v1`), paced at
-//! its simulated time: the same channels and messages as its log.
+//! A run served live over the Foxglove WebSocket protocol while it is computed, paced at its
+//! simulated time: the same channels and messages as its log.
 
 use std::{
     sync::{Arc, Condvar, Mutex},
@@ -7,13 +7,11 @@ use std::{
 };
 
 use foxglove::{
-    Context, WebSocketServer,
+    Context, WebSocketServer, WebSocketServerHandle,
     websocket::{Capability, ChannelView, Client, ServerListener},
 };
-use leapo_core::robot::RobotShape;
 
-use super::{LogError, channels::Channels, from_record::run_messages};
-use crate::closed_loop::RunRecord;
+use super::{LogError, LogMessage, channels::Channels};
 
 /// Settings of a live view.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,12 +47,12 @@ impl LiveSettings {
     }
 }
 
-/// What serving a run did.
+/// What a live view did.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LiveSummary {
     /// Messages published.
     pub messages: u64,
-    /// Wall time from the start of the playback to the last message.
+    /// Wall time from the first message to the last.
     pub playback_time: Duration,
 }
 
@@ -100,60 +98,97 @@ impl Subscriptions {
     }
 }
 
-/// Serves `record` on `ws://127.0.0.1:<port>`: starts the server, calls `on_listening` with
-/// the port it listens on, waits for a client to subscribe (and 0.2 s more for the rest of
-/// its subscriptions), publishes every message of the log at its simulated time divided by
-/// `settings.speed` (and broadcasts that time), then stops the server 0.5 s after the last
-/// message. `shape` is the robot rectangle the run used.
-///
-/// # Errors
-/// [`LogError::InvalidSetting`] for bad settings, [`LogError::Server`] when the server cannot
-/// start (a port in use) or stop, [`LogError::Mcap`] if a message cannot be encoded.
-pub fn serve_run(
-    record: &RunRecord,
-    shape: &RobotShape,
-    settings: &LiveSettings,
-    on_listening: impl FnOnce(u16),
-) -> Result<LiveSummary, LogError> {
-    settings.validate()?;
-    let messages = run_messages(record, shape);
-    let context = Context::new();
-    let subscriptions = Arc::new(Subscriptions::default());
-    let server = WebSocketServer::new()
-        .name(concat!("leapo-sim ", env!("CARGO_PKG_VERSION")))
-        .bind("127.0.0.1", settings.port)
-        .context(&context)
-        // The app's clock follows the simulated time the server broadcasts.
-        .capabilities([Capability::Time])
-        .listener(subscriptions.clone())
-        .start_blocking()
-        .map_err(|e| LogError::Server {
-            reason: e.to_string(),
-        })?;
-    let channels = Channels::new(&context)?;
-    on_listening(server.port());
-    subscriptions.wait_until_settled();
-    let start = Instant::now();
-    let t0 = messages.first().map_or(0, |m| m.log_time);
-    let mut clock = None;
-    for message in &messages {
-        let due = Duration::from_secs_f64(
-            message.log_time.saturating_sub(t0) as f64 * 1e-9 / settings.speed,
-        );
-        if let Some(wait) = due.checked_sub(start.elapsed()) {
-            std::thread::sleep(wait);
-        }
-        if clock != Some(message.log_time) {
-            server.broadcast_time(message.log_time);
-            clock = Some(message.log_time);
-        }
-        channels.log(message)?;
+/// A run served live on `ws://127.0.0.1:<port>` while it is computed: messages are published
+/// as the loop produces them ([`Self::publish`]), each at its simulated time divided by
+/// `speed` after the first (the loop's own time is not added; a loop slower than that pace
+/// publishes late).
+pub struct LiveView {
+    server: WebSocketServerHandle,
+    channels: Channels,
+    speed: f64,
+    /// The wall clock and simulated time \[ns\] of the first message.
+    origin: Option<(Instant, u64)>,
+    /// The simulated time last broadcast.
+    clock: Option<u64>,
+    messages: u64,
+}
+
+impl LiveView {
+    /// Starts the server, calls `on_listening` with the port it listens on, and waits for a
+    /// client to subscribe (and 0.2 s more for the rest of its subscriptions), so that a
+    /// viewer sees the run from its beginning on every topic it asked for.
+    ///
+    /// # Errors
+    /// [`LogError::InvalidSetting`] for bad settings, [`LogError::Server`] when the server
+    /// cannot start (a port in use), [`LogError::Mcap`] if a channel cannot be made.
+    pub fn start(
+        settings: &LiveSettings,
+        on_listening: impl FnOnce(u16),
+    ) -> Result<Self, LogError> {
+        settings.validate()?;
+        let context = Context::new();
+        let subscriptions = Arc::new(Subscriptions::default());
+        let server = WebSocketServer::new()
+            .name(concat!("leapo-sim ", env!("CARGO_PKG_VERSION")))
+            .bind("127.0.0.1", settings.port)
+            .context(&context)
+            // The app's clock follows the simulated time the server broadcasts.
+            .capabilities([Capability::Time])
+            .listener(subscriptions.clone())
+            .start_blocking()
+            .map_err(|e| LogError::Server {
+                reason: e.to_string(),
+            })?;
+        let channels = Channels::new(&context)?;
+        on_listening(server.port());
+        subscriptions.wait_until_settled();
+        Ok(Self {
+            server,
+            channels,
+            speed: settings.speed,
+            origin: None,
+            clock: None,
+            messages: 0,
+        })
     }
-    let playback_time = start.elapsed();
-    std::thread::sleep(LINGER);
-    server.stop().wait_blocking();
-    Ok(LiveSummary {
-        messages: messages.len() as u64,
-        playback_time,
-    })
+
+    /// Publishes `messages` (in time order), each when its simulated time is due, and
+    /// broadcasts that time.
+    ///
+    /// # Errors
+    /// [`LogError::Mcap`] if a message cannot be encoded.
+    pub fn publish(&mut self, messages: &[LogMessage]) -> Result<(), LogError> {
+        for message in messages {
+            let (start, t0) = *self
+                .origin
+                .get_or_insert_with(|| (Instant::now(), message.log_time));
+            let due = Duration::from_secs_f64(
+                message.log_time.saturating_sub(t0) as f64 * 1e-9 / self.speed,
+            );
+            if let Some(wait) = due.checked_sub(start.elapsed()) {
+                std::thread::sleep(wait);
+            }
+            if self.clock != Some(message.log_time) {
+                self.server.broadcast_time(message.log_time);
+                self.clock = Some(message.log_time);
+            }
+            self.channels.log(message)?;
+            self.messages += 1;
+        }
+        Ok(())
+    }
+
+    /// Stops the server 0.5 s after the last message (stopping drops what is still queued for
+    /// a client).
+    pub fn finish(self) -> LiveSummary {
+        let playback_time = self
+            .origin
+            .map_or(Duration::ZERO, |(start, _)| start.elapsed());
+        std::thread::sleep(LINGER);
+        self.server.stop().wait_blocking();
+        LiveSummary {
+            messages: self.messages,
+            playback_time,
+        }
+    }
 }

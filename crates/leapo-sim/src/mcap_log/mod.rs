@@ -20,9 +20,11 @@ mod topics;
 mod writer;
 
 pub use error::LogError;
-pub use from_record::{LogMessage, ROBOT_FRAME, WORLD_FRAME, run_messages, step_nanos};
+pub use from_record::{
+    LogMessage, ROBOT_FRAME, WORLD_FRAME, run_messages, step_messages, step_nanos,
+};
 #[cfg(feature = "live")]
-pub use live::{LiveSettings, LiveSummary, serve_run};
+pub use live::{LiveSettings, LiveSummary, LiveView};
 pub use payload::Payload;
 pub use topics::{MESSAGE_ENCODING, SCHEMA_ENCODING, TOPICS, Topic, topic};
 pub use writer::{CHUNK_SIZE, LogSummary, write_run, write_run_file};

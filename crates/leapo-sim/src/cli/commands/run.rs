@@ -5,11 +5,12 @@ use std::{
     time::Instant,
 };
 
-use leapo_core::robot::RobotShape;
+#[cfg(feature = "live")]
+use leapo_sim::mcap_log::{LiveSettings, LiveView};
 use leapo_sim::{
     SimError,
-    closed_loop::{RunRecord, run_closed_loop},
-    mcap_log::write_run_file,
+    closed_loop::{StepRecord, run_closed_loop_observed},
+    mcap_log::{LogError, LogMessage, step_messages, write_run_file},
     plot::{ScenarioPlotOptions, write_scenario_svg},
     scenario::Scenario,
 };
@@ -50,8 +51,9 @@ pub struct RunArgs {
     /// Draw no picture.
     #[arg(long)]
     no_plot: bool,
-    /// After the run, serve it live to the Foxglove app (WebSocket on 127.0.0.1), paced at
-    /// its simulated time; starts when a client subscribes, ends with the run.
+    /// Serve the run live to the Foxglove app (WebSocket on 127.0.0.1) while it is computed,
+    /// paced at its simulated time; the loop starts when a client subscribes, and the server
+    /// stops when the run ends.
     #[arg(long)]
     live: bool,
     /// Port of the live view (0: any free port; the one used is printed).
@@ -66,9 +68,48 @@ pub fn execute(args: RunArgs) -> Result<(), SimError> {
     let scenario = Scenario::load(args.config.as_deref().unwrap_or(&args.scenario))?;
     let loop_config = args.options.config(args.seed)?;
     let shape = loop_config.planner.shape;
+    // With --json, stdout is the JSON alone; what the live view says goes to stderr.
+    let say = |line: String| {
+        if args.json {
+            eprintln!("{line}");
+        } else {
+            println!("{line}");
+        }
+    };
+    let mut live = if args.live {
+        Some(start_live(args.port, args.speed, &say)?)
+    } else {
+        None
+    };
+    // The live view publishes each step's log messages as soon as the loop has made it.
+    let reference_path = [
+        scenario.reference.at(0.0),
+        scenario.reference.at(scenario.steps as f64 * scenario.dt),
+    ];
+    let mut live_error = None;
+    let mut messages = Vec::new();
+    let mut on_step = |step: &StepRecord| {
+        if let (Some(view), None) = (&mut live, &live_error) {
+            messages.clear();
+            step_messages(
+                step,
+                loop_config.predictor.name(),
+                &reference_path,
+                &shape,
+                &mut messages,
+            );
+            live_error = publish_live(view, &messages).err();
+        }
+    };
     let start = Instant::now();
-    let run = run_closed_loop(&scenario, &loop_config)?;
+    let run = run_closed_loop_observed(&scenario, &loop_config, &mut on_step)?;
     let run_time = start.elapsed();
+    if let Some(e) = live_error {
+        return Err(e.into());
+    }
+    if let Some(view) = live {
+        finish_live(view, args.speed, &say);
+    }
     let out = |ext: &str| Path::new("out").join(format!("{}.{ext}", scenario.name));
     let log = if args.no_mcap {
         None
@@ -110,34 +151,57 @@ pub fn execute(args: RunArgs) -> Result<(), SimError> {
             println!("  picture: {} ({:.1} ms)", path.display(), ms(*time));
         }
     }
-    if args.live {
-        serve_live(&run, &shape, args.port, args.speed)?;
-    }
     Ok(())
 }
 
-/// `run --live`: serves the finished run to the Foxglove app.
+/// `run --live`: the Foxglove WebSocket server, started before the loop and waiting for a
+/// client to subscribe.
 #[cfg(feature = "live")]
-fn serve_live(run: &RunRecord, shape: &RobotShape, port: u16, speed: f64) -> Result<(), SimError> {
-    let settings = leapo_sim::mcap_log::LiveSettings { port, speed };
-    let summary = leapo_sim::mcap_log::serve_run(run, shape, &settings, |port| {
-        println!(
+type Live = LiveView;
+
+/// Without the `live` feature there is no live view.
+#[cfg(not(feature = "live"))]
+enum Live {}
+
+#[cfg(feature = "live")]
+fn start_live(port: u16, speed: f64, say: &dyn Fn(String)) -> Result<Live, SimError> {
+    Ok(LiveView::start(&LiveSettings { port, speed }, |port| {
+        say(format!(
             "  live: ws://127.0.0.1:{port} (Foxglove: Open connection, Foxglove WebSocket); \
              waiting for a client to subscribe"
-        );
-    })?;
-    println!(
+        ));
+    })?)
+}
+
+#[cfg(feature = "live")]
+fn publish_live(view: &mut Live, messages: &[LogMessage]) -> Result<(), LogError> {
+    view.publish(messages)
+}
+
+#[cfg(feature = "live")]
+fn finish_live(view: Live, speed: f64, say: &dyn Fn(String)) {
+    let summary = view.finish();
+    say(format!(
         "  live: {} messages in {:.1} s at {speed}x, server stopped",
         summary.messages,
         summary.playback_time.as_secs_f64()
-    );
-    Ok(())
+    ));
 }
 
 #[cfg(not(feature = "live"))]
-fn serve_live(_: &RunRecord, _: &RobotShape, _: u16, _: f64) -> Result<(), SimError> {
+fn start_live(_: u16, _: f64, _: &dyn Fn(String)) -> Result<Live, SimError> {
     Err(SimError::InvalidOption {
         option: "--live",
         reason: "this leapo-sim was built without the `live` feature".into(),
     })
+}
+
+#[cfg(not(feature = "live"))]
+fn publish_live(view: &mut Live, _: &[LogMessage]) -> Result<(), LogError> {
+    match *view {}
+}
+
+#[cfg(not(feature = "live"))]
+fn finish_live(view: Live, _: f64, _: &dyn Fn(String)) {
+    match view {}
 }
