@@ -253,3 +253,117 @@ fn run_command_writes_the_log_and_the_picture() {
     roxmltree::Document::parse(&std::fs::read_to_string(&svg).unwrap()).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A robot stack with its own Foxglove context gets the navigator's messages through
+/// [`FoxgloveSink`]: every period on every robot-side topic, decoding with the SDK's decoders
+/// into the navigator's plan and predicted boxes; a dropped track's entity is deleted.
+#[test]
+fn a_foxglove_sink_logs_every_navigator_period_on_the_callers_context() {
+    use foxglove::{Context, McapWriteOptions, McapWriter};
+    use leapo_core::{
+        predictor::ObstaclePredictor,
+        robot::RobotState,
+        runtime::{Navigator, NavigatorSettings, TrackedObject},
+    };
+    use leapo_sim::mcap_log::FoxgloveSink;
+    use nalgebra::Vector2;
+
+    let settings = NavigatorSettings::default();
+    let (h, dt) = (settings.planner.horizon, settings.planner.dt);
+    let shape = settings.planner.shape;
+    let predictor = ObstaclePredictor::new(settings.predictor.clone()).unwrap();
+    let mut nav: Navigator<ObstaclePredictor> =
+        Navigator::with_predictors(settings, Box::new(move |_| Ok(Box::new(predictor.clone()))))
+            .unwrap();
+    let context = Context::new();
+    let writer = McapWriter::with_options(McapWriteOptions::new())
+        .context(&context)
+        .create(Cursor::new(Vec::new()))
+        .unwrap();
+    let mut sink = FoxgloveSink::new(&context, shape, "lds", |p: &ObstaclePredictor| {
+        p.stats().copied()
+    })
+    .unwrap();
+    let state = RobotState::new(0.0, 0.0, 0.0, 5.0);
+    let periods = 15;
+    let mut decisions = Vec::new();
+    for k in 0..periods {
+        let now = k as f64 * dt;
+        let reference: Vec<_> = (1..=h)
+            .map(|i| Vector2::new(5.0 * (now + i as f64 * dt), 0.0))
+            .collect();
+        let mut objects = vec![TrackedObject {
+            id: 1,
+            time: now,
+            position: Vector2::new(20.0 - 1.5 * now, 1.0),
+            radius: 0.5,
+        }];
+        if (3..8).contains(&k) {
+            objects.push(TrackedObject {
+                id: 2,
+                time: now,
+                position: Vector2::new(15.0, -3.0 + now),
+                radius: 0.5,
+            });
+        }
+        if k == 8 {
+            assert!(nav.forget(2));
+        }
+        decisions.push(
+            nav.step_published(now, &state, &reference, &objects, &mut sink)
+                .unwrap(),
+        );
+    }
+    assert!(sink.error().is_none());
+    let bytes = writer.close().unwrap().into_inner();
+    let mut by_topic: BTreeMap<String, Vec<(u64, Vec<u8>)>> = BTreeMap::new();
+    for message in mcap::MessageStream::new(&bytes).unwrap() {
+        let message = message.unwrap();
+        by_topic
+            .entry(message.channel.topic.clone())
+            .or_default()
+            .push((message.log_time, message.data.to_vec()));
+    }
+    for topic in TOPICS.iter().filter(|t| t.name != "/obstacles/truth") {
+        let messages = &by_topic[topic.name];
+        assert_eq!(messages.len(), periods, "{}", topic.name);
+        for (k, (t, _)) in messages.iter().enumerate() {
+            assert_eq!(*t, (k as f64 * dt * 1e9).round() as u64, "{}", topic.name);
+        }
+    }
+    assert!(!by_topic.contains_key("/obstacles/truth"));
+    let decode = |data: &[u8]| <SceneUpdate as foxglove::Decode>::decode(data).unwrap();
+    for (k, decision) in decisions.iter().enumerate() {
+        // The plan's line: the state, then the planned states.
+        let plan = decode(&by_topic["/robot/plan"][k].1);
+        let points = &plan.entities[0].lines[0].points;
+        assert_eq!(points.len(), decision.plan.states.len() + 1);
+        assert_eq!(points[1].x, decision.plan.states[0].x);
+        // One entity per track, a cube per step centred on the prediction's mean.
+        let boxes = decode(&by_topic["/obstacles/prediction"][k].1);
+        let ids: Vec<&str> = boxes.entities.iter().map(|e| e.id.as_str()).collect();
+        let expected: &[&str] = if (3..8).contains(&k) {
+            &["prediction_1", "prediction_2"]
+        } else {
+            &["prediction_1"]
+        };
+        assert_eq!(ids, expected, "period {k}");
+        let one = &boxes.entities[0];
+        assert_eq!(one.cubes.len(), h);
+        let deleted: Vec<&str> = boxes.deletions.iter().map(|d| d.id.as_str()).collect();
+        assert_eq!(deleted, if k == 8 { vec!["prediction_2"] } else { vec![] });
+    }
+    // Model statistics come through the caller's `stats`.
+    // (protobuf strings are their bytes: the predictor's name and, after 9 points, the
+    // learned mean's source from ObstaclePredictor::stats).
+    let stats = &by_topic["/predictor/stats"][periods - 1].1;
+    let has = |s: &[u8]| stats.windows(s.len()).any(|w| w == s);
+    assert!(has(b"lds") && has(b"linear_dynamics"));
+    // The last period's boxes are the navigator's prediction of track 1.
+    let last = decode(&by_topic["/obstacles/prediction"][periods - 1].1);
+    let prediction = nav.prediction(1).unwrap().unwrap();
+    for (cube, m) in last.entities[0].cubes.iter().zip(prediction.mean()) {
+        let p = cube.pose.as_ref().unwrap().position.as_ref().unwrap();
+        assert_eq!((p.x, p.y), (m.x, m.y));
+    }
+}

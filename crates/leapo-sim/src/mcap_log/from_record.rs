@@ -1,7 +1,8 @@
 //! A run record turned into the log's messages, step by step.
 
 use leapo_core::{
-    predictor::{MeanSource, PredictorStats as CoreStats},
+    planner::Plan,
+    predictor::{MeanSource, Prediction, PredictorStats as CoreStats},
     robot::{RobotShape, RobotState},
 };
 use nalgebra::Vector2;
@@ -45,7 +46,7 @@ fn v3(x: f64, y: f64, z: f64) -> Option<Vector3> {
     Some(Vector3 { x, y, z })
 }
 
-fn p3(x: f64, y: f64, z: f64) -> Point3 {
+pub(crate) fn p3(x: f64, y: f64, z: f64) -> Point3 {
     Point3 { x, y, z }
 }
 
@@ -101,7 +102,7 @@ pub fn step_nanos(step: &StepRecord) -> u64 {
 }
 
 /// A timestamp `ns` nanoseconds after zero (saturating at `u32::MAX` seconds).
-fn timestamp(ns: u64) -> Timestamp {
+pub(crate) fn timestamp(ns: u64) -> Timestamp {
     let sec = u32::try_from(ns / 1_000_000_000).unwrap_or(u32::MAX);
     Timestamp::new(sec, (ns % 1_000_000_000) as u32)
 }
@@ -145,26 +146,19 @@ pub fn step_messages(
         })
     };
     let s = &step.state;
-    push("/tf", Payload::FrameTransform(transform(stamp, s)));
-    push(
-        "/robot/pose",
-        Payload::PoseInFrame(PoseInFrame {
-            timestamp: Some(stamp),
-            frame_id: WORLD_FRAME.into(),
-            pose: pose(s.x, s.y, 0.0, s.theta),
-        }),
-    );
-    push(
-        "/robot/footprint",
-        Payload::SceneUpdate(footprint(stamp, s, shape)),
-    );
+    for (topic, payload) in robot_messages(stamp, s, shape) {
+        push(topic, payload);
+    }
     push(
         "/reference",
         Payload::SceneUpdate(reference(stamp, &reference_path, &step.reference)),
     );
     push("/obstacles/truth", Payload::SceneUpdate(truth(stamp, step)));
     let Some(plan) = &step.plan else { return };
-    push("/robot/plan", Payload::SceneUpdate(plan_scene(stamp, step)));
+    push(
+        "/robot/plan",
+        Payload::SceneUpdate(plan_scene(stamp, &step.state, plan)),
+    );
     push(
         "/obstacles/prediction",
         Payload::SceneUpdate(predictions(stamp, step)),
@@ -178,25 +172,14 @@ pub fn step_messages(
     push(
         "/planner/stats",
         Payload::PlannerStats(PlannerStats {
-            timestamp: stamp,
-            step: step.step as u32,
-            status: plan.status.name().into(),
-            ok: plan.ok(),
-            fallback: plan.is_fallback(),
             recovery: step.recovery,
-            iterations: plan.iterations as u32,
-            solve_time_ms: plan.solve_time.as_secs_f64() * 1e3,
-            cost: finite(plan.cost),
-            max_violation: finite(plan.max_violation),
-            planned_clearance: finite(plan.min_clearance()),
             true_clearance: finite(true_clearance),
             planned_obstacles: step.planned_obstacles.len() as u32,
             input: InputStats {
                 steer: input.steer,
                 accel: input.accel,
             },
-            speed: s.v,
-            tracking_error: (s.position() - step.reference).norm(),
+            ..plan_stats(stamp, step.step as u32, plan, s, &step.reference)
         }),
     );
     push(
@@ -217,6 +200,62 @@ pub fn step_messages(
                 .collect(),
         }),
     );
+}
+
+/// The robot's messages: `/tf`, `/robot/pose` and `/robot/footprint`.
+pub(crate) fn robot_messages(
+    stamp: Timestamp,
+    s: &RobotState,
+    shape: &RobotShape,
+) -> [(&'static str, Payload); 3] {
+    [
+        ("/tf", Payload::FrameTransform(transform(stamp, s))),
+        (
+            "/robot/pose",
+            Payload::PoseInFrame(PoseInFrame {
+                timestamp: Some(stamp),
+                frame_id: WORLD_FRAME.into(),
+                pose: pose(s.x, s.y, 0.0, s.theta),
+            }),
+        ),
+        (
+            "/robot/footprint",
+            Payload::SceneUpdate(footprint(stamp, s, shape)),
+        ),
+    ]
+}
+
+/// The statistics of `plan` made at period `step` from `state` with the reference at
+/// `reference_now`; what only the caller knows (the applied input, whether recovery chose it,
+/// the true clearance, the obstacles planned around) is left empty.
+pub(crate) fn plan_stats(
+    stamp: Timestamp,
+    step: u32,
+    plan: &Plan,
+    state: &RobotState,
+    reference_now: &Vector2<f64>,
+) -> PlannerStats {
+    PlannerStats {
+        timestamp: stamp,
+        step,
+        status: plan.status.name().into(),
+        ok: plan.ok(),
+        fallback: plan.is_fallback(),
+        recovery: false,
+        iterations: plan.iterations as u32,
+        solve_time_ms: plan.solve_time.as_secs_f64() * 1e3,
+        cost: finite(plan.cost),
+        max_violation: finite(plan.max_violation),
+        planned_clearance: finite(plan.min_clearance()),
+        true_clearance: None,
+        planned_obstacles: 0,
+        input: InputStats {
+            steer: 0.0,
+            accel: 0.0,
+        },
+        speed: state.v,
+        tracking_error: (state.position() - reference_now).norm(),
+    }
 }
 
 fn transform(stamp: Timestamp, s: &RobotState) -> FrameTransform {
@@ -257,7 +296,7 @@ fn footprint(stamp: Timestamp, s: &RobotState, shape: &RobotShape) -> SceneUpdat
     scene(vec![e])
 }
 
-fn reference(stamp: Timestamp, path: &[Point3], now: &Vector2<f64>) -> SceneUpdate {
+pub(crate) fn reference(stamp: Timestamp, path: &[Point3], now: &Vector2<f64>) -> SceneUpdate {
     let mut e = entity(stamp, "reference");
     e.lines.push(line(
         path.to_vec(),
@@ -297,67 +336,85 @@ fn truth(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
     scene(entities)
 }
 
-fn plan_scene(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
+/// The plan from `state` as a line, coloured by its kind (the optimiser's and safe, the
+/// optimiser's but short of the margins, a fallback).
+pub(crate) fn plan_scene(stamp: Timestamp, state: &RobotState, plan: &Plan) -> SceneUpdate {
     let mut e = entity(stamp, "plan");
-    if let Some(plan) = &step.plan {
-        let color = if plan.is_fallback() {
-            PLAN_FALLBACK
-        } else if plan.ok() {
-            PLAN_OK
-        } else {
-            PLAN_NOT_OK
-        };
-        let points = std::iter::once(&step.state)
-            .chain(&plan.states)
-            .map(|s| p3(s.x, s.y, SLAB))
-            .collect();
-        e.lines.push(line(points, color, 0.15, LineType::LineStrip));
-    }
+    let color = if plan.is_fallback() {
+        PLAN_FALLBACK
+    } else if plan.ok() {
+        PLAN_OK
+    } else {
+        PLAN_NOT_OK
+    };
+    let points = std::iter::once(state)
+        .chain(&plan.states)
+        .map(|s| p3(s.x, s.y, SLAB))
+        .collect();
+    e.lines.push(line(points, color, 0.15, LineType::LineStrip));
     scene(vec![e])
 }
 
-/// One entity `prediction_<j>` per tracked obstacle: a cube per horizon step i = 1..H, the
-/// γ-box of the centre grown by the disc radius (what the planner keeps the robot out of,
-/// up to the rounded corners), fading with i, and the line of predicted centres. Untracked
+/// One entity `prediction_<j>` per tracked obstacle ([`prediction_entity`]); untracked
 /// obstacles' entities are deleted.
 fn predictions(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
     let mut update = scene(Vec::new());
     for (j, o) in step.obstacles.iter().enumerate() {
         let id = format!("prediction_{j}");
-        let Some(p) = &o.prediction else {
-            update.deletions.push(SceneEntityDeletion {
-                timestamp: Some(stamp),
-                r#type: DeletionType::MatchingId as i32,
-                id,
-            });
-            continue;
-        };
-        let mut e = entity(stamp, id);
-        let h = p.mean().len().max(1) as f64;
-        for (i, (m, d)) in p.mean().iter().zip(p.half_widths()).enumerate() {
-            let fade = 1.0 - i as f64 / h;
-            e.cubes.push(CubePrimitive {
-                pose: pose(m.x, m.y, 0.01 * (i + 1) as f64, 0.0),
-                size: v3(2.0 * (d.x + o.radius), 2.0 * (d.y + o.radius), 0.02),
-                color: Some(rgba(1.0, 0.5, 0.05, 0.08 + 0.22 * fade)),
-            });
+        match &o.prediction {
+            Some(p) => update
+                .entities
+                .push(prediction_entity(stamp, id, &o.truth, p, o.radius)),
+            None => update.deletions.push(deletion(stamp, id)),
         }
-        let centres = std::iter::once(&o.truth)
-            .chain(p.mean())
-            .map(|m| p3(m.x, m.y, SLAB))
-            .collect();
-        e.lines.push(line(
-            centres,
-            rgba(1.0, 0.5, 0.05, 1.0),
-            0.1,
-            LineType::LineStrip,
-        ));
-        update.entities.push(e);
     }
     update
 }
 
-fn model_stats(s: &CoreStats) -> ModelStats {
+/// The deletion of entity `id`.
+pub(crate) fn deletion(stamp: Timestamp, id: String) -> SceneEntityDeletion {
+    SceneEntityDeletion {
+        timestamp: Some(stamp),
+        r#type: DeletionType::MatchingId as i32,
+        id,
+    }
+}
+
+/// Entity `id` of one obstacle's prediction: a cube per horizon step i = 1..H, the γ-box of
+/// the centre grown by the disc `radius` (what the planner keeps the robot out of, up to the
+/// rounded corners), fading with i, and the line of predicted centres from `now` (the centre
+/// now).
+pub(crate) fn prediction_entity(
+    stamp: Timestamp,
+    id: String,
+    now: &Vector2<f64>,
+    p: &Prediction,
+    radius: f64,
+) -> SceneEntity {
+    let mut e = entity(stamp, id);
+    let h = p.mean().len().max(1) as f64;
+    for (i, (m, d)) in p.mean().iter().zip(p.half_widths()).enumerate() {
+        let fade = 1.0 - i as f64 / h;
+        e.cubes.push(CubePrimitive {
+            pose: pose(m.x, m.y, 0.01 * (i + 1) as f64, 0.0),
+            size: v3(2.0 * (d.x + radius), 2.0 * (d.y + radius), 0.02),
+            color: Some(rgba(1.0, 0.5, 0.05, 0.08 + 0.22 * fade)),
+        });
+    }
+    let centres = std::iter::once(now)
+        .chain(p.mean())
+        .map(|m| p3(m.x, m.y, SLAB))
+        .collect();
+    e.lines.push(line(
+        centres,
+        rgba(1.0, 0.5, 0.05, 1.0),
+        0.1,
+        LineType::LineStrip,
+    ));
+    e
+}
+
+pub(crate) fn model_stats(s: &CoreStats) -> ModelStats {
     let hyp = |i: usize| Hyperparameters {
         signal_variance: s.hyperparameters[i].signal_variance,
         length_scale: s.hyperparameters[i].length_scale,

@@ -103,6 +103,8 @@ impl Subscriptions {
 /// `speed` after the first (the loop's own time is not added; a loop slower than that pace
 /// publishes late).
 pub struct LiveView {
+    /// The channels log through the context to the server, which holds it only weakly.
+    _context: Arc<Context>,
     server: WebSocketServerHandle,
     channels: Channels,
     speed: f64,
@@ -143,6 +145,7 @@ impl LiveView {
         on_listening(server.port());
         subscriptions.wait_until_settled();
         Ok(Self {
+            _context: context,
             server,
             channels,
             speed: settings.speed,
