@@ -9,6 +9,14 @@ use leapo_sim::{
     predict_eval::{PredictEvalReport, TABLE_STEPS},
 };
 
+/// `value` as one line of JSON: what `--json` prints.
+pub fn print_json(value: &impl serde::Serialize) {
+    println!(
+        "{}",
+        serde_json::to_string(value).expect("reports and metrics serialise")
+    );
+}
+
 fn fmt(v: Option<f64>) -> String {
     v.map_or_else(|| "-".to_string(), |v| format!("{v:.3}"))
 }

@@ -10,7 +10,10 @@ use leapo_sim::{
     scenario::Scenario,
 };
 
-use crate::cli::{args::LoopArgs, printing::print_batch};
+use crate::cli::{
+    args::LoopArgs,
+    printing::{print_batch, print_json},
+};
 
 #[derive(clap::Args)]
 pub struct BatchArgs {
@@ -79,10 +82,7 @@ pub fn execute(args: BatchArgs) -> Result<(), SimError> {
         None => Vec::new(),
     };
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string(&report).expect("report serialises")
-        );
+        print_json(&report);
     } else {
         print_batch(&report);
         for path in &written {

@@ -11,7 +11,7 @@ use leapo_sim::{
     },
 };
 
-use crate::cli::args::ByName;
+use crate::cli::{args::ByName, printing::print_json};
 
 #[derive(clap::Args)]
 pub struct EvalTracksArgs {
@@ -126,10 +126,7 @@ pub fn execute(args: EvalTracksArgs) -> Result<(), SimError> {
     };
     let report = eval_tracks(&args.input, &config)?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string(&report).expect("report serialises")
-        );
+        print_json(&report);
     } else {
         print!("{}", report.table());
     }

@@ -9,7 +9,10 @@ use leapo_sim::{
     PredictorConfig, PredictorKind, SimError, predict_eval::predict_eval, scenario::Scenario,
 };
 
-use crate::cli::{args::ByName, printing::print_predict_eval};
+use crate::cli::{
+    args::ByName,
+    printing::{print_json, print_predict_eval},
+};
 
 #[derive(clap::Args)]
 pub struct PredictEvalArgs {
@@ -59,10 +62,7 @@ pub fn execute(args: PredictEvalArgs) -> Result<(), SimError> {
     };
     let report = predict_eval(&scenario, &config, args.seeds)?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string(&report).expect("report serialises")
-        );
+        print_json(&report);
     } else {
         print_predict_eval(&report);
     }

@@ -17,7 +17,7 @@ use leapo_sim::{
 
 use crate::cli::{
     args::LoopArgs,
-    printing::{ms, print_log, print_run},
+    printing::{ms, print_json, print_log, print_run},
 };
 
 #[derive(clap::Args)]
@@ -137,10 +137,7 @@ pub fn execute(args: RunArgs) -> Result<(), SimError> {
         })?;
     }
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string(&run.metrics).expect("metrics serialise")
-        );
+        print_json(&run.metrics);
     } else {
         print_run(&run);
         println!("  run time: {:.1} ms", ms(run_time));
