@@ -16,11 +16,11 @@ use crate::{OraclePredictor, scenario::ObstacleSpec};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PredictorKind {
-    /// LEAP-O with the learned linear dynamics of the velocity as the GP's mean.
+    /// LEAP-O with the learned linear dynamics of the velocity, averaged with the GP.
     Lds,
     /// LEAP-O: GP whose mean is the online GRU.
     Gru,
-    /// The paper's baseline: GP with a fitted constant mean.
+    /// The paper's baseline: GP with a constant mean ([`leapo_core::predictor::ConstantMean`]).
     Gp,
     /// Constant velocity, variance from its own past misses.
     Cv,

@@ -16,8 +16,9 @@ pub struct GpHyperprior {
     /// The medians m. Default σ_f² = 25 (m/s)², ℓ = 2 s, σ² = 1 (m/s)².
     pub median: GpHyperparameters,
     /// The standard deviations s of the logs, by hyperparameter (each a number, not a variance).
-    /// Default 1 for σ_f² (a factor e either way is plausible), 0.5 for ℓ (1.2-3.3 s within one
-    /// s) and 1 for σ².
+    /// Default 0.2 for σ_f² and σ² (a factor 1.2 either way within one s) and 0.1 for ℓ
+    /// (1.8-2.2 s): nearly fixed hyperparameters, which predict better than a looser prior on
+    /// the short windows after a detection (README, Table I).
     pub log_std: GpHyperparameters,
 }
 
@@ -30,9 +31,9 @@ impl Default for GpHyperprior {
                 noise_variance: 1.0,
             },
             log_std: GpHyperparameters {
-                signal_variance: 1.0,
-                length_scale: 0.5,
-                noise_variance: 1.0,
+                signal_variance: 0.2,
+                length_scale: 0.1,
+                noise_variance: 0.2,
             },
         }
     }

@@ -64,6 +64,11 @@ impl MissStatistics {
             .then(|| buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64)
     }
 
+    /// Misses kept for step `i`.
+    pub(crate) fn count(&self, i: usize) -> usize {
+        self.squared[i - 1].len()
+    }
+
     /// The model's variances of steps 1..H raised, in place, to the [`Calibration::MissFloor`]
     /// floor.
     pub(crate) fn floor(&self, variance: &mut [Vector2<f64>]) {

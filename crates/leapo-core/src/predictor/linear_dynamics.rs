@@ -1,9 +1,14 @@
-//! A learned mean function: linear dynamics of the velocity, fitted online by ridge regression.
+//! A learned mean function: linear dynamics of a latent velocity, fitted online by EM.
 
-use nalgebra::{DMatrix, Vector2};
+use std::ops::AddAssign;
+
+use nalgebra::{DMatrix, DVector, Vector2};
 use serde::{Deserialize, Serialize};
 
-use super::PredictorError;
+use super::{
+    PredictorError,
+    kalman_smoother::{KalmanSmoother, StateSpaceModel},
+};
 
 /// Settings of [`LinearDynamics`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -25,6 +30,14 @@ pub struct LinearDynamicsSettings {
     /// Whether the model has the offset b (otherwise b = 0). Default false: a constant
     /// acceleration is G_1 = I already.
     pub offset: bool,
+    /// EM iterations per fit, warm-started from the last fit. Default 1: the window changes by
+    /// one point per update, so the iterations accumulate over the track (3 and 10 measured no
+    /// better, at 2-4 times the cost).
+    pub em_iterations: usize,
+    /// Floor of the fitted innovation variance q, (m/s)² per step and axis: a window that a
+    /// deterministic model explains exactly must not make the filter ignore new data.
+    /// Default 1e-4.
+    pub min_process_noise: f64,
 }
 
 impl Default for LinearDynamicsSettings {
@@ -34,6 +47,8 @@ impl Default for LinearDynamicsSettings {
             ridge: 1.0,
             min_speed: 0.01,
             offset: false,
+            em_iterations: 1,
+            min_process_noise: 1e-4,
         }
     }
 }
@@ -44,6 +59,15 @@ const MAX_ORDER: usize = 16;
 /// Growth per step the fitted dynamics may have (ρ ≤ 1 + this): room for rounding and a slight
 /// speed-up, none for an exponential extrapolation.
 const STABILITY_MARGIN: f64 = 1e-3;
+
+/// Most EM iterations per fit: bounds the cost of one update.
+const MAX_EM_ITERATIONS: usize = 100;
+
+/// q of the first fit, relative to the observation noise r: EM moves it from there.
+const INITIAL_PROCESS_NOISE_RATIO: f64 = 0.1;
+
+/// Bisections of the stable fraction of a fit: 2⁻¹² of it.
+const STABILITY_BISECTIONS: usize = 12;
 
 fn binomial(n: usize, k: usize) -> f64 {
     (0..k).fold(1.0, |c, i| c * (n - i) as f64 / (i + 1) as f64)
@@ -74,12 +98,27 @@ impl LinearDynamicsSettings {
                 format!("must be finite and > 0, got {}", self.min_speed),
             );
         }
+        if self.em_iterations > MAX_EM_ITERATIONS {
+            return bad(
+                "linear_dynamics.em_iterations",
+                format!(
+                    "must be at most {MAX_EM_ITERATIONS}, got {}",
+                    self.em_iterations
+                ),
+            );
+        }
+        if !(self.min_process_noise.is_finite() && self.min_process_noise > 0.0) {
+            return bad(
+                "linear_dynamics.min_process_noise",
+                format!("must be finite and > 0, got {}", self.min_process_noise),
+            );
+        }
         Ok(())
     }
 }
 
 /// Δv_{k+1} ≈ G_0 v_k + G_1 Δv_k + … + G_{p−1} Δ^{p−1}v_k (+ b), learned from a window of
-/// velocities.
+/// noisy velocities as the dynamics of a latent velocity.
 ///
 /// This is a linear dynamics v_{k+1} = A_1 v_k + … + A_p v_{k−p+1} (+ b) written in differences
 /// of the velocity. Model-free in the sense the predictor needs: it knows no motion family, only
@@ -88,26 +127,40 @@ impl LinearDynamicsSettings {
 /// oscillation, b a drift. The differences are what the data can tell apart: in lags the same
 /// models need large, nearly cancelling coefficients (an oscillation is A_1 ≈ 2I, A_2 ≈ −I),
 /// which any prior towards constant velocity suppresses. The ridge prior towards constant
-/// velocity decides while the window is short or the data say little. Fitted by least squares
-/// in closed form on the whole window at every update (the window holds at most a few dozen
-/// points: an O(n p²) sum and a 2p × 2p solve), and rolled out recursively.
+/// velocity decides while the window is short or the data say little.
 ///
-/// The velocities should be smoothed (the predictor passes the constant-mean GP's posterior
-/// mean): noise in the regressors would bias the G_j towards zero (errors in variables).
+/// The observed velocities are y_k = v_k + w_k, w_k white with the variance r the caller
+/// gives; the latent v_k follows the dynamics up to an innovation of variance q per step.
+/// Regressing the noisy y on themselves would bias the G_j towards zero (errors in variables),
+/// and a smoothed series shrinks the turn as well; instead Θ and q are fitted by EM
+/// (Shumway-Stoffer): a Kalman/RTS smoother gives the latent states' moments, and Θ is the ridge
+/// regression on their expected sufficient statistics. Every fit runs
+/// [`LinearDynamicsSettings::em_iterations`] iterations warm-started from the last fit (the
+/// window changes by one point per update). Predictions roll out from the filtered last state,
+/// with the filter's covariance.
 #[derive(Debug, Clone)]
 pub struct LinearDynamics {
     settings: LinearDynamicsSettings,
     /// Θ, (2p + 1) × 2: rows are the coefficients of v_k, Δv_k, …, Δ^{p−1}v_k (x then y each)
     /// and of 1; the prediction of Δv_{k+1} is Θᵀ φ_k.
     coefficients: DMatrix<f64>,
-    features: Vec<f64>,
-    /// Δ^j v of the current step, j = 0..p−1, scratch for building φ.
-    differences: Vec<Vector2<f64>>,
-    /// Scratch of the fit (normal equations, the differences' mean squares) and of the rollout.
+    /// D, 2p × 2p: the differences (Δ^j v_k)_j from the lags (v_{k−i})_i of the state.
+    differencing: DMatrix<f64>,
+    /// A and c of the state s_{k+1} = A s_k + c, built from Θ.
+    transition: DMatrix<f64>,
+    offset_vector: DVector<f64>,
+    /// q and r of the last fit.
+    process_noise: f64,
+    observation_noise: f64,
+    smoother: KalmanSmoother,
+    /// Whether the smoother holds the moments of the last fit.
+    smoothed: bool,
+    /// Scratch of the fit (normal equations, the differences' mean squares, s_0's prior).
     gram: DMatrix<f64>,
     rhs: DMatrix<f64>,
     mean_square: Vec<f64>,
-    trail: Vec<Vector2<f64>>,
+    initial_mean: DVector<f64>,
+    initial_covariance: DMatrix<f64>,
 }
 
 impl LinearDynamics {
@@ -117,17 +170,35 @@ impl LinearDynamics {
     /// As [`LinearDynamicsSettings::validate`].
     pub fn new(settings: LinearDynamicsSettings) -> Result<Self, PredictorError> {
         settings.validate()?;
-        let width = 2 * settings.order + 1;
-        Ok(Self {
-            coefficients: DMatrix::zeros(width, 2),
-            features: vec![0.0; width],
-            differences: vec![Vector2::zeros(); settings.order],
+        let p = settings.order;
+        let d = 2 * p;
+        // Δ^j v_k = Σ_i (−1)^i C(j, i) v_{k−i}, per axis.
+        let differencing = DMatrix::from_fn(d, d, |row, col| {
+            let (j, i) = (row / 2, col / 2);
+            if row % 2 != col % 2 || i > j {
+                return 0.0;
+            }
+            let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+            sign * binomial(j, i)
+        });
+        let mut model = Self {
+            coefficients: DMatrix::zeros(d + 1, 2),
+            differencing,
+            transition: DMatrix::zeros(d, d),
+            offset_vector: DVector::zeros(d),
+            process_noise: 0.0,
+            observation_noise: 0.0,
+            smoother: KalmanSmoother::default(),
+            smoothed: false,
             gram: DMatrix::zeros(0, 0),
             rhs: DMatrix::zeros(0, 0),
             mean_square: Vec::new(),
-            trail: Vec::new(),
+            initial_mean: DVector::zeros(d),
+            initial_covariance: DMatrix::zeros(d, d),
             settings,
-        })
+        };
+        model.build_transition();
+        Ok(model)
     }
 
     /// Its settings.
@@ -150,32 +221,108 @@ impl LinearDynamics {
         Vector2::new(self.coefficients[(r, 0)], self.coefficients[(r, 1)])
     }
 
-    /// Back to constant velocity.
-    pub fn reset(&mut self) {
-        self.coefficients.fill(0.0);
+    /// q, the fitted variance of the latent velocity's innovation per step and axis, (m/s)².
+    pub fn process_noise(&self) -> f64 {
+        self.process_noise
     }
 
-    /// Refits Θ to the window `velocities` = v_0..v_{n−1} (m/s, oldest first): every v_{k+1}
-    /// whose p lags are all in the window is a target. A window of at most p velocities leaves
-    /// the model unchanged.
+    /// Back to constant velocity, with no data.
+    pub fn reset(&mut self) {
+        self.coefficients.fill(0.0);
+        self.process_noise = 0.0;
+        self.smoothed = false;
+        self.build_transition();
+    }
+
+    /// Refits Θ and q to the window `velocities` = y_0..y_{n−1} (m/s, oldest first), observed
+    /// with noise variance `noise_variance` per axis, and filters the window for
+    /// [`Self::rollout_into`]. A window of at most p velocities only filters.
     ///
     /// # Errors
-    /// [`PredictorError::NonFinitePosition`] for a non-finite velocity (the model is unchanged).
-    pub fn fit(&mut self, velocities: &[Vector2<f64>]) -> Result<(), PredictorError> {
+    /// [`PredictorError::NonFinitePosition`] for a non-finite velocity and
+    /// [`PredictorError::InvalidSettings`] (`noise_variance`) for a noise variance that is not
+    /// finite and > 0; the model is unchanged then.
+    pub fn fit(
+        &mut self,
+        velocities: &[Vector2<f64>],
+        noise_variance: f64,
+    ) -> Result<(), PredictorError> {
         if let Some(v) = velocities
             .iter()
             .find(|v| !(v.x.is_finite() && v.y.is_finite()))
         {
             return Err(PredictorError::NonFinitePosition { x: v.x, y: v.y });
         }
+        if !(noise_variance.is_finite() && noise_variance > 0.0) {
+            return Err(PredictorError::InvalidSettings {
+                field: "noise_variance",
+                reason: format!("must be finite and > 0, got {noise_variance}"),
+            });
+        }
+        self.smoothed = false;
         let n = velocities.len();
-        let p = self.settings.order;
-        if n <= p {
+        if n == 0 {
             return Ok(());
         }
-        // The regressors: p differences, and the constant when the model has an offset.
-        let width = 2 * p + usize::from(self.settings.offset);
-        // The buffers are reused between fits: the steady state allocates nothing.
+        self.observation_noise = noise_variance;
+        if self.process_noise <= 0.0 {
+            self.process_noise = noise_variance * INITIAL_PROCESS_NOISE_RATIO;
+        }
+        self.set_initial_state(velocities);
+        let iterations = if n > self.settings.order {
+            self.settings.em_iterations
+        } else {
+            0
+        };
+        for _ in 0..iterations {
+            if !self.run_smoother(velocities) {
+                break;
+            }
+            self.maximise(n);
+        }
+        self.smoothed = self.run_smoother(velocities);
+        Ok(())
+    }
+
+    /// log p(y_{0..n−1}) of the last [`Self::fit`]'s window under the fitted model, if it has
+    /// one.
+    pub fn log_likelihood(&self) -> Option<f64> {
+        self.smoothed.then(|| self.smoother.log_likelihood())
+    }
+
+    /// s_0's prior: every lag at y_0, each with the variance of anything the window's velocity
+    /// can be (its mean square plus the noise), so that the data decide.
+    fn set_initial_state(&mut self, velocities: &[Vector2<f64>]) {
+        let spread = velocities.iter().map(|v| v.norm_squared()).sum::<f64>()
+            / (2.0 * velocities.len() as f64)
+            + self.observation_noise;
+        let y0 = velocities[0];
+        for i in 0..self.settings.order {
+            self.initial_mean[2 * i] = y0.x;
+            self.initial_mean[2 * i + 1] = y0.y;
+        }
+        self.initial_covariance.fill(0.0);
+        self.initial_covariance.fill_diagonal(spread);
+    }
+
+    fn run_smoother(&mut self, velocities: &[Vector2<f64>]) -> bool {
+        let model = StateSpaceModel {
+            transition: &self.transition,
+            offset: &self.offset_vector,
+            process_noise: self.process_noise,
+            observation_noise: self.observation_noise,
+            initial_mean: &self.initial_mean,
+            initial_covariance: &self.initial_covariance,
+        };
+        self.smoother.smooth(&model, velocities)
+    }
+
+    /// The M step: Θ by ridge regression on the smoothed sufficient statistics of the n − 1
+    /// transitions, then q given the new Θ.
+    fn maximise(&mut self, n: usize) {
+        let p = self.settings.order;
+        let d = 2 * p;
+        let width = d + usize::from(self.settings.offset);
         let mut gram = std::mem::replace(&mut self.gram, DMatrix::zeros(0, 0));
         let mut rhs = std::mem::replace(&mut self.rhs, DMatrix::zeros(0, 0));
         if gram.shape() != (width, width) {
@@ -189,57 +336,128 @@ impl LinearDynamics {
         let mut mean_square = std::mem::take(&mut self.mean_square);
         mean_square.clear();
         mean_square.resize(p, 0.0);
-        let targets = (n - p) as f64;
-        for k in p - 1..n - 1 {
-            self.fill_features(velocities, k);
-            for (j, d) in self.differences.iter().enumerate() {
-                mean_square[j] += d.norm_squared() / (2.0 * targets);
-            }
-            let target = velocities[k + 1] - velocities[k];
-            for i in 0..width {
-                let fi = self.features[i];
-                for j in 0..width {
-                    gram[(i, j)] += fi * self.features[j];
+        let targets = (n - 1) as f64;
+        let dm = &self.differencing;
+        for k in 0..n - 1 {
+            let (m0, p0) = self.smoother.smoothed(k);
+            let (m1, _) = self.smoother.smoothed(k + 1);
+            // E[s_k s_kᵀ] and E[s_k s_{k+1}ᵀ].
+            let second = p0 + m0 * m0.transpose();
+            let cross = self.smoother.smoothed_cross(k).transpose() + m0 * m1.transpose();
+            let features = dm * &second * dm.transpose();
+            let feature_target = dm * (cross.columns(0, 2) - second.columns(0, 2));
+            gram.view_mut((0, 0), (d, d)).add_assign(&features);
+            rhs.view_mut((0, 0), (d, 2)).add_assign(&feature_target);
+            if self.settings.offset {
+                let mean_features = dm * m0;
+                for i in 0..d {
+                    gram[(d, i)] += mean_features[i];
+                    gram[(i, d)] += mean_features[i];
                 }
-                rhs[(i, 0)] += fi * target.x;
-                rhs[(i, 1)] += fi * target.y;
+                gram[(d, d)] += 1.0;
+                rhs[(d, 0)] += m1[0] - m0[0];
+                rhs[(d, 1)] += m1[1] - m0[1];
+            }
+            for (j, ms) in mean_square.iter_mut().enumerate() {
+                *ms +=
+                    (features[(2 * j, 2 * j)] + features[(2 * j + 1, 2 * j + 1)]) / (2.0 * targets);
             }
         }
-        // The ridge prior at Θ = 0: (ΦᵀΦ + Λ) Θ = ΦᵀΔV.
+        // The ridge prior at Θ = 0: (E[ΦᵀΦ] + Λ) Θ = E[ΦᵀΔV].
         let floor = self.settings.min_speed.powi(2);
         for i in 0..width {
             let scale = mean_square.get(i / 2).map_or(1.0, |m| m.max(floor));
             gram[(i, i)] += self.settings.ridge * scale;
         }
-        // Λ > 0 makes the Gram matrix positive definite; a failure can only come from overflow.
         self.mean_square = mean_square;
-        match gram.cholesky() {
-            Some(factor) => {
-                factor.solve_mut(&mut rhs);
-                if rhs.iter().all(|v| v.is_finite()) {
-                    self.coefficients.rows_mut(0, width).copy_from(&rhs);
-                    self.keep_stable();
-                }
-                self.gram = factor.unpack();
+        // Λ > 0 makes the Gram matrix positive definite; a failure can only come from overflow.
+        if let Some(factor) = gram.clone().cholesky() {
+            factor.solve_mut(&mut rhs);
+            if rhs.iter().all(|v| v.is_finite()) {
+                self.coefficients.rows_mut(0, width).copy_from(&rhs);
+                self.keep_stable();
+                self.build_transition();
             }
-            None => self.gram = DMatrix::zeros(0, 0),
         }
+        self.gram = gram;
         self.rhs = rhs;
-        Ok(())
+        self.process_noise = self
+            .expected_innovation(n)
+            .max(self.settings.min_process_noise);
     }
 
-    /// Shrinks Θ towards constant velocity until the dynamics do not grow: an obstacle's
-    /// velocity does not grow exponentially, and a fit to a short noisy window that says it
-    /// does would be extrapolated over the whole horizon.
-    fn keep_stable(&mut self) {
-        // A factor 0.7 per try; 16 tries reach 3e-3 of the fit.
-        for _ in 0..16 {
-            if self.spectral_radius() <= 1.0 + STABILITY_MARGIN {
-                return;
+    /// E‖v_{k+1} − A₀ s_k − b‖² / 2 averaged over the window's transitions under the smoothed
+    /// moments (A₀ the velocity rows of A): the EM update of q.
+    fn expected_innovation(&self, n: usize) -> f64 {
+        let a0 = self.transition.rows(0, 2);
+        let b = Vector2::new(self.offset_vector[0], self.offset_vector[1]);
+        let mut sum = 0.0;
+        for k in 0..n - 1 {
+            let (m0, p0) = self.smoother.smoothed(k);
+            let (m1, p1) = self.smoother.smoothed(k + 1);
+            let second = p0 + m0 * m0.transpose();
+            // E[s_{k+1} s_kᵀ], velocity rows.
+            let cross = self.smoother.smoothed_cross(k).rows(0, 2) + m1.rows(0, 2) * m0.transpose();
+            let predicted = a0 * m0;
+            for a in 0..2 {
+                let next_square = p1[(a, a)] + m1[a] * m1[a];
+                let row = a0.row(a);
+                let cross_term = row.dot(&cross.row(a));
+                let model_square = (row * &second).dot(&row);
+                sum += next_square - 2.0 * cross_term + model_square
+                    - 2.0 * b[a] * (m1[a] - predicted[a])
+                    + b[a] * b[a];
             }
-            self.coefficients *= 0.7;
         }
-        self.reset();
+        sum / (2.0 * (n - 1) as f64)
+    }
+
+    /// A and c from Θ: v_{k+1} = v_k + Θᵀ(D s_k, 1), the lags shifted.
+    fn build_transition(&mut self) {
+        let p = self.settings.order;
+        let d = 2 * p;
+        self.transition.fill(0.0);
+        for a in 0..2 {
+            self.transition[(a, a)] = 1.0;
+            for col in 0..d {
+                let mut sum = 0.0;
+                for i in 0..d {
+                    sum += self.coefficients[(i, a)] * self.differencing[(i, col)];
+                }
+                self.transition[(a, col)] += sum;
+            }
+            self.offset_vector[a] = self.coefficients[(d, a)];
+        }
+        for row in 2..d {
+            self.transition[(row, row - 2)] = 1.0;
+        }
+    }
+
+    /// Shrinks Θ towards constant velocity, as little as needed, until the dynamics do not
+    /// grow: an obstacle's velocity does not grow exponentially, and a fit to a short noisy
+    /// window that says it does would be extrapolated over the whole horizon. A turn or an
+    /// oscillation has ρ = 1 exactly, so half of the noisy fits of one land just above: the
+    /// largest stable fraction of the fit keeps them.
+    fn keep_stable(&mut self) {
+        let stable = |model: &Self| model.spectral_radius() <= 1.0 + STABILITY_MARGIN;
+        if stable(self) {
+            return;
+        }
+        let fit = self.coefficients.clone();
+        // Bisection on the fraction α of the fit: α = 0 (constant velocity, ρ = 1) is stable.
+        let (mut low, mut high) = (0.0, 1.0);
+        for _ in 0..STABILITY_BISECTIONS {
+            let mid = 0.5 * (low + high);
+            self.coefficients.copy_from(&fit);
+            self.coefficients *= mid;
+            if stable(self) {
+                low = mid;
+            } else {
+                high = mid;
+            }
+        }
+        self.coefficients.copy_from(&fit);
+        self.coefficients *= low;
     }
 
     /// ρ of the companion matrix of v_{k+1} = A_0 v_k + … + A_{p−1} v_{k−p+1}, where
@@ -282,72 +500,68 @@ impl LinearDynamics {
         }
     }
 
-    /// The model's prediction of v_{k+1} from v_0..v_k for k = 0..n−2, into `out` (cleared
-    /// first; n − 1 values); lags before v_0 are taken as v_0.
-    pub fn one_step_into(&mut self, velocities: &[Vector2<f64>], out: &mut Vec<Vector2<f64>>) {
+    /// The next `steps` latent velocities v_n..v_{n+steps−1} after the last fit's window, the
+    /// mean of the dynamics from the filtered last state, into `out` (cleared first; empty
+    /// before a fit).
+    pub fn rollout_into(&self, steps: usize, out: &mut Vec<Vector2<f64>>) {
         out.clear();
-        for k in 0..velocities.len().saturating_sub(1) {
-            self.fill_features(velocities, k);
-            out.push(velocities[k] + self.apply());
-        }
-    }
-
-    /// The next `steps` velocities v_n..v_{n+steps−1} after `velocities` = v_0..v_{n−1}, each fed
-    /// back as input, into `out` (cleared first; empty if `velocities` is).
-    pub fn rollout_into(
-        &mut self,
-        velocities: &[Vector2<f64>],
-        steps: usize,
-        out: &mut Vec<Vector2<f64>>,
-    ) {
-        out.clear();
-        let n = velocities.len();
-        if n == 0 {
+        let Some((end, _)) = self.filtered_end() else {
             return;
-        }
-        let p = self.settings.order;
-        // The last p velocities, oldest first, then the rollout appended.
-        let history = p.min(n);
-        let mut trail = std::mem::take(&mut self.trail);
-        trail.clear();
-        trail.extend_from_slice(&velocities[n - history..]);
+        };
+        let mut state = end.clone();
         for _ in 0..steps {
-            let k = trail.len() - 1;
-            self.fill_features(&trail, k);
-            let next = trail[k] + self.apply();
-            out.push(next);
-            trail.remove(0);
-            trail.push(next);
+            state = &self.transition * &state + &self.offset_vector;
+            out.push(Vector2::new(state[0], state[1]));
         }
-        self.trail = trail;
     }
 
-    /// φ_k = (v_k, Δv_k, …, Δ^{p−1}v_k, 1), lags before v_0 taken as v_0.
-    fn fill_features(&mut self, velocities: &[Vector2<f64>], k: usize) {
-        let p = self.settings.order;
-        // Δ^j v_k from v_k..v_{k−p+1}, by repeated differencing in place.
-        for (j, d) in self.differences.iter_mut().enumerate() {
-            *d = velocities[k.saturating_sub(j)];
+    /// The joint covariance of the latent velocities [`Self::rollout_into`] predicts, per axis:
+    /// `out[a]` becomes the `steps` × `steps` matrix (column-major) of axis a (empty before a
+    /// fit).
+    pub fn future_covariance_into(&self, steps: usize, out: &mut [Vec<f64>; 2]) {
+        let Some((_, end)) = self.filtered_end() else {
+            out.iter_mut().for_each(Vec::clear);
+            return;
+        };
+        for o in out.iter_mut() {
+            o.clear();
+            o.resize(steps * steps, 0.0);
         }
-        for j in 1..p {
-            for i in (j..p).rev() {
-                self.differences[i] = self.differences[i - 1] - self.differences[i];
+        let a = &self.transition;
+        let mut marginal = end.clone();
+        for j in 0..steps {
+            // Cov(s_{j+1}) = A Cov(s_j) Aᵀ + Q, then Cov(s_{i+1}, s_{j+1}) = A^{i−j} Cov(s_{j+1}).
+            marginal = a * &marginal * a.transpose();
+            marginal[(0, 0)] += self.process_noise;
+            marginal[(1, 1)] += self.process_noise;
+            let mut cross = marginal.clone();
+            for i in j..steps {
+                if i > j {
+                    cross = a * &cross;
+                }
+                for (axis, o) in out.iter_mut().enumerate() {
+                    o[i + j * steps] = cross[(axis, axis)];
+                    o[j + i * steps] = cross[(axis, axis)];
+                }
             }
         }
-        for (j, d) in self.differences.iter().enumerate() {
-            self.features[2 * j] = d.x;
-            self.features[2 * j + 1] = d.y;
-        }
-        self.features[2 * p] = 1.0;
     }
 
-    fn apply(&self) -> Vector2<f64> {
-        let c = &self.coefficients;
-        let mut out = Vector2::zeros();
-        for (i, f) in self.features.iter().enumerate() {
-            out.x += c[(i, 0)] * f;
-            out.y += c[(i, 1)] * f;
+    /// The filter's one-step predictions of v_1..v_{n−1} in the last fit's window.
+    pub fn one_step_into(&self, out: &mut Vec<Vector2<f64>>) {
+        self.smoother.one_step_into(out);
+    }
+
+    /// r of the last fit.
+    pub fn observation_noise(&self) -> f64 {
+        self.observation_noise
+    }
+
+    fn filtered_end(&self) -> Option<(&DVector<f64>, &DMatrix<f64>)> {
+        if self.smoothed {
+            self.smoother.filtered_end()
+        } else {
+            None
         }
-        out
     }
 }

@@ -4,9 +4,9 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    Calibration, LinearDynamics, MeanFunction, ObservationWindow, Prediction, Predictor,
-    PredictorError, PredictorSettings, calibration::MissStatistics,
-    pending_predictions::PendingPredictions,
+    Calibration, ConstantMean, LinearDynamics, MeanFunction, ObservationWindow, Prediction,
+    Predictor, PredictorError, PredictorSettings, calibration::MissStatistics,
+    model_average::ModelAverage, pending_predictions::PendingPredictions,
 };
 use crate::{
     gp::{GpFitReport, GpFitter, GpHyperparameters, PriorMean},
@@ -23,7 +23,7 @@ pub enum MeanSource {
     Constant,
     /// The GRU's one-step predictions and rollout.
     Gru,
-    /// The learned linear dynamics' one-step predictions and rollout.
+    /// The learned linear dynamics' filter and rollout.
     LinearDynamics,
 }
 
@@ -44,11 +44,20 @@ pub struct PredictorStats {
     pub gru_loss: Option<f64>,
 }
 
+/// Which model holds the current posterior.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum FittedMean {
+    /// The constant-mean GPs.
+    Constant,
+    /// The residual GPs about the GRU's mean, whose rollout is [`Workspace::future_velocity`].
+    GruResidual,
+    /// The linear dynamics' filter.
+    Dynamics,
+}
+
 #[derive(Debug, Clone, Copy)]
 struct FittedModel {
-    /// Whether the residual GPs (about the learned mean, whose rollout is
-    /// [`Workspace::future_velocity`]) hold the posteriors, rather than the constant-mean ones.
-    learned: bool,
+    mean: FittedMean,
     stats: PredictorStats,
 }
 
@@ -58,13 +67,16 @@ struct Workspace {
     targets: Vec<f64>,
     prior: Vec<f64>,
     smoothed_axis: Vec<f64>,
-    /// GP-smoothed displacements, the learned mean's input (as velocities for the linear
-    /// dynamics).
+    /// GP-smoothed displacements, the GRU's input.
     smoothed: Vec<Vector2<f64>>,
+    /// The observed velocities, the linear dynamics' input.
+    velocities: Vec<Vector2<f64>>,
     /// The learned mean's one-step predictions as velocities: the residual GPs' prior mean.
     one_step: Vec<Vector2<f64>>,
     /// The learned mean's rollout as velocities: the prior mean at the future step times.
     future_velocity: Vec<Vector2<f64>>,
+    /// The linear dynamics' covariance of the future velocities, per axis (H × H).
+    future_covariance: [Vec<f64>; 2],
     step_times: Vec<f64>,
     velocity_mean: Vec<f64>,
     covariance: Vec<f64>,
@@ -93,6 +105,10 @@ pub struct ObstaclePredictor {
     current: Option<Prediction>,
     /// Past predictions and their misses (with calibration on).
     calibration: Option<(PendingPredictions, MissStatistics)>,
+    /// The constant-mean GP (model 0) against the linear dynamics (model 1).
+    average: ModelAverage,
+    /// The constant-mean GP's prediction while the linear dynamics' is the other model.
+    constant_prediction: Prediction,
 }
 
 impl ObstaclePredictor {
@@ -127,6 +143,8 @@ impl ObstaclePredictor {
                     MissStatistics::new(settings.horizon, window),
                 )),
             },
+            average: ModelAverage::new(2, settings.dt, settings.horizon, settings.model_window),
+            constant_prediction: Prediction::empty(),
             settings,
         })
     }
@@ -166,7 +184,30 @@ impl ObstaclePredictor {
         out.mean.resize(h, p_last);
         out.variance.clear();
         out.variance.resize(h, Vector2::zeros());
-        let fitters = if fitted.learned {
+        if fitted.mean == FittedMean::Dynamics {
+            self.dynamics.rollout_into(h, &mut ws.future_velocity);
+            self.dynamics
+                .future_covariance_into(h, &mut ws.future_covariance);
+            let noise = self.dynamics.observation_noise();
+            for axis in 0..2 {
+                ws.velocity_mean.clear();
+                ws.velocity_mean
+                    .extend(ws.future_velocity.iter().map(|v| v[axis]));
+                self.settings.propagation.propagate_axis_with(
+                    &ws.velocity_mean,
+                    &ws.future_covariance[axis],
+                    noise,
+                    dt,
+                    |i, m, v| {
+                        out.mean[i][axis] += m;
+                        out.variance[i][axis] = v;
+                    },
+                );
+            }
+            return;
+        }
+        let learned = fitted.mean == FittedMean::GruResidual;
+        let fitters = if learned {
             &self.residual_fitters
         } else {
             &self.constant_fitters
@@ -175,7 +216,7 @@ impl ObstaclePredictor {
             let posterior = fitter.posterior();
             ws.velocity_mean.resize(h, 0.0);
             posterior.mean_into(&ws.step_times, &mut ws.velocity_mean);
-            if fitted.learned {
+            if learned {
                 for (m, prior) in ws.velocity_mean.iter_mut().zip(&ws.future_velocity) {
                     *m += prior[axis];
                 }
@@ -196,6 +237,40 @@ impl ObstaclePredictor {
         }
     }
 
+    /// Mixes the linear dynamics' `prediction` with the constant-mean GP's, weighted by their
+    /// recent misses ([`ModelAverage`]): the moments of the mixture.
+    fn average_with_constant(
+        &mut self,
+        fitted: &FittedModel,
+        t_last: f64,
+        p_last: Vector2<f64>,
+        prediction: &mut Prediction,
+    ) {
+        let mut constant = std::mem::replace(&mut self.constant_prediction, Prediction::empty());
+        let constant_model = FittedModel {
+            mean: FittedMean::Constant,
+            ..*fitted
+        };
+        self.model_prediction(&constant_model, t_last, p_last, &mut constant);
+        self.average.push(0, t_last, &constant.mean);
+        self.average.push(1, t_last, &prediction.mean);
+        let weights = self.average.weights();
+        let (w_constant, w_dynamics) = (weights[0], weights[1]);
+        for (i, (m, v)) in prediction
+            .mean
+            .iter_mut()
+            .zip(prediction.variance.iter_mut())
+            .enumerate()
+        {
+            let (mc, vc) = (constant.mean[i], constant.variance[i]);
+            let mixed = *m * w_dynamics + mc * w_constant;
+            let spread = |a: Vector2<f64>| (a - mixed).component_mul(&(a - mixed));
+            *v = (*v + spread(*m)) * w_dynamics + (vc + spread(mc)) * w_constant;
+            *m = mixed;
+        }
+        self.constant_prediction = constant;
+    }
+
     fn refit(&mut self) -> Result<FittedModel, PredictorError> {
         let dt = self.settings.dt;
         let displacements = self.window.displacements();
@@ -211,8 +286,15 @@ impl ObstaclePredictor {
         let mut reports = [None; 2];
         for (axis, fitter) in self.constant_fitters.iter_mut().enumerate() {
             axis_targets(&mut ws.targets, axis, 0);
-            reports[axis] =
-                Some(fitter.fit_in_place(times, &ws.targets, PriorMean::FittedConstant)?);
+            let prior_mean = match self.settings.constant_mean {
+                ConstantMean::Zero => {
+                    ws.prior.clear();
+                    ws.prior.resize(n, 0.0);
+                    PriorMean::Given(&ws.prior)
+                }
+                ConstantMean::Fitted => PriorMean::FittedConstant,
+            };
+            reports[axis] = Some(fitter.fit_in_place(times, &ws.targets, prior_mean)?);
         }
         let use_learned =
             self.settings.mean != MeanFunction::Constant && n >= self.settings.gru_min_points;
@@ -226,8 +308,24 @@ impl ObstaclePredictor {
                 MeanSource::Constant
             };
             return Ok(FittedModel {
-                learned: false,
+                mean: FittedMean::Constant,
                 stats: PredictorStats::new(mean_source, n, [&rx, &ry], None),
+            });
+        }
+        if self.settings.mean == MeanFunction::LinearDynamics {
+            let [Some(rx), Some(ry)] = reports else {
+                return Err(PredictorError::ModelUnavailable);
+            };
+            // The raw velocities: the dynamics' filter separates the noise itself, with the
+            // noise variance the constant-mean GPs fitted.
+            ws.velocities.clear();
+            ws.velocities.extend(displacements.iter().map(|d| d / dt));
+            let noise =
+                0.5 * (rx.hyperparameters.noise_variance + ry.hyperparameters.noise_variance);
+            self.dynamics.fit(&ws.velocities, noise)?;
+            return Ok(FittedModel {
+                mean: FittedMean::Dynamics,
+                stats: PredictorStats::new(MeanSource::LinearDynamics, n, [&rx, &ry], None),
             });
         }
         ws.smoothed.clear();
@@ -241,34 +339,17 @@ impl ObstaclePredictor {
                 z[axis] = v * dt;
             }
         }
-        match self.settings.mean {
-            MeanFunction::Gru => {
-                self.gru.update(&ws.smoothed)?;
-                // One-step predictions of displacements 1..n−1: the GP's prior mean at those
-                // times; the first displacement has no history to be predicted from.
-                self.gru.predict_into(
-                    &ws.smoothed,
-                    self.settings.horizon,
-                    &mut ws.one_step,
-                    &mut ws.future_velocity,
-                )?;
-                for v in ws.one_step.iter_mut().chain(&mut ws.future_velocity) {
-                    *v /= dt;
-                }
-            }
-            // The constant mean returned above.
-            MeanFunction::LinearDynamics | MeanFunction::Constant => {
-                for z in &mut ws.smoothed {
-                    *z /= dt;
-                }
-                self.dynamics.fit(&ws.smoothed)?;
-                self.dynamics.one_step_into(&ws.smoothed, &mut ws.one_step);
-                self.dynamics.rollout_into(
-                    &ws.smoothed,
-                    self.settings.horizon,
-                    &mut ws.future_velocity,
-                );
-            }
+        self.gru.update(&ws.smoothed)?;
+        // One-step predictions of displacements 1..n−1: the GP's prior mean at those
+        // times; the first displacement has no history to be predicted from.
+        self.gru.predict_into(
+            &ws.smoothed,
+            self.settings.horizon,
+            &mut ws.one_step,
+            &mut ws.future_velocity,
+        )?;
+        for v in ws.one_step.iter_mut().chain(&mut ws.future_velocity) {
+            *v /= dt;
         }
         for (axis, fitter) in self.residual_fitters.iter_mut().enumerate() {
             ws.prior.clear();
@@ -280,13 +361,9 @@ impl ObstaclePredictor {
         let [Some(rx), Some(ry)] = reports else {
             return Err(PredictorError::ModelUnavailable);
         };
-        let (mean_source, gru_loss) = match self.settings.mean {
-            MeanFunction::Gru => (MeanSource::Gru, self.gru.last_loss()),
-            _ => (MeanSource::LinearDynamics, None),
-        };
         Ok(FittedModel {
-            learned: true,
-            stats: PredictorStats::new(mean_source, n - 1, [&rx, &ry], gru_loss),
+            mean: FittedMean::GruResidual,
+            stats: PredictorStats::new(MeanSource::Gru, n - 1, [&rx, &ry], self.gru.last_loss()),
         })
     }
 }
@@ -315,12 +392,16 @@ impl Predictor for ObstaclePredictor {
         if let Some((pending, misses)) = &mut self.calibration {
             pending.realize(time, position, |i, miss| misses.record(i, miss));
         }
+        self.average.realize(time, position);
         // A failed refit leaves no stale model behind: predict() reports the failure. The last
         // prediction's buffers are reused for the new one.
         self.fitted = None;
         let mut prediction = self.current.take().unwrap_or_else(Prediction::empty);
         let fitted = self.refit()?;
         self.model_prediction(&fitted, time, position, &mut prediction);
+        if fitted.mean == FittedMean::Dynamics {
+            self.average_with_constant(&fitted, time, position, &mut prediction);
+        }
         if let Some((_, misses)) = &mut self.calibration {
             misses.floor(&mut prediction.variance);
         }
@@ -357,6 +438,7 @@ impl Predictor for ObstaclePredictor {
             pending.clear();
             misses.clear();
         }
+        self.average.clear();
     }
 
     fn n_observations(&self) -> usize {

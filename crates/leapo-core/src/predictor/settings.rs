@@ -9,16 +9,32 @@ use crate::{chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MeanFunction {
-    /// A fitted constant until `gru_min_points` displacements, the GRU's output from then on
-    /// (the paper's LEAP-O predictor).
+    /// The constant mean ([`ConstantMean`]) until `gru_min_points` displacements, the GRU's
+    /// output from then on (the paper's LEAP-O predictor).
     Gru,
-    /// A fitted constant throughout (the paper's GP baseline).
+    /// The constant mean ([`ConstantMean`]) throughout (the paper's GP baseline).
     Constant,
-    /// A fitted constant until `gru_min_points` displacements, then a linear dynamics of the
-    /// velocity learned online ([`super::LinearDynamics`]): the default, more accurate than the
-    /// GRU on every paper scenario and a quarter of its cost (README, Table I).
+    /// The constant-mean GP until `gru_min_points` displacements; from then on a linear
+    /// dynamics of a latent velocity learned online ([`super::LinearDynamics`], its Kalman
+    /// filter's prediction), averaged with the constant-mean GP's by their recent misses. The
+    /// default: the most accurate model-free mean on the paper scenarios (README, Table I).
     #[default]
     LinearDynamics,
+}
+
+/// The prior mean of the constant-mean GP (the prediction until n0, the GP baseline's
+/// throughout, and the GRU's smoother).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConstantMean {
+    /// Zero, the standard GP prior: away from the data the velocity reverts to rest, at the
+    /// pace of the length scale. The default: on a turn the window's mean velocity points
+    /// inside the turn, and the fitted constant pulls the extrapolation towards it (README,
+    /// Table I: `gp` circle 0.69 m with zero, 0.73 m fitted, both with the default prior).
+    #[default]
+    Zero,
+    /// A constant fitted by generalised least squares.
+    Fitted,
 }
 
 /// Settings of [`super::ObstaclePredictor`], with the paper's values as defaults.
@@ -36,12 +52,17 @@ pub struct PredictorSettings {
     pub gru_min_points: usize,
     /// The GP's prior mean. Default [`MeanFunction::LinearDynamics`].
     pub mean: MeanFunction,
+    /// The constant-mean GP's constant. Default [`ConstantMean::Zero`].
+    pub constant_mean: ConstantMean,
     /// Variance propagation. Default [`Propagation::Joint`].
     pub propagation: Propagation,
     /// γ_i for the boxes. Default constant 0.95.
     pub confidence: ConfidenceSchedule,
     /// How the boxes are sized from the variance. Default [`Calibration::default`].
     pub calibration: Calibration,
+    /// Realised predictions per horizon step that weigh the constant-mean GP against the
+    /// linear dynamics ([`MeanFunction::LinearDynamics`] averages the two). Default 25.
+    pub model_window: usize,
     /// The hyperparameter fit.
     pub gp: GpSettings,
     /// The GRU and its online training.
@@ -58,9 +79,11 @@ impl Default for PredictorSettings {
             window: 60,
             gru_min_points: 9,
             mean: MeanFunction::default(),
+            constant_mean: ConstantMean::default(),
             propagation: Propagation::default(),
             confidence: ConfidenceSchedule::default(),
             calibration: Calibration::default(),
+            model_window: 25,
             gp: GpSettings::default(),
             gru: GruSettings::default(),
             linear_dynamics: LinearDynamicsSettings::default(),
@@ -122,6 +145,12 @@ impl PredictorSettings {
             return Err(invalid(
                 "calibration.window",
                 format!("must keep at least 5 misses, got {window}"),
+            ));
+        }
+        if self.model_window < 5 {
+            return Err(invalid(
+                "model_window",
+                format!("must keep at least 5 misses, got {}", self.model_window),
             ));
         }
         self.confidence.validate()?;

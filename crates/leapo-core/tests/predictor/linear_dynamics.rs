@@ -1,3 +1,4 @@
+use leapo_core::gp::GpSettings;
 use leapo_core::predictor::{
     LinearDynamics, LinearDynamicsSettings, MeanFunction, MeanSource, ObstaclePredictor, Predictor,
     PredictorError, PredictorSettings,
@@ -17,61 +18,135 @@ fn sine_velocity(t: f64) -> Vector2<f64> {
     Vector2::new(-5.0, 5.0 * (W * t).sin())
 }
 
-#[test]
-fn with_a_weak_prior_it_recovers_a_rotation_and_an_oscillation_exactly() {
-    let settings = LinearDynamicsSettings {
+/// Noise variance given for noise-free data: the filter then follows the data.
+const EXACT: f64 = 1e-8;
+
+/// A weak prior and enough EM iterations for the fit to converge on clean data.
+fn converging(order: usize) -> LinearDynamicsSettings {
+    LinearDynamicsSettings {
+        order,
         ridge: 1e-9,
+        em_iterations: 50,
         ..LinearDynamicsSettings::default()
-    };
+    }
+}
+
+#[test]
+fn with_a_weak_prior_it_recovers_a_rotation_and_an_oscillation() {
     for velocity in [circle_velocity as fn(f64) -> Vector2<f64>, sine_velocity] {
         let v: Vec<_> = (0..30).map(|k| velocity(0.1 * k as f64)).collect();
-        let mut model = LinearDynamics::new(settings).unwrap();
-        model.fit(&v).unwrap();
+        let mut model = LinearDynamics::new(converging(2)).unwrap();
+        model.fit(&v, EXACT).unwrap();
         let mut future = Vec::new();
-        model.rollout_into(&v, 8, &mut future);
+        model.rollout_into(8, &mut future);
+        assert_eq!(future.len(), 8);
         for (i, f) in future.iter().enumerate() {
             let truth = velocity(0.1 * (30 + i) as f64);
-            assert!((f - truth).norm() < 1e-4, "step {i}: {f:?} vs {truth:?}");
+            assert!((f - truth).norm() < 1e-2, "step {i}: {f:?} vs {truth:?}");
         }
     }
 }
 
 #[test]
 fn an_order_one_fit_of_a_turn_is_the_rotation() {
-    let settings = LinearDynamicsSettings {
-        order: 1,
-        ridge: 1e-9,
-        ..LinearDynamicsSettings::default()
-    };
     let v: Vec<_> = (0..20).map(|k| circle_velocity(0.1 * k as f64)).collect();
-    let mut model = LinearDynamics::new(settings).unwrap();
-    model.fit(&v).unwrap();
+    let mut model = LinearDynamics::new(converging(1)).unwrap();
+    model.fit(&v, EXACT).unwrap();
     // Δv_{k+1} = (R(ωτ) − I) v_k.
     let g = model.gain(0).unwrap();
     let (s, c) = (W * 0.1).sin_cos();
     let generator = [[c - 1.0, -s], [s, c - 1.0]];
     for i in 0..2 {
         for j in 0..2 {
-            assert!((g[i][j] - generator[i][j]).abs() < 1e-6, "{g:?}");
+            assert!((g[i][j] - generator[i][j]).abs() < 1e-4, "{g:?}");
         }
     }
     assert!(model.gain(1).is_none());
     assert_eq!(model.offset(), Vector2::zeros());
 }
 
+/// Errors in variables: the same noisy circle (σ = 1 m/s per axis, 6 s), fitted as latent
+/// dynamics, finds the turn (the skew part of G_0, sin ωτ = 0.078) within 25 %; a regression of
+/// the noisy velocities on themselves would find a fraction of it.
 #[test]
-fn before_any_fit_and_after_reset_it_is_constant_velocity() {
+fn from_noisy_velocities_the_turn_is_found_without_the_errors_in_variables_bias() {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, StandardNormal};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let mut skews = Vec::new();
+    for _ in 0..20 {
+        let v: Vec<_> = (0..60)
+            .map(|k| {
+                let noise: Vector2<f64> = Vector2::from_fn(|_, _| StandardNormal.sample(&mut rng));
+                circle_velocity(0.1 * k as f64) + noise
+            })
+            .collect();
+        let mut model = LinearDynamics::new(LinearDynamicsSettings {
+            order: 1,
+            em_iterations: 30,
+            ..LinearDynamicsSettings::default()
+        })
+        .unwrap();
+        model.fit(&v, 1.0).unwrap();
+        let g = model.gain(0).unwrap();
+        skews.push(0.5 * (g[1][0] - g[0][1]));
+    }
+    let mean = skews.iter().sum::<f64>() / skews.len() as f64;
+    let truth = (W * 0.1).sin();
+    assert!(
+        (mean - truth).abs() < 0.25 * truth,
+        "mean skew {mean} vs {truth}"
+    );
+}
+
+#[test]
+fn before_any_fit_and_after_reset_it_is_constant_velocity_with_no_state() {
     let mut model = LinearDynamics::new(LinearDynamicsSettings::default()).unwrap();
-    let v = vec![Vector2::new(1.0, 2.0), Vector2::new(1.5, 2.5)];
-    let mut future = Vec::new();
-    model.rollout_into(&v, 3, &mut future);
-    assert_eq!(future, vec![v[1]; 3]);
+    let mut future = vec![Vector2::new(1.0, 1.0)];
+    model.rollout_into(3, &mut future);
+    assert!(future.is_empty());
+    assert!(model.log_likelihood().is_none());
+    // Too short to fit: only filtered, with the constant-velocity dynamics.
+    let v = vec![Vector2::new(1.0, 2.0), Vector2::new(1.0, 2.0)];
+    model.fit(&v, EXACT).unwrap();
+    model.rollout_into(3, &mut future);
+    for f in &future {
+        assert!((f - v[1]).norm() < 1e-6, "{f:?}");
+    }
     let turning: Vec<_> = (0..20).map(|k| circle_velocity(0.1 * k as f64)).collect();
-    model.fit(&turning).unwrap();
+    model.fit(&turning, EXACT).unwrap();
     assert_ne!(model.gain(0), Some([[0.0; 2]; 2]));
+    assert!(model.log_likelihood().unwrap().is_finite());
     model.reset();
     assert_eq!(model.gain(0), Some([[0.0; 2]; 2]));
     assert_eq!(model.gain(1), Some([[0.0; 2]; 2]));
+    model.rollout_into(3, &mut future);
+    assert!(future.is_empty());
+}
+
+/// The filter's predictive covariance of the future velocities is symmetric, and each axis's
+/// variance grows along the horizon (the innovations accumulate).
+#[test]
+fn the_future_covariance_is_symmetric_and_grows() {
+    let v: Vec<_> = (0..30)
+        .map(|k| circle_velocity(0.1 * k as f64) + Vector2::new((k % 3) as f64 - 1.0, 0.0))
+        .collect();
+    let mut model = LinearDynamics::new(LinearDynamicsSettings::default()).unwrap();
+    model.fit(&v, 1.0).unwrap();
+    let mut covariance = [Vec::new(), Vec::new()];
+    model.future_covariance_into(8, &mut covariance);
+    for c in &covariance {
+        assert_eq!(c.len(), 64);
+        for i in 0..8 {
+            for j in 0..8 {
+                assert!((c[i + 8 * j] - c[j + 8 * i]).abs() < 1e-12);
+            }
+            if i > 0 {
+                assert!(c[i + 8 * i] > c[(i - 1) + 8 * (i - 1)], "{c:?}");
+            }
+        }
+    }
+    assert!(model.process_noise() >= LinearDynamicsSettings::default().min_process_noise);
 }
 
 #[test]
@@ -98,6 +173,20 @@ fn bad_settings_and_input_are_typed_errors() {
             },
             "linear_dynamics.min_speed",
         ),
+        (
+            LinearDynamicsSettings {
+                em_iterations: 1000,
+                ..LinearDynamicsSettings::default()
+            },
+            "linear_dynamics.em_iterations",
+        ),
+        (
+            LinearDynamicsSettings {
+                min_process_noise: 0.0,
+                ..LinearDynamicsSettings::default()
+            },
+            "linear_dynamics.min_process_noise",
+        ),
     ] {
         match LinearDynamics::new(settings) {
             Err(PredictorError::InvalidSettings { field: f, .. }) => assert_eq!(f, field),
@@ -107,23 +196,39 @@ fn bad_settings_and_input_are_typed_errors() {
     let mut model = LinearDynamics::new(LinearDynamicsSettings::default()).unwrap();
     let bad = [Vector2::new(1.0, 1.0), Vector2::new(f64::INFINITY, 0.0)];
     assert!(matches!(
-        model.fit(&bad),
+        model.fit(&bad, 1.0),
         Err(PredictorError::NonFinitePosition { .. })
     ));
+    let good = [Vector2::new(1.0, 1.0), Vector2::new(1.0, 1.0)];
+    for noise in [0.0, -1.0, f64::NAN] {
+        assert!(matches!(
+            model.fit(&good, noise),
+            Err(PredictorError::InvalidSettings {
+                field: "noise_variance",
+                ..
+            })
+        ));
+    }
     assert_eq!(model.gain(0), Some([[0.0; 2]; 2]));
 }
 
-/// The predictor with the learned mean (default settings: its ridge prior is set for noisy data),
-/// fed 3 s of the noise-free circle or sine, predicts the next 0.8 s to within centimetres (the
-/// prior towards constant velocity costs most on the sine: 6.6 cm).
+/// The predictor with the learned mean, fed 3 s of the noise-free circle or sine, predicts the
+/// next 0.8 s to within centimetres. The default hyperprior says the velocity is observed with
+/// noise of variance 1 (m/s)²; without it the GPs find the noise-free data's noise, and so does
+/// the filter, which reads the GPs' noise variance.
 #[test]
 fn the_learned_mean_predicts_a_noise_free_circle_and_sine_after_three_seconds() {
     for velocity in [circle_velocity as fn(f64) -> Vector2<f64>, sine_velocity] {
         let positions = track(velocity, 40);
         let rmse = |mean: MeanFunction| -> f64 {
+            let defaults = PredictorSettings::default();
             let mut p = ObstaclePredictor::new(PredictorSettings {
                 mean,
-                ..PredictorSettings::default()
+                gp: GpSettings {
+                    prior: None,
+                    ..defaults.gp
+                },
+                ..defaults
             })
             .unwrap();
             for (k, x) in positions.iter().take(31).enumerate() {
@@ -139,6 +244,6 @@ fn the_learned_mean_predicts_a_noise_free_circle_and_sine_after_three_seconds() 
             (sum / 8.0).sqrt()
         };
         let learned = rmse(MeanFunction::LinearDynamics);
-        assert!(learned < 0.08, "learned mean RMSE {learned} m");
+        assert!(learned < 0.05, "learned mean RMSE {learned} m");
     }
 }

@@ -1,7 +1,8 @@
 use leapo_core::{
     chance::{ChanceError, ConfidenceSchedule},
     predictor::{
-        MeanFunction, MeanSource, ObstaclePredictor, Predictor, PredictorError, PredictorSettings,
+        ConstantMean, MeanFunction, MeanSource, ObstaclePredictor, Predictor, PredictorError,
+        PredictorSettings,
     },
 };
 use nalgebra::Vector2;
@@ -79,9 +80,10 @@ fn the_gru_takes_over_at_n0_displacements() {
 }
 
 #[test]
-fn constant_mean_extrapolates_a_straight_line() {
+fn a_fitted_constant_mean_extrapolates_a_straight_line() {
     let mut p = ObstaclePredictor::new(PredictorSettings {
         mean: MeanFunction::Constant,
+        constant_mean: ConstantMean::Fitted,
         ..PredictorSettings::default()
     })
     .unwrap();
@@ -114,7 +116,8 @@ fn window_keeps_the_latest_displacements() {
     // The oldest kept displacement starts at step 29 (49 − 20).
     assert!((w.times()[0] - 2.9).abs() < 1e-12);
     assert!((w.displacements()[19] - (circle(49) - circle(48))).norm() < 1e-12);
-    assert_eq!(p.stats().unwrap().data_points, 19);
+    // The linear dynamics' filter reads every displacement of the window.
+    assert_eq!(p.stats().unwrap().data_points, 20);
 }
 
 #[test]

@@ -16,7 +16,9 @@ use leapo_core::{
     chance::ConfidenceSchedule,
     gp::{GpBounds, GpHyperparameters, GpSettings},
     gru::GruSettings,
-    predictor::{ConstantVelocitySettings, CoordinatedTurnSettings, PredictorSettings},
+    predictor::{
+        ConstantMean, ConstantVelocitySettings, CoordinatedTurnSettings, PredictorSettings,
+    },
 };
 
 /// LEAP-O settings for pedestrians at step `dt` and horizon `horizon` (both kinds of mean).
@@ -31,6 +33,9 @@ pub fn pedestrian_settings(
         dt,
         confidence,
         gru_min_points: 5,
+        // The pedestrian rows were chosen with the fitted constant; the core default moved to
+        // zero with its near-fixed vehicle prior, which this preset does not use.
+        constant_mean: ConstantMean::Fitted,
         gp: GpSettings {
             initial: GpHyperparameters {
                 signal_variance: 0.5,

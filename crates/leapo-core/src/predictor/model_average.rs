@@ -1,0 +1,91 @@
+//! Averaging two predictive models by how well each has predicted the obstacle lately.
+
+use nalgebra::Vector2;
+
+use super::{calibration::MissStatistics, pending_predictions::PendingPredictions};
+
+/// Weights of K models that predict the same obstacle, from their recent realised misses.
+///
+/// Each model's likelihood is that of its own last `window` realised i-step misses under a
+/// zero-mean Gaussian with their mean square as the variance (the profile likelihood, which
+/// needs no trust in a model's own variance): L_m = −Σ_i (N_i / 2H) ln MSE_{m,i}. The H steps
+/// of one prediction share most of their error, so one prediction counts as one observation,
+/// not H. Only predictions that every model made are scored, so the comparison is paired.
+/// w_m ∝ exp(L_m); equal weights until every model has misses at some step.
+#[derive(Debug, Clone)]
+pub(crate) struct ModelAverage {
+    horizon: usize,
+    models: Vec<(PendingPredictions, MissStatistics)>,
+    weights: Vec<f64>,
+}
+
+impl ModelAverage {
+    pub(crate) fn new(models: usize, dt: f64, horizon: usize, window: usize) -> Self {
+        Self {
+            horizon,
+            models: (0..models)
+                .map(|_| {
+                    (
+                        PendingPredictions::new(dt, horizon),
+                        MissStatistics::new(horizon, window),
+                    )
+                })
+                .collect(),
+            weights: vec![1.0 / models as f64; models],
+        }
+    }
+
+    /// Scores the kept predictions of every model against the position observed at `time`.
+    pub(crate) fn realize(&mut self, time: f64, position: Vector2<f64>) {
+        for (pending, misses) in &mut self.models {
+            pending.realize(time, position, |i, miss| misses.record(i, miss));
+        }
+    }
+
+    /// Keeps model `model`'s prediction made at `time`.
+    pub(crate) fn push(&mut self, model: usize, time: f64, mean: &[Vector2<f64>]) {
+        self.models[model].0.push(time, mean);
+    }
+
+    /// The models' weights (summing to 1) from the misses so far.
+    pub(crate) fn weights(&mut self) -> &[f64] {
+        let h = self.horizon as f64;
+        let mut log_likelihood = vec![0.0; self.models.len()];
+        for i in 1..=self.horizon {
+            let scored: Option<Vec<(usize, f64)>> = self
+                .models
+                .iter()
+                .map(|(_, misses)| {
+                    let mean_squared = misses.mean_squared(i)?;
+                    Some((misses.count(i), 0.5 * (mean_squared.x + mean_squared.y)))
+                })
+                .collect();
+            let Some(scored) = scored else {
+                continue;
+            };
+            for (l, (count, mse)) in log_likelihood.iter_mut().zip(scored) {
+                // A model that has predicted exactly would get all the weight at once; a floor
+                // far below any noise keeps the logarithm finite.
+                *l -= count as f64 / (2.0 * h) * mse.max(1e-12).ln();
+            }
+        }
+        let best = log_likelihood
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        let total: f64 = log_likelihood.iter().map(|l| (l - best).exp()).sum();
+        for (w, l) in self.weights.iter_mut().zip(&log_likelihood) {
+            *w = (l - best).exp() / total;
+        }
+        &self.weights
+    }
+
+    pub(crate) fn clear(&mut self) {
+        for (pending, misses) in &mut self.models {
+            pending.clear();
+            misses.clear();
+        }
+        let k = self.weights.len() as f64;
+        self.weights.iter_mut().for_each(|w| *w = 1.0 / k);
+    }
+}
