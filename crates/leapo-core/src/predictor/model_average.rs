@@ -89,3 +89,51 @@ impl ModelAverage {
         self.weights.iter_mut().for_each(|w| *w = 1.0 / k);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both models predict standing still at the origin; the obstacle is observed at `miss[m]`
+    /// from model m's point of view, so model m's misses have that size.
+    fn scored(misses: [f64; 2], predictions: usize) -> Vec<f64> {
+        let (dt, horizon) = (0.1, 3);
+        let mut average = ModelAverage::new(2, dt, horizon, 25);
+        for k in 0..predictions {
+            let t = k as f64 * dt;
+            // The truth is at 0; model m predicted ±misses[m], alternating sign.
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            average.realize(t, Vector2::zeros());
+            for (m, miss) in misses.iter().enumerate() {
+                average.push(m, t, &[Vector2::new(sign * miss, 0.0); 3]);
+            }
+        }
+        average.weights().to_vec()
+    }
+
+    #[test]
+    fn equal_weights_until_both_have_misses_then_the_smaller_misses_win() {
+        let early = scored([1.0, 0.5], 3);
+        assert_eq!(early, vec![0.5, 0.5]);
+        let later = scored([1.0, 0.5], 30);
+        assert!((later.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        assert!(later[1] > 0.99, "{later:?}");
+        // Equal misses: equal weights.
+        let tied = scored([0.7, 0.7], 30);
+        assert!((tied[0] - 0.5).abs() < 1e-12, "{tied:?}");
+    }
+
+    #[test]
+    fn clear_forgets_the_evidence() {
+        let mut average = ModelAverage::new(2, 0.1, 2, 10);
+        for k in 0..20 {
+            let t = k as f64 * 0.1;
+            average.realize(t, Vector2::zeros());
+            average.push(0, t, &[Vector2::new(1.0, 1.0); 2]);
+            average.push(1, t, &[Vector2::new(0.1, 0.1); 2]);
+        }
+        assert!(average.weights()[1] > 0.9);
+        average.clear();
+        assert_eq!(average.weights(), &[0.5, 0.5]);
+    }
+}

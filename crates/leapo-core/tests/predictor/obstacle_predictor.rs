@@ -207,6 +207,13 @@ fn invalid_settings_name_the_field() {
         },
         "gru_min_points",
     );
+    check(
+        PredictorSettings {
+            model_window: 4,
+            ..Default::default()
+        },
+        "model_window",
+    );
     for g in [0.0, 1.0, 1.2, -0.1] {
         let err = ObstaclePredictor::new(PredictorSettings {
             confidence: ConfidenceSchedule::Constant(g),
