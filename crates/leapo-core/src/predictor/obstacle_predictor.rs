@@ -323,6 +323,14 @@ impl ObstaclePredictor {
             let noise =
                 0.5 * (rx.hyperparameters.noise_variance + ry.hyperparameters.noise_variance);
             self.dynamics.fit(&ws.velocities, noise)?;
+            // A filter that could not run (only non-finite moments cause it) leaves the
+            // constant-mean GP's prediction, which stands on its own.
+            if self.dynamics.log_likelihood().is_none() {
+                return Ok(FittedModel {
+                    mean: FittedMean::Constant,
+                    stats: PredictorStats::new(MeanSource::Constant, n, [&rx, &ry], None),
+                });
+            }
             return Ok(FittedModel {
                 mean: FittedMean::Dynamics,
                 stats: PredictorStats::new(MeanSource::LinearDynamics, n, [&rx, &ry], None),

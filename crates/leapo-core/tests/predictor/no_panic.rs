@@ -5,8 +5,8 @@ use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
         ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
-        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Prediction, Predictor,
-        PredictorError, PredictorSettings, Propagation,
+        CoordinatedTurnSettings, LinearDynamics, LinearDynamicsSettings, MeanFunction,
+        ObstaclePredictor, Prediction, Predictor, PredictorError, PredictorSettings, Propagation,
     },
 };
 use nalgebra::{DMatrix, DVector, Vector2};
@@ -96,6 +96,31 @@ proptest! {
     fn constant_velocity_is_finite_or_an_error(steps in steps()) {
         let mut p = ConstantVelocityPredictor::new(ConstantVelocitySettings::default()).unwrap();
         check_contract(&mut p, &steps)?;
+    }
+
+    /// The linear dynamics on any velocities and noise variance: a typed error, or finite
+    /// predictions.
+    #[test]
+    fn linear_dynamics_fit_is_finite_or_an_error(
+        velocities in prop::collection::vec((wild_f64(), wild_f64()), 0..40),
+        noise in wild_f64(),
+        order in 1usize..4,
+    ) {
+        let mut model = LinearDynamics::new(LinearDynamicsSettings {
+            order,
+            ..LinearDynamicsSettings::default()
+        })
+        .unwrap();
+        let v: Vec<_> = velocities.iter().map(|&(x, y)| Vector2::new(x, y)).collect();
+        if model.fit(&v, noise).is_ok() {
+            let mut future = Vec::new();
+            model.rollout_into(8, &mut future);
+            prop_assert!(future.is_empty() || future.len() == 8);
+            prop_assert!(all_finite(&future), "{future:?}");
+            let mut covariance = [Vec::new(), Vec::new()];
+            model.future_covariance_into(8, &mut covariance);
+            prop_assert!(covariance.iter().flatten().all(|c| c.is_finite()));
+        }
     }
 
     /// Any single setting set to any value: refused by `new`, or a predictor that keeps the
