@@ -1,7 +1,5 @@
 //! A learned mean function: linear dynamics of a latent velocity, fitted online by EM.
 
-use std::ops::AddAssign;
-
 use nalgebra::{DMatrix, DVector, Vector2};
 use serde::{Deserialize, Serialize};
 
@@ -161,6 +159,42 @@ pub struct LinearDynamics {
     mean_square: Vec<f64>,
     initial_mean: DVector<f64>,
     initial_covariance: DMatrix<f64>,
+    /// Dᵀ.
+    differencing_transpose: DMatrix<f64>,
+    scratch: Scratch,
+}
+
+/// Buffers of the M step and the predictions, kept so that the steady state allocates nothing.
+#[derive(Debug, Clone)]
+struct Scratch {
+    /// E[s_k s_kᵀ] (also a product buffer of the covariance rollout).
+    second: DMatrix<f64>,
+    /// E[s_k s_{k+1}ᵀ].
+    cross: DMatrix<f64>,
+    product: DMatrix<f64>,
+    /// D E[s_k s_kᵀ] Dᵀ (also Aᵀ in the covariance rollout).
+    features: DMatrix<f64>,
+    marginal: DMatrix<f64>,
+    /// The fit before the stability guard.
+    fit: DMatrix<f64>,
+    state: DVector<f64>,
+    next_state: DVector<f64>,
+}
+
+impl Scratch {
+    fn new(d: usize) -> Self {
+        let square = || DMatrix::zeros(d, d);
+        Self {
+            second: square(),
+            cross: square(),
+            product: square(),
+            features: square(),
+            marginal: square(),
+            fit: DMatrix::zeros(d + 1, 2),
+            state: DVector::zeros(d),
+            next_state: DVector::zeros(d),
+        }
+    }
 }
 
 impl LinearDynamics {
@@ -181,6 +215,7 @@ impl LinearDynamics {
             let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
             sign * binomial(j, i)
         });
+        let differencing_transpose = differencing.transpose();
         let mut model = Self {
             coefficients: DMatrix::zeros(d + 1, 2),
             differencing,
@@ -195,6 +230,8 @@ impl LinearDynamics {
             mean_square: Vec::new(),
             initial_mean: DVector::zeros(d),
             initial_covariance: DMatrix::zeros(d, d),
+            differencing_transpose,
+            scratch: Scratch::new(d),
             settings,
         };
         model.build_transition();
@@ -317,6 +354,19 @@ impl LinearDynamics {
         self.smoother.smooth(&model, velocities)
     }
 
+    /// E[s_k s_kᵀ] and E[s_k s_{k+1}ᵀ] under the smoothed moments, into the scratch buffers.
+    fn second_moments(&mut self, k: usize) {
+        let (m0, p0) = self.smoother.smoothed(k);
+        let (m1, _) = self.smoother.smoothed(k + 1);
+        let scratch = &mut self.scratch;
+        scratch.second.copy_from(p0);
+        scratch.second.ger(1.0, m0, m0, 1.0);
+        self.smoother
+            .smoothed_cross(k)
+            .transpose_to(&mut scratch.cross);
+        scratch.cross.ger(1.0, m0, m1, 1.0);
+    }
+
     /// The M step: Θ by ridge regression on the smoothed sufficient statistics of the n − 1
     /// transitions, then q given the new Θ.
     fn maximise(&mut self, n: usize) {
@@ -337,30 +387,41 @@ impl LinearDynamics {
         mean_square.clear();
         mean_square.resize(p, 0.0);
         let targets = (n - 1) as f64;
-        let dm = &self.differencing;
         for k in 0..n - 1 {
-            let (m0, p0) = self.smoother.smoothed(k);
-            let (m1, _) = self.smoother.smoothed(k + 1);
-            // E[s_k s_kᵀ] and E[s_k s_{k+1}ᵀ].
-            let second = p0 + m0 * m0.transpose();
-            let cross = self.smoother.smoothed_cross(k).transpose() + m0 * m1.transpose();
-            let features = dm * &second * dm.transpose();
-            let feature_target = dm * (cross.columns(0, 2) - second.columns(0, 2));
-            gram.view_mut((0, 0), (d, d)).add_assign(&features);
-            rhs.view_mut((0, 0), (d, 2)).add_assign(&feature_target);
+            self.second_moments(k);
+            let dm = &self.differencing;
+            let scratch = &mut self.scratch;
+            // E[φφᵀ] = D E[s_k s_kᵀ] Dᵀ; E[φ Δvᵀ] = D (E[s_k s_{k+1}ᵀ] − E[s_k s_kᵀ]) E₀ᵀ.
+            dm.mul_to(&scratch.second, &mut scratch.product);
+            scratch
+                .product
+                .mul_to(&self.differencing_transpose, &mut scratch.features);
+            for i in 0..d {
+                for j in 0..d {
+                    gram[(i, j)] += scratch.features[(i, j)];
+                }
+                for a in 0..2 {
+                    rhs[(i, a)] += (0..d)
+                        .map(|c| dm[(i, c)] * (scratch.cross[(c, a)] - scratch.second[(c, a)]))
+                        .sum::<f64>();
+                }
+            }
             if self.settings.offset {
-                let mean_features = dm * m0;
+                let (m0, _) = self.smoother.smoothed(k);
+                let (m1, _) = self.smoother.smoothed(k + 1);
                 for i in 0..d {
-                    gram[(d, i)] += mean_features[i];
-                    gram[(i, d)] += mean_features[i];
+                    let mean_feature = (0..d).map(|c| dm[(i, c)] * m0[c]).sum::<f64>();
+                    gram[(d, i)] += mean_feature;
+                    gram[(i, d)] += mean_feature;
                 }
                 gram[(d, d)] += 1.0;
                 rhs[(d, 0)] += m1[0] - m0[0];
                 rhs[(d, 1)] += m1[1] - m0[1];
             }
             for (j, ms) in mean_square.iter_mut().enumerate() {
-                *ms +=
-                    (features[(2 * j, 2 * j)] + features[(2 * j + 1, 2 * j + 1)]) / (2.0 * targets);
+                *ms += (scratch.features[(2 * j, 2 * j)]
+                    + scratch.features[(2 * j + 1, 2 * j + 1)])
+                    / (2.0 * targets);
             }
         }
         // The ridge prior at Θ = 0: (E[ΦᵀΦ] + Λ) Θ = E[ΦᵀΔV].
@@ -370,16 +431,17 @@ impl LinearDynamics {
             gram[(i, i)] += self.settings.ridge * scale;
         }
         self.mean_square = mean_square;
-        // Λ > 0 makes the Gram matrix positive definite; a failure can only come from overflow.
-        if let Some(factor) = gram.clone().cholesky() {
+        // Λ > 0 makes the Gram matrix positive definite; a failure can only come from overflow
+        // (the buffers are made anew next time).
+        if let Some(factor) = gram.cholesky() {
             factor.solve_mut(&mut rhs);
             if rhs.iter().all(|v| v.is_finite()) {
                 self.coefficients.rows_mut(0, width).copy_from(&rhs);
                 self.keep_stable();
                 self.build_transition();
             }
+            self.gram = factor.unpack();
         }
-        self.gram = gram;
         self.rhs = rhs;
         self.process_noise = self
             .expected_innovation(n)
@@ -388,25 +450,28 @@ impl LinearDynamics {
 
     /// E‖v_{k+1} − A₀ s_k − b‖² / 2 averaged over the window's transitions under the smoothed
     /// moments (A₀ the velocity rows of A): the EM update of q.
-    fn expected_innovation(&self, n: usize) -> f64 {
-        let a0 = self.transition.rows(0, 2);
-        let b = Vector2::new(self.offset_vector[0], self.offset_vector[1]);
+    fn expected_innovation(&mut self, n: usize) -> f64 {
+        let d = self.transition.nrows();
         let mut sum = 0.0;
         for k in 0..n - 1 {
-            let (m0, p0) = self.smoother.smoothed(k);
+            self.second_moments(k);
+            let (m0, _) = self.smoother.smoothed(k);
             let (m1, p1) = self.smoother.smoothed(k + 1);
-            let second = p0 + m0 * m0.transpose();
-            // E[s_{k+1} s_kᵀ], velocity rows.
-            let cross = self.smoother.smoothed_cross(k).rows(0, 2) + m1.rows(0, 2) * m0.transpose();
-            let predicted = a0 * m0;
+            let (a0, scratch) = (&self.transition, &self.scratch);
             for a in 0..2 {
+                let b = self.offset_vector[a];
                 let next_square = p1[(a, a)] + m1[a] * m1[a];
-                let row = a0.row(a);
-                let cross_term = row.dot(&cross.row(a));
-                let model_square = (row * &second).dot(&row);
+                let (mut cross_term, mut model_square, mut predicted) = (0.0, 0.0, 0.0);
+                for c in 0..d {
+                    cross_term += a0[(a, c)] * scratch.cross[(c, a)];
+                    predicted += a0[(a, c)] * m0[c];
+                    for e in 0..d {
+                        model_square += a0[(a, c)] * scratch.second[(c, e)] * a0[(a, e)];
+                    }
+                }
                 sum += next_square - 2.0 * cross_term + model_square
-                    - 2.0 * b[a] * (m1[a] - predicted[a])
-                    + b[a] * b[a];
+                    - 2.0 * b * (m1[a] - predicted)
+                    + b * b;
             }
         }
         sum / (2.0 * (n - 1) as f64)
@@ -443,7 +508,11 @@ impl LinearDynamics {
         if stable(self) {
             return;
         }
-        let fit = self.coefficients.clone();
+        let mut fit = std::mem::replace(&mut self.scratch.fit, DMatrix::zeros(0, 0));
+        if fit.shape() != self.coefficients.shape() {
+            fit = self.coefficients.clone();
+        }
+        fit.copy_from(&self.coefficients);
         // Bisection on the fraction α of the fit: α = 0 (constant velocity, ρ = 1) is stable.
         let (mut low, mut high) = (0.0, 1.0);
         for _ in 0..STABILITY_BISECTIONS {
@@ -458,6 +527,7 @@ impl LinearDynamics {
         }
         self.coefficients.copy_from(&fit);
         self.coefficients *= low;
+        self.scratch.fit = fit;
     }
 
     /// ρ of the companion matrix of v_{k+1} = A_0 v_k + … + A_{p−1} v_{k−p+1}, where
@@ -503,23 +573,35 @@ impl LinearDynamics {
     /// The next `steps` latent velocities v_n..v_{n+steps−1} after the last fit's window, the
     /// mean of the dynamics from the filtered last state, into `out` (cleared first; empty
     /// before a fit).
-    pub fn rollout_into(&self, steps: usize, out: &mut Vec<Vector2<f64>>) {
+    pub fn rollout_into(&mut self, steps: usize, out: &mut Vec<Vector2<f64>>) {
         out.clear();
-        let Some((end, _)) = self.filtered_end() else {
+        if !self.smoothed {
+            return;
+        }
+        let Some((end, _)) = self.smoother.filtered_end() else {
             return;
         };
-        let mut state = end.clone();
+        let scratch = &mut self.scratch;
+        scratch.state.copy_from(end);
         for _ in 0..steps {
-            state = &self.transition * &state + &self.offset_vector;
-            out.push(Vector2::new(state[0], state[1]));
+            self.transition
+                .mul_to(&scratch.state, &mut scratch.next_state);
+            scratch.next_state += &self.offset_vector;
+            std::mem::swap(&mut scratch.state, &mut scratch.next_state);
+            out.push(Vector2::new(scratch.state[0], scratch.state[1]));
         }
     }
 
     /// The joint covariance of the latent velocities [`Self::rollout_into`] predicts, per axis:
     /// `out[a]` becomes the `steps` × `steps` matrix (column-major) of axis a (empty before a
     /// fit).
-    pub fn future_covariance_into(&self, steps: usize, out: &mut [Vec<f64>; 2]) {
-        let Some((_, end)) = self.filtered_end() else {
+    pub fn future_covariance_into(&mut self, steps: usize, out: &mut [Vec<f64>; 2]) {
+        let end = if self.smoothed {
+            self.smoother.filtered_end()
+        } else {
+            None
+        };
+        let Some((_, end)) = end else {
             out.iter_mut().for_each(Vec::clear);
             return;
         };
@@ -527,41 +609,33 @@ impl LinearDynamics {
             o.clear();
             o.resize(steps * steps, 0.0);
         }
-        let a = &self.transition;
-        let mut marginal = end.clone();
+        let (a, scratch) = (&self.transition, &mut self.scratch);
+        a.transpose_to(&mut scratch.features);
+        scratch.marginal.copy_from(end);
         for j in 0..steps {
             // Cov(s_{j+1}) = A Cov(s_j) Aᵀ + Q, then Cov(s_{i+1}, s_{j+1}) = A^{i−j} Cov(s_{j+1}).
-            marginal = a * &marginal * a.transpose();
-            marginal[(0, 0)] += self.process_noise;
-            marginal[(1, 1)] += self.process_noise;
-            let mut cross = marginal.clone();
+            a.mul_to(&scratch.marginal, &mut scratch.product);
+            scratch
+                .product
+                .mul_to(&scratch.features, &mut scratch.marginal);
+            scratch.marginal[(0, 0)] += self.process_noise;
+            scratch.marginal[(1, 1)] += self.process_noise;
+            scratch.second.copy_from(&scratch.marginal);
             for i in j..steps {
                 if i > j {
-                    cross = a * &cross;
+                    a.mul_to(&scratch.second, &mut scratch.product);
+                    std::mem::swap(&mut scratch.second, &mut scratch.product);
                 }
                 for (axis, o) in out.iter_mut().enumerate() {
-                    o[i + j * steps] = cross[(axis, axis)];
-                    o[j + i * steps] = cross[(axis, axis)];
+                    o[i + j * steps] = scratch.second[(axis, axis)];
+                    o[j + i * steps] = scratch.second[(axis, axis)];
                 }
             }
         }
     }
 
-    /// The filter's one-step predictions of v_1..v_{n−1} in the last fit's window.
-    pub fn one_step_into(&self, out: &mut Vec<Vector2<f64>>) {
-        self.smoother.one_step_into(out);
-    }
-
     /// r of the last fit.
     pub fn observation_noise(&self) -> f64 {
         self.observation_noise
-    }
-
-    fn filtered_end(&self) -> Option<(&DVector<f64>, &DMatrix<f64>)> {
-        if self.smoothed {
-            self.smoother.filtered_end()
-        } else {
-            None
-        }
     }
 }

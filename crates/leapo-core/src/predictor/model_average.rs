@@ -50,33 +50,34 @@ impl ModelAverage {
     /// The models' weights (summing to 1) from the misses so far.
     pub(crate) fn weights(&mut self) -> &[f64] {
         let h = self.horizon as f64;
-        let mut log_likelihood = vec![0.0; self.models.len()];
+        // The log-likelihoods accumulate in the weights' buffer, then become the weights.
+        self.weights.iter_mut().for_each(|w| *w = 0.0);
         for i in 1..=self.horizon {
-            let scored: Option<Vec<(usize, f64)>> = self
+            if self
                 .models
                 .iter()
-                .map(|(_, misses)| {
-                    let mean_squared = misses.mean_squared(i)?;
-                    Some((misses.count(i), 0.5 * (mean_squared.x + mean_squared.y)))
-                })
-                .collect();
-            let Some(scored) = scored else {
+                .any(|(_, misses)| misses.mean_squared(i).is_none())
+            {
                 continue;
-            };
-            for (l, (count, mse)) in log_likelihood.iter_mut().zip(scored) {
+            }
+            for (l, (_, misses)) in self.weights.iter_mut().zip(&self.models) {
+                let Some(mean_squared) = misses.mean_squared(i) else {
+                    continue;
+                };
+                let mse = 0.5 * (mean_squared.x + mean_squared.y);
                 // A model that has predicted exactly would get all the weight at once; a floor
                 // far below any noise keeps the logarithm finite.
-                *l -= count as f64 / (2.0 * h) * mse.max(1e-12).ln();
+                *l -= misses.count(i) as f64 / (2.0 * h) * mse.max(1e-12).ln();
             }
         }
-        let best = log_likelihood
+        let best = self
+            .weights
             .iter()
             .copied()
             .fold(f64::NEG_INFINITY, f64::max);
-        let total: f64 = log_likelihood.iter().map(|l| (l - best).exp()).sum();
-        for (w, l) in self.weights.iter_mut().zip(&log_likelihood) {
-            *w = (l - best).exp() / total;
-        }
+        self.weights.iter_mut().for_each(|w| *w = (*w - best).exp());
+        let total: f64 = self.weights.iter().sum();
+        self.weights.iter_mut().for_each(|w| *w /= total);
         &self.weights
     }
 
