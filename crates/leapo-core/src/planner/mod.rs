@@ -11,14 +11,18 @@
 //!
 //! The plan always comes back: see [`ScpStatus`] for what it is, and [`Plan::is_fallback`].
 
+mod assembly;
 mod config;
 mod error;
 mod geometry;
+mod input_check;
 mod layout;
+mod outcome;
 mod plan;
 #[allow(clippy::module_inception)]
 mod planner;
 mod problem;
+mod restart;
 mod scp;
 mod sparse;
 mod status;

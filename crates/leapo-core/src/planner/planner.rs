@@ -3,26 +3,13 @@ use std::time::Instant;
 
 use nalgebra::Vector2;
 
+use super::input_check::check_input;
 use super::problem::{DynDuals, Problem, shift};
-use super::scp::{self, ScpEnd};
+use super::scp;
 use super::subproblem::Subproblem;
-use super::{FallbackKind, FallbackReason, Plan, PlannerConfig, PlannerError, ScpStatus};
+use super::{Plan, PlannerConfig, PlannerError, outcome, restart};
 use crate::chance::InflatedObstacle;
 use crate::robot::{RobotInput, RobotState};
-
-/// Whether SCP outcome `a` is less bad than `b`: less total margin shortfall (beyond `tol`), then
-/// lower merit. A failed run is never less bad.
-fn less_bad(a: &ScpEnd, b: &ScpEnd, tol: f64) -> bool {
-    match (a, b) {
-        (ScpEnd::Iterate { iterate: x, .. }, ScpEnd::Iterate { iterate: y, .. }) => {
-            let vx: f64 = x.pairs.iter().map(|p| p.violation).sum();
-            let vy: f64 = y.pairs.iter().map(|p| p.violation).sum();
-            vx < vy - tol || (vx <= vy + tol && x.merit < y.merit)
-        }
-        (ScpEnd::Iterate { .. }, ScpEnd::Failed(_)) => true,
-        _ => false,
-    }
-}
 
 /// What the next call starts from: the last returned plan's inputs and dynamics multipliers.
 #[derive(Debug, Clone)]
@@ -79,64 +66,6 @@ impl Planner {
         self.radius = self.config.scp.trust_init;
     }
 
-    fn check_input(
-        &self,
-        state: &RobotState,
-        reference: &[Vector2<f64>],
-        obstacles: &[InflatedObstacle],
-    ) -> Result<(), PlannerError> {
-        let h = self.config.horizon;
-        if !state.is_finite() {
-            return Err(PlannerError::NonFiniteState { state: *state });
-        }
-        if reference.len() != h {
-            return Err(PlannerError::ReferenceLength {
-                expected: h,
-                got: reference.len(),
-            });
-        }
-        if let Some(k) = reference
-            .iter()
-            .position(|r| !r.iter().all(|v| v.is_finite()))
-        {
-            return Err(PlannerError::NonFiniteReference { step: k + 1 });
-        }
-        for (j, o) in obstacles.iter().enumerate() {
-            if o.centers.len() != h || o.half_widths.len() != h {
-                return Err(PlannerError::ObstacleHorizon {
-                    obstacle: j,
-                    expected: h,
-                    centers: o.centers.len(),
-                    half_widths: o.half_widths.len(),
-                });
-            }
-            if !(o.radius.is_finite() && o.radius >= 0.0) {
-                return Err(PlannerError::InvalidObstacle {
-                    obstacle: j,
-                    step: 0,
-                    reason: "radius must be finite and >= 0",
-                });
-            }
-            for k in 0..h {
-                if !o.centers[k].iter().all(|v| v.is_finite()) {
-                    return Err(PlannerError::InvalidObstacle {
-                        obstacle: j,
-                        step: k + 1,
-                        reason: "centre is not finite",
-                    });
-                }
-                if !o.half_widths[k].iter().all(|v| v.is_finite() && *v >= 0.0) {
-                    return Err(PlannerError::InvalidObstacle {
-                        obstacle: j,
-                        step: k + 1,
-                        reason: "half widths must be finite and >= 0",
-                    });
-                }
-            }
-        }
-        Ok(())
-    }
-
     /// Plans from `state` along `reference` (r_1..r_H) around `obstacles` (each with H steps).
     ///
     /// Always returns a plan whose states are an exact Euler roll-out of its inputs from `state`
@@ -172,7 +101,7 @@ impl Planner {
         obstacles: &[InflatedObstacle],
     ) -> Result<Plan, PlannerError> {
         let t0 = Instant::now();
-        self.check_input(state, reference, obstacles)?;
+        check_input(self.config.horizon, state, reference, obstacles)?;
         let cfg = self.config;
         let h = cfg.horizon;
         let problem = Problem::new(&cfg, *state, reference, obstacles);
@@ -186,7 +115,7 @@ impl Planner {
             self.solvers.resize_with(n + 1, || None);
         }
         let total = cfg.scp.max_total_iterations;
-        let mut run = scp::run(
+        let first = scp::run(
             &problem,
             start.clone(),
             duals,
@@ -195,78 +124,11 @@ impl Planner {
             &mut self.solvers[n],
             t0,
         );
-        self.radius = run.radius;
-        let mut iterations = run.iterations;
-        // The SCP is local: heading straight at an obstacle, the clearance has no lateral
-        // gradient and it only brakes. When it ends infeasible, restart it from hard swerves to
-        // either side and keep the least violating result.
-        if let ScpEnd::Iterate { iterate, .. } = &run.end
-            && iterate.max_violation > cfg.scp.tol_violation
-        {
-            for side in [1.0, -1.0] {
-                let left = total - iterations;
-                if left == 0 {
-                    break;
-                }
-                let alt = problem.iterate(problem.swerve_inputs(side));
-                let restart = scp::run(
-                    &problem,
-                    alt,
-                    vec![Default::default(); h],
-                    self.radius.max(cfg.scp.trust_init),
-                    cfg.scp.restart_iterations.min(left),
-                    &mut self.solvers[n],
-                    t0,
-                );
-                iterations += restart.iterations;
-                if less_bad(&restart.end, &run.end, cfg.scp.tol_violation) {
-                    run = restart;
-                }
-            }
-        }
-        let (iterate, status, dyn_duals) = match run.end {
-            ScpEnd::Iterate {
-                iterate,
-                status,
-                dyn_duals,
-            } => {
-                if iterate.max_violation <= cfg.scp.tol_violation {
-                    (iterate, status, dyn_duals)
-                } else {
-                    // Infeasible: the SCP is local, so check that braking does not violate the
-                    // margins less, and take whichever is less bad for safety.
-                    let brake = problem.iterate(problem.braking_inputs());
-                    let total = |it: &super::problem::Iterate| -> f64 {
-                        it.pairs.iter().map(|p| p.violation).sum()
-                    };
-                    if total(&brake) < total(&iterate) - cfg.scp.tol_violation {
-                        let reason = FallbackReason::Infeasible {
-                            max_violation: iterate.max_violation,
-                        };
-                        let kind = FallbackKind::Braking;
-                        (brake, ScpStatus::Fallback { reason, kind }, dyn_duals)
-                    } else {
-                        let max_violation = iterate.max_violation;
-                        (iterate, ScpStatus::Infeasible { max_violation }, dyn_duals)
-                    }
-                }
-            }
-            ScpEnd::Failed(reason) => {
-                let (iterate, kind) = if self.warm.is_some() {
-                    (start, FallbackKind::ShiftedPrevious)
-                } else {
-                    (
-                        problem.iterate(problem.braking_inputs()),
-                        FallbackKind::Braking,
-                    )
-                };
-                (
-                    iterate,
-                    ScpStatus::Fallback { reason, kind },
-                    vec![Default::default(); h],
-                )
-            }
-        };
+        self.radius = first.radius;
+        let (run, iterations) =
+            restart::with_swerve_restarts(&problem, first, &mut self.solvers[n], t0);
+        let (iterate, status, dyn_duals) =
+            outcome::resolve(&problem, run.end, start, self.warm.is_some());
         let clearance = problem.clearances(&iterate);
         self.warm = Some(WarmStart {
             inputs: iterate.inputs.clone(),

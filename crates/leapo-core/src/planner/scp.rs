@@ -5,9 +5,10 @@
 use std::time::{Duration, Instant};
 
 use super::ScpStatus;
+use super::assembly::{Linearisation, scale};
 use super::layout::Layout;
 use super::problem::{DynDuals, Iterate, Problem};
-use super::subproblem::{Linearisation, Subproblem, scale};
+use super::subproblem::Subproblem;
 
 /// What the SCP ended with.
 pub(crate) enum ScpEnd {

@@ -1,0 +1,55 @@
+//! Assembly of one SCP iteration's convex subproblem around the current iterate: its rows
+//! (dynamics, boxes, collision pairs) and its quadratic cost, in a fixed generation order so
+//! that the sparsity pattern never changes.
+//!
+//! Around the current iterate: dynamics linearised; (17) linearised in (θ, μ); the bilinear
+//! μᵀE p of (18) linearised; ||Eᵀμ|| <= 1 kept as a second-order cone; a box trust region on
+//! speeds and inputs merged with their bounds (positions and headings follow the inputs through
+//! the dynamics rows; box rows on them too cost 11% of a subproblem's instructions and measured
+//! no better); an L1-penalised slack on each collision row.
+
+mod box_rows;
+mod collision_rows;
+mod cost;
+mod curvature;
+mod dynamics_rows;
+
+pub(crate) use box_rows::scale;
+
+use super::problem::{Iterate, Problem};
+use super::sparse::Triplets;
+
+/// Everything the subproblem is built around.
+pub(crate) struct Linearisation<'a> {
+    pub problem: &'a Problem<'a>,
+    pub iterate: &'a Iterate,
+    pub x_bar: &'a [f64],
+    pub radius: f64,
+    pub dyn_duals: &'a [nalgebra::Vector4<f64>],
+    pub second_order: bool,
+}
+
+/// A subproblem's data in generation order.
+#[derive(Default)]
+pub(crate) struct Data {
+    pub a: Triplets,
+    pub p: Triplets,
+    pub q: Vec<f64>,
+    pub b: Vec<f64>,
+}
+
+/// Fills `d` with the subproblem around `lin`; the order of the blocks is the pattern's.
+pub(crate) fn assemble(lin: &Linearisation<'_>, d: &mut Data) {
+    let l = lin.problem.layout;
+    d.a.clear();
+    d.p.clear();
+    d.q.clear();
+    d.q.resize(l.n_vars(), 0.0);
+    d.b.clear();
+    d.b.resize(l.n_rows(), 0.0);
+    dynamics_rows::push(lin, d);
+    box_rows::push(lin, d);
+    collision_rows::push(lin, d);
+    cost::push(lin, d);
+    curvature::push(lin, d);
+}
