@@ -256,6 +256,12 @@ pub struct PlannerConfig {
     /// and α_min = 1 m: the fewest runs with a collision (1, against 1-4), then the least
     /// tracking error).
     pub risk: RiskCost,
+    /// Screen out the (obstacle, step) pairs that cannot become active within the horizon
+    /// (default true): an obstacle box farther from the robot's start than the robot can reach
+    /// by that step, plus its half diagonal, the obstacle's radius and α's upper bound, leaves
+    /// the optimum unchanged and is dropped from the subproblem. Its clearance is still
+    /// reported in [`Plan::clearance`](super::Plan::clearance).
+    pub screening: bool,
     /// SCP settings.
     pub scp: ScpSettings,
 }
@@ -276,6 +282,7 @@ impl Default for PlannerConfig {
                 desired: 2.0,
                 alpha_min: 0.5,
             },
+            screening: true,
             scp: ScpSettings::default(),
         }
     }
@@ -298,6 +305,33 @@ impl PlannerConfig {
                 weight: 10.0,
                 alpha_min: 2.0,
                 alpha_max: 10.0,
+            },
+            ..Self::default()
+        }
+    }
+
+    /// A pedestrian-scale robot among people: a 0.6 m x 0.5 m rectangle, wheelbase 0.5 m,
+    /// v ∈ [−0.5, 1.5] m/s, e ∈ [−2, 1] m/s², and a hinge risk cost that wants 0.5 m of
+    /// clearance (personal space) beyond a person's disc and box, with at least 0.1 m. The
+    /// rest is [`PlannerConfig::default`].
+    pub fn pedestrian() -> Self {
+        Self {
+            model: BicycleModel {
+                wheelbase: 0.5,
+                steer_max: 0.6,
+                accel_min: -2.0,
+                accel_max: 1.0,
+                v_min: -0.5,
+                v_max: 1.5,
+            },
+            shape: RobotShape {
+                half_length: 0.3,
+                half_width: 0.25,
+            },
+            risk: RiskCost::Hinge {
+                weight: 10.0,
+                desired: 0.5,
+                alpha_min: 0.1,
             },
             ..Self::default()
         }

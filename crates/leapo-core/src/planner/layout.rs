@@ -1,7 +1,7 @@
 //! Where each variable and each constraint row of a subproblem lives.
 //!
-//! Variables: states s_1..s_H (4 each), inputs u_0..u_{H−1} (2 each), then per obstacle j and
-//! step i the block (λ_ij ∈ R⁴, μ_ij ∈ R⁴, α_ij, σ_ij) where σ_ij is the collision row's slack.
+//! Variables: states s_1..s_H (4 each), inputs u_0..u_{H−1} (2 each), then per kept
+//! (obstacle j, step i) pair (see the screening) the block (λ_ij ∈ R⁴, μ_ij ∈ R⁴, α_ij, σ_ij) where σ_ij is the collision row's slack.
 //! Rows, in cone order: zero cone (dynamics, then the (17) equalities), nonnegative cone (box
 //! rows of every speed and input, then per pair λ >= 0, μ >= 0, σ >= 0, the two α bounds and the
 //! collision row), then one 3-row second-order cone ||Eᵀμ|| <= 1 per pair.
@@ -11,16 +11,16 @@ const PAIR_VARS: usize = 10;
 /// Nonnegative rows per pair: λ (4), μ (4), σ, α upper, α lower, collision.
 const PAIR_NONNEG: usize = 12;
 
-/// Index arithmetic for horizon `h` and `n_obs` obstacles.
+/// Index arithmetic for horizon `h` and `pairs` (obstacle, step) pairs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Layout {
     pub h: usize,
-    pub n_obs: usize,
+    pub pairs: usize,
 }
 
 impl Layout {
     pub fn n_pairs(&self) -> usize {
-        self.h * self.n_obs
+        self.pairs
     }
     /// Number of state and input variables.
     pub fn n_primal(&self) -> usize {
@@ -36,10 +36,6 @@ impl Layout {
     /// Component k of u_i, i in 0..H.
     pub fn u(&self, i: usize, k: usize) -> usize {
         4 * self.h + 2 * i + k
-    }
-    /// Pair index of obstacle j at step i in 1..=H.
-    pub fn pair(&self, j: usize, i: usize) -> usize {
-        j * self.h + (i - 1)
     }
     fn pair_base(&self, p: usize) -> usize {
         self.n_primal() + PAIR_VARS * p

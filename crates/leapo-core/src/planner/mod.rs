@@ -24,6 +24,7 @@ mod planner;
 mod problem;
 mod restart;
 mod scp;
+mod screening;
 mod sparse;
 mod status;
 mod subproblem;

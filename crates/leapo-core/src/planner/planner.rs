@@ -20,8 +20,8 @@ struct WarmStart {
 
 /// The LEAP-O trajectory planner: one sequential convex program per control period.
 ///
-/// It keeps, between calls, one Clarabel instance per obstacle count (built on first use, then
-/// updated in place), the last plan for warm starting and for the fallback, and the trust radius.
+/// It keeps, between calls, one Clarabel instance per count of (obstacle, step) pairs (built on
+/// first use, updated in place, rebuilt when the steps of the pairs change), the last plan for warm starting and for the fallback, and the trust radius.
 pub struct Planner {
     config: PlannerConfig,
     solvers: Vec<Option<Subproblem>>,
@@ -110,7 +110,7 @@ impl Planner {
             None => (vec![RobotInput::default(); h], vec![Default::default(); h]),
         };
         let start = problem.iterate(start_inputs);
-        let n = obstacles.len();
+        let n = problem.layout.n_pairs();
         if self.solvers.len() <= n {
             self.solvers.resize_with(n + 1, || None);
         }

@@ -6,6 +6,7 @@ use nalgebra::{Rotation2, Vector2, Vector4};
 use super::PlannerConfig;
 use super::geometry::separation;
 use super::layout::Layout;
+use super::screening::{PairIndex, active_pairs};
 use crate::chance::InflatedObstacle;
 use crate::robot::{RobotInput, RobotState};
 
@@ -16,6 +17,8 @@ pub(crate) struct Problem<'a> {
     pub state0: RobotState,
     pub reference: &'a [Vector2<f64>],
     pub obstacles: &'a [InflatedObstacle],
+    /// The (obstacle, step) pairs of the subproblem, in subproblem order.
+    pub pairs: Vec<PairIndex>,
     /// Speed bounds of s_1..s_H. They are the model's, widened only when the current speed is
     /// outside them, to what full braking (or full acceleration) reaches by each step, so that
     /// every subproblem stays feasible.
@@ -70,15 +73,17 @@ impl<'a> Problem<'a> {
                 )
             })
             .collect();
+        let pairs = active_pairs(cfg, &state0, obstacles);
         Self {
             cfg,
             layout: Layout {
                 h: cfg.horizon,
-                n_obs: obstacles.len(),
+                pairs: pairs.len(),
             },
             state0,
             reference,
             obstacles,
+            pairs,
             v_bounds,
         }
     }
@@ -118,20 +123,21 @@ impl<'a> Problem<'a> {
         let states = self.rollout_states(&inputs);
         let (lo, hi) = self.cfg.risk.bounds();
         let mut pairs = Vec::with_capacity(self.layout.n_pairs());
-        for obs in self.obstacles {
-            for (k, s) in states.iter().enumerate() {
-                let sep = separation(&self.cfg.shape, s, &obs.centers[k], &obs.half_widths[k]);
-                let g = sep.distance - obs.radius;
-                let m = -(Rotation2::new(s.theta).inverse() * sep.normal);
-                pairs.push(PairState {
-                    lam: split(m),
-                    mu: split(sep.normal),
-                    alpha: g.clamp(lo, hi),
-                    violation: (lo - g).max(0.0),
-                    clearance: g,
-                    normal: sep.normal,
-                });
-            }
+        for pair in &self.pairs {
+            let obs = &self.obstacles[pair.obstacle];
+            let k = pair.step - 1;
+            let s = &states[k];
+            let sep = separation(&self.cfg.shape, s, &obs.centers[k], &obs.half_widths[k]);
+            let g = sep.distance - obs.radius;
+            let m = -(Rotation2::new(s.theta).inverse() * sep.normal);
+            pairs.push(PairState {
+                lam: split(m),
+                mu: split(sep.normal),
+                alpha: g.clamp(lo, hi),
+                violation: (lo - g).max(0.0),
+                clearance: g,
+                normal: sep.normal,
+            });
         }
         let cost = self.cost(&states, &inputs, &pairs);
         let max_violation = pairs.iter().fold(0.0_f64, |a, p| a.max(p.violation));
@@ -219,12 +225,17 @@ impl<'a> Problem<'a> {
         inputs
     }
 
-    /// Clearances per obstacle, per step.
+    /// Exact clearances of the iterate's states per obstacle, per step (screened pairs too).
     pub fn clearances(&self, it: &Iterate) -> Vec<Vec<f64>> {
-        it.pairs
-            .chunks(self.layout.h.max(1))
-            .map(|c| c.iter().map(|p| p.clearance).collect())
-            .take(self.obstacles.len())
+        self.obstacles
+            .iter()
+            .map(|o| {
+                it.states
+                    .iter()
+                    .zip(o.centers.iter().zip(&o.half_widths))
+                    .map(|(s, (c, hw))| separation(&self.cfg.shape, s, c, hw).distance - o.radius)
+                    .collect()
+            })
             .collect()
     }
 }

@@ -74,7 +74,7 @@ pub(crate) fn run(
             second_order: s.second_order,
         };
         let ready = match cache {
-            Some(sp) if sp.fits(&layout) => sp.update(&lin),
+            Some(sp) if sp.fits(problem) => sp.update(&lin),
             _ => Subproblem::new(&lin, s).map(|sp| {
                 *cache = Some(sp);
             }),

@@ -6,6 +6,7 @@ use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, S
 use super::ScpSettings;
 use super::assembly::{Data, Linearisation, assemble};
 use super::layout::Layout;
+use super::problem::Problem;
 use super::sparse::{Pattern, half_quadratic};
 
 fn cones(l: &Layout) -> Vec<SupportedConeT<f64>> {
@@ -42,6 +43,8 @@ pub(crate) struct Solution {
 /// A subproblem with a fixed pattern and its Clarabel instance.
 pub(crate) struct Subproblem {
     layout: Layout,
+    /// The step of each pair: with the layout, what fixes the sparsity pattern.
+    pair_steps: Vec<usize>,
     a_pat: Pattern,
     p_pat: Pattern,
     solver: DefaultSolver<f64>,
@@ -66,6 +69,7 @@ impl Subproblem {
             .map_err(|e| format!("setup: {e}"))?;
         Ok(Self {
             layout: l,
+            pair_steps: lin.problem.pairs.iter().map(|p| p.step).collect(),
             a_pat,
             p_pat,
             solver,
@@ -74,9 +78,14 @@ impl Subproblem {
         })
     }
 
-    /// Whether this instance serves problems with `layout`.
-    pub fn fits(&self, layout: &Layout) -> bool {
-        self.layout == *layout
+    /// Whether this instance's pattern serves `problem`.
+    pub fn fits(&self, problem: &Problem<'_>) -> bool {
+        self.layout == problem.layout
+            && self
+                .pair_steps
+                .iter()
+                .copied()
+                .eq(problem.pairs.iter().map(|p| p.step))
     }
 
     /// Re-assembles around `lin` (same pattern) and updates the solver's data in place.

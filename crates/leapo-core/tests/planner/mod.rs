@@ -6,6 +6,7 @@ mod dynamics_prop;
 mod fallback;
 mod geometry;
 mod recovery;
+mod screening;
 mod static_obstacle;
 mod tracking;
 
