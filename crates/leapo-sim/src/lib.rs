@@ -6,6 +6,7 @@
 pub mod batch;
 pub mod closed_loop;
 pub mod collision;
+pub mod crowd;
 pub mod detection;
 mod error;
 pub mod mcap_log;

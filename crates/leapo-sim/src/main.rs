@@ -203,6 +203,9 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         plots: Option<PathBuf>,
     },
+    /// Episodes among a recorded crowd (`frame ped_id x y`, e.g. ETH/UCY) replayed as
+    /// non-reactive obstacles: success, collisions, clearance, personal space, planner time.
+    Crowd(leapo_sim::crowd::cli::CrowdArgs),
     /// Built-in scenarios.
     Scenario {
         #[command(subcommand)]
@@ -557,6 +560,7 @@ fn run(cli: Cli) -> Result<(), SimError> {
             }
             Ok(())
         }
+        Command::Crowd(args) => leapo_sim::crowd::cli::run(&args).map(drop),
         Command::Scenario { command } => {
             match command {
                 ScenarioCommand::List => {

@@ -116,7 +116,7 @@ impl LoopConfig {
         }
     }
 
-    fn predictor_config(&self, dt: f64) -> PredictorConfig {
+    pub(crate) fn predictor_config(&self, dt: f64) -> PredictorConfig {
         PredictorConfig {
             kind: self.predictor,
             horizon: self.horizon,
@@ -129,7 +129,7 @@ impl LoopConfig {
     }
 
     /// The navigator's settings for control period `dt`.
-    fn navigator_settings(&self, dt: f64) -> NavigatorSettings {
+    pub(crate) fn navigator_settings(&self, dt: f64) -> NavigatorSettings {
         NavigatorSettings {
             planner: self.planner,
             recovery: self.recovery,

@@ -1,0 +1,122 @@
+//! The `leapo-sim crowd` command.
+
+use std::path::PathBuf;
+
+use super::{CrowdReport, CrowdScenario, Recording, place_episodes, run_episodes};
+use crate::{
+    PredictorKind, SimError,
+    closed_loop::{LoopConfig, PlannerPreset},
+    settings_loader::enum_from_name,
+};
+
+/// `leapo-sim crowd`: episodes among a recorded crowd.
+#[derive(Debug, Clone, clap::Args)]
+pub struct CrowdArgs {
+    /// A `frame ped_id x y` recording (with the default crowd scenario around it) or a crowd
+    /// scenario TOML file.
+    #[arg(long, value_name = "FILE")]
+    pub input: PathBuf,
+    /// Episodes (start/goal pairs at different start times) to place and run.
+    #[arg(long, default_value_t = 50)]
+    pub episodes: usize,
+    /// The predictor of every person; comma-separated for several, run on the same episodes.
+    #[arg(long, value_delimiter = ',', value_parser = by_name, default_value = "lds")]
+    pub predictor: Vec<PredictorKind>,
+    /// Seed of the episodes' placement (and, plus the episode's index, of the GRU's weights).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Horizon H in steps.
+    #[arg(long, default_value_t = 8)]
+    pub horizon: usize,
+    /// Worker threads.
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
+    /// Print one JSON object per predictor (one line each) instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn by_name(name: &str) -> Result<PredictorKind, String> {
+    enum_from_name(name)
+}
+
+/// Runs the command: places the episodes, runs them for every predictor (progress on stderr)
+/// and prints the table or the JSON.
+///
+/// # Errors
+/// [`SimError`] for a bad scenario or recording (naming file and line), or a bad option.
+pub fn run(args: &CrowdArgs) -> Result<Vec<CrowdReport>, SimError> {
+    if args.horizon == 0 {
+        return Err(SimError::InvalidOption {
+            option: "--horizon",
+            reason: "must be at least 1".into(),
+        });
+    }
+    if args.predictor.contains(&PredictorKind::Oracle) {
+        return Err(SimError::InvalidOption {
+            option: "--predictor",
+            reason: "the oracle needs a formula motion; recorded people have none".into(),
+        });
+    }
+    let invalid = |e: super::CrowdError| SimError::InvalidOption {
+        option: "--input",
+        reason: e.to_string(),
+    };
+    let scenario = CrowdScenario::load(&args.input).map_err(invalid)?;
+    let recording = Recording::load(
+        &scenario.recording.path,
+        scenario.recording.step_seconds,
+        scenario.recording.bounds,
+    )
+    .map_err(invalid)?;
+    let tasks = place_episodes(&scenario, &recording, args.episodes, args.seed).map_err(invalid)?;
+    let bar = indicatif::ProgressBar::new((tasks.len() * args.predictor.len()) as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] {pos}/{len} episodes, eta {eta}",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    let mut reports = Vec::new();
+    for &kind in &args.predictor {
+        let config = LoopConfig::new(kind, PlannerPreset::Default, args.horizon, args.seed);
+        let episodes = run_episodes(
+            &scenario,
+            &recording,
+            &tasks,
+            &config,
+            args.threads,
+            &|| bar.inc(1),
+        );
+        let episodes = match episodes {
+            Ok(e) => e,
+            Err(e) => {
+                bar.finish_and_clear();
+                return Err(e);
+            }
+        };
+        reports.push(CrowdReport::of(&scenario.name, kind.name(), &episodes));
+    }
+    bar.finish_and_clear();
+    if args.json {
+        for r in &reports {
+            println!("{}", serde_json::to_string(r).expect("a report serialises"));
+        }
+    } else {
+        println!(
+            "crowd: {} ({}), {} episodes, seed {}, H = {}, {} threads",
+            scenario.name,
+            recording.path,
+            tasks.len(),
+            args.seed,
+            args.horizon,
+            args.threads
+        );
+        println!("{}", CrowdReport::table_header());
+        for r in &reports {
+            println!("{}", r.table_row());
+        }
+    }
+    Ok(reports)
+}

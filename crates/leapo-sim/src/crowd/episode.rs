@@ -1,0 +1,200 @@
+//! One episode: the robot's navigator among the replayed crowd, from the start until the goal
+//! is reached or the time limit passes, and its measures.
+//!
+//! Per period k (t = kτ from the episode's start): every person present in the recording at
+//! that time is placed at their interpolated position; the exact clearance of the robot's
+//! rectangle to each person's disc is measured; the goal test is made; each person within the
+//! detection range is observed by the navigator (its id is the track's index); the navigator
+//! plans along the task's reference; and the robot moves by RK4 on the continuous model. The
+//! people do not see the robot.
+
+use std::collections::BTreeMap;
+
+use leapo_core::{
+    robot::RobotState,
+    runtime::{InputSource, Navigator, TrackedObject},
+};
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::{CrowdScenario, Recording, Task};
+use crate::{
+    Percentiles, SimError, SimPredictor, closed_loop::LoopConfig, collision::robot_disc_clearance,
+};
+
+/// One period of an episode, for pictures and logs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EpisodeStep {
+    /// Time since the episode's start \[s\].
+    pub time: f64,
+    /// The robot's state.
+    pub state: RobotState,
+    /// Every person present: (track index, position, whether the navigator tracks them).
+    pub people: Vec<(usize, Vector2<f64>, bool)>,
+    /// The plan's states (empty at the last step).
+    pub plan: Vec<RobotState>,
+}
+
+/// What one episode measured.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeMetrics {
+    /// The task.
+    pub task: Task,
+    /// Whether the robot reached the goal within the time limit.
+    pub reached: bool,
+    /// Whether the robot's rectangle overlapped a person's disc at any step.
+    pub collided: bool,
+    /// Reached and never collided.
+    pub success: bool,
+    /// Seconds to the goal, when reached.
+    pub time_to_goal: Option<f64>,
+    /// Length of the driven path \[m\].
+    pub path_length: f64,
+    /// Steps in collision.
+    pub collision_steps: usize,
+    /// Smallest exact clearance to any person \[m\] (∞ with nobody present).
+    pub min_clearance: f64,
+    /// Time with some person's disc within the personal space of the robot's rectangle \[s\].
+    pub intrusion_s: f64,
+    /// Control periods planned.
+    pub periods: usize,
+    /// Largest number of people tracked at once.
+    pub max_tracked: usize,
+    /// Periods in which the recovery mode chose the input.
+    pub recoveries: usize,
+    /// Periods whose plan was a fallback.
+    pub fallbacks: usize,
+    /// Periods per plan status name.
+    pub statuses: BTreeMap<String, usize>,
+    /// Planner wall time of each period \[ms\].
+    #[serde(skip)]
+    pub plan_ms: Vec<f64>,
+    /// Their summary.
+    pub plan_ms_summary: Percentiles,
+}
+
+/// An episode's steps and measures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EpisodeRecord {
+    /// Per step.
+    pub steps: Vec<EpisodeStep>,
+    /// The measures.
+    pub metrics: EpisodeMetrics,
+}
+
+/// Runs `task` among `recording`'s people with `config`'s predictor, horizon, seed and
+/// recovery; the planner's settings are the scenario robot's.
+///
+/// # Errors
+/// [`SimError`] for invalid settings, or a navigator rejecting its input.
+pub fn run_episode(
+    scenario: &CrowdScenario,
+    recording: &Recording,
+    task: &Task,
+    config: &LoopConfig,
+) -> Result<EpisodeRecord, SimError> {
+    scenario.validate().map_err(|e| SimError::InvalidOption {
+        option: "scenario",
+        reason: e.to_string(),
+    })?;
+    let dt = scenario.dt;
+    let h = config.horizon;
+    let mut loop_config = config.clone();
+    loop_config.planner = scenario.robot.planner_config();
+    loop_config.planner.scp.time_budget_ms = config.planner.scp.time_budget_ms;
+    let settings = loop_config.navigator_settings(dt);
+    let (shape, model) = (settings.planner.shape, settings.planner.model);
+    let predictors = loop_config.predictor_config(dt);
+    let mut navigator: Navigator<dyn SimPredictor> =
+        Navigator::with_predictors(settings, Box::new(move |_| predictors.build_sim(None)))?;
+    let radius = scenario.recording.radius;
+    let clock = scenario.recording.time_offset + task.start_time;
+    let goal = task.goal();
+    let last_step = (task.time_limit / dt).ceil() as usize;
+    let mut state = RobotState::new(task.start[0], task.start[1], task.heading(), 0.0);
+    let mut steps = Vec::new();
+    let mut m = EpisodeMetrics {
+        task: task.clone(),
+        reached: false,
+        collided: false,
+        success: false,
+        time_to_goal: None,
+        path_length: 0.0,
+        collision_steps: 0,
+        min_clearance: f64::INFINITY,
+        intrusion_s: 0.0,
+        periods: 0,
+        max_tracked: 0,
+        recoveries: 0,
+        fallbacks: 0,
+        statuses: BTreeMap::new(),
+        plan_ms: Vec::new(),
+        plan_ms_summary: Percentiles::of(Vec::new()),
+    };
+    for k in 0..=last_step {
+        let t = k as f64 * dt;
+        let people: Vec<(usize, Vector2<f64>)> = recording.present_at(clock + t).collect();
+        let clearance = people
+            .iter()
+            .map(|(_, p)| robot_disc_clearance(&shape, &state, p, radius))
+            .fold(f64::INFINITY, f64::min);
+        m.min_clearance = m.min_clearance.min(clearance);
+        if clearance < 0.0 {
+            m.collision_steps += 1;
+        }
+        if clearance < scenario.personal_space {
+            m.intrusion_s += dt;
+        }
+        let mut step = EpisodeStep {
+            time: t,
+            state,
+            people: people.iter().map(|&(j, p)| (j, p, false)).collect(),
+            plan: Vec::new(),
+        };
+        if (state.position() - goal).norm() <= scenario.goal_tolerance {
+            m.reached = true;
+            m.time_to_goal = Some(t);
+            steps.push(step);
+            break;
+        }
+        if k == last_step {
+            steps.push(step);
+            break;
+        }
+        let observed: Vec<TrackedObject> = people
+            .iter()
+            .filter(|(_, p)| (p - state.position()).norm() <= scenario.detection_range)
+            .map(|&(j, position)| TrackedObject {
+                id: j as u64,
+                time: t,
+                position,
+                radius,
+            })
+            .collect();
+        let reference = task.reference(state.position(), scenario.speed, dt, h);
+        let decision = navigator.step(t, &state, &reference, &observed)?;
+        for person in &mut step.people {
+            person.2 = decision
+                .obstacles
+                .iter()
+                .any(|(id, _)| *id == person.0 as u64);
+        }
+        m.periods += 1;
+        m.max_tracked = m.max_tracked.max(decision.obstacles.len());
+        m.plan_ms.push(decision.plan.solve_time.as_secs_f64() * 1e3);
+        *m.statuses
+            .entry(decision.plan.status.name().to_string())
+            .or_default() += 1;
+        m.fallbacks += usize::from(decision.plan.is_fallback());
+        m.recoveries += usize::from(decision.source == InputSource::Recovery);
+        step.plan = decision.plan.states;
+        steps.push(step);
+        let next = model.step_rk4(&state, &decision.input, dt, config.rk4_substeps);
+        m.path_length += (next.position() - state.position()).norm();
+        state = next;
+    }
+    m.collided = m.collision_steps > 0;
+    m.success = m.reached && !m.collided;
+    m.plan_ms_summary = Percentiles::of(m.plan_ms.clone());
+    Ok(EpisodeRecord { steps, metrics: m })
+}

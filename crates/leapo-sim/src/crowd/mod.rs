@@ -1,0 +1,33 @@
+//! Crowds: a recorded crowd (a `frame ped_id x y` file, e.g. ETH/UCY) replayed as obstacles
+//! around a robot with a task (start, goal, straight reference), episodes placed across a scene,
+//! and their success measures.
+//!
+//! The people are non-reactive: they walk as recorded and do not see the robot, as in the
+//! crowd-navigation benchmarks that replay ETH/UCY (SocNavBench). A person the robot does not
+//! avoid will walk into it.
+//!
+//! The pieces, one per file: [`Recording`] replays the file, [`CrowdScenario`] (TOML) holds the
+//! robot ([`RobotSpec`]), perception and judging, [`Task`] is one start and goal,
+//! [`place_episodes`] draws tasks deterministically, [`run_episode`] runs one, [`run_episodes`]
+//! many in parallel, [`CrowdReport`] summarises them, and [`cli`] is the `crowd` command.
+
+pub mod cli;
+mod crowd_scenario;
+mod episode;
+mod episodes;
+mod error;
+mod placement;
+mod recording;
+mod report;
+mod robot_spec;
+mod task;
+
+pub use crowd_scenario::{CrowdScenario, RecordingSpec};
+pub use episode::{EpisodeMetrics, EpisodeRecord, EpisodeStep, run_episode};
+pub use episodes::run_episodes;
+pub use error::CrowdError;
+pub use placement::place_episodes;
+pub use recording::{Bounds, RecordedTrack, Recording};
+pub use report::CrowdReport;
+pub use robot_spec::{RobotPreset, RobotSpec};
+pub use task::Task;
