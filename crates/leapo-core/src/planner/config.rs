@@ -310,18 +310,20 @@ impl PlannerConfig {
         }
     }
 
-    /// A pedestrian-scale robot among people: a 0.6 m x 0.5 m rectangle, wheelbase 0.5 m,
-    /// v ∈ [−0.5, 1.5] m/s, e ∈ [−2, 1] m/s², and a hinge risk cost that wants 0.5 m of
-    /// clearance (personal space) beyond a person's disc and box, with at least 0.1 m. The
-    /// rest is [`PlannerConfig::default`].
+    /// A pedestrian-scale robot among people: a 0.6 m x 0.5 m rectangle that turns tightly
+    /// (wheelbase 0.3 m, steering up to 1 rad: a 0.19 m turning radius, close to a
+    /// differential drive's turn on the spot), drives forward only, v ∈ [0, 1.5] m/s,
+    /// e ∈ [−2, 1] m/s², and a hinge risk cost that wants 0.5 m of clearance (personal
+    /// space) beyond a person's disc and box, with at least 0.1 m. The rest is
+    /// [`PlannerConfig::default`].
     pub fn pedestrian() -> Self {
         Self {
             model: BicycleModel {
-                wheelbase: 0.5,
-                steer_max: 0.6,
+                wheelbase: 0.3,
+                steer_max: 1.0,
                 accel_min: -2.0,
                 accel_max: 1.0,
-                v_min: -0.5,
+                v_min: 0.0,
                 v_max: 1.5,
             },
             shape: RobotShape {

@@ -240,7 +240,16 @@ impl Recovery {
                 choice = Some(inputs);
             }
         }
-        let input = choice.as_ref().map(|inputs| inputs[0]);
+        // The manoeuvres brake or accelerate fully; the roll-out above keeps the speed within
+        // its bounds, and so must the input applied (braking at v_min must not reverse faster).
+        let m = &cfg.model;
+        let input = choice.as_ref().map(|inputs| {
+            let mut u = inputs[0];
+            let lo = ((m.v_min - state.v) / cfg.dt).min(0.0);
+            let hi = ((m.v_max - state.v) / cfg.dt).max(0.0);
+            u.accel = u.accel.max(lo).min(hi);
+            u
+        });
         self.committed = choice;
         input
     }

@@ -4,13 +4,16 @@
 //! Per period k (t = kτ from the episode's start): every person present in the recording at
 //! that time is placed at their interpolated position; the exact clearance of the robot's
 //! rectangle to each person's disc is measured; the goal test is made; each person within the
-//! detection range is observed by the navigator (its id is the track's index); the navigator
+//! detection range is observed by the navigator (its id is the track's index; a person no longer
+//! observed is forgotten at once, as by a perception that reports lost tracks); the navigator
 //! plans along the task's reference; and the robot moves by RK4 on the continuous model. The
 //! people do not see the robot.
 
 use std::collections::BTreeMap;
 
 use leapo_core::{
+    chance::InflatedObstacle,
+    planner::ScpStatus,
     robot::RobotState,
     runtime::{InputSource, Navigator, TrackedObject},
 };
@@ -33,6 +36,12 @@ pub struct EpisodeStep {
     pub people: Vec<(usize, Vector2<f64>, bool)>,
     /// The plan's states (empty at the last step).
     pub plan: Vec<RobotState>,
+    /// The plan's status (none at the last step).
+    pub status: Option<ScpStatus>,
+    /// Whether the recovery mode chose the input.
+    pub recovery: bool,
+    /// The tracked people's predicted boxes the navigator planned around, by id.
+    pub boxes: Vec<(u64, InflatedObstacle)>,
 }
 
 /// What one episode measured.
@@ -150,6 +159,9 @@ pub fn run_episode(
             state,
             people: people.iter().map(|&(j, p)| (j, p, false)).collect(),
             plan: Vec::new(),
+            status: None,
+            recovery: false,
+            boxes: Vec::new(),
         };
         if (state.position() - goal).norm() <= scenario.goal_tolerance {
             m.reached = true;
@@ -171,6 +183,13 @@ pub fn run_episode(
                 radius,
             })
             .collect();
+        // The perception reports a lost person at once (as the closed loop forgets an obstacle
+        // that leaves the range): a track that ended must not linger as a growing box.
+        for id in navigator.tracked_ids() {
+            if !observed.iter().any(|o| o.id == id) {
+                navigator.forget(id);
+            }
+        }
         let reference = task.reference(state.position(), scenario.speed, dt, h);
         let decision = navigator.step(t, &state, &reference, &observed)?;
         for person in &mut step.people {
@@ -187,7 +206,10 @@ pub fn run_episode(
             .or_default() += 1;
         m.fallbacks += usize::from(decision.plan.is_fallback());
         m.recoveries += usize::from(decision.source == InputSource::Recovery);
+        step.status = Some(decision.plan.status);
+        step.recovery = decision.source == InputSource::Recovery;
         step.plan = decision.plan.states;
+        step.boxes = decision.obstacles;
         steps.push(step);
         let next = model.step_rk4(&state, &decision.input, dt, config.rk4_substeps);
         m.path_length += (next.position() - state.position()).norm();

@@ -34,10 +34,11 @@ impl Task {
         d.y.atan2(d.x)
     }
 
-    /// The reference r_1..r_H from the robot at `position`: along the straight line from start
-    /// to goal at `speed`, from the robot's progress along it (its projection), stopping at the
-    /// goal. Measured from progress, not from the clock, so that a robot that waited is not
-    /// pulled towards a reference far ahead.
+    /// The reference r_1..r_H from the robot at `position`: the straight line from there to
+    /// the goal at `speed`, stopping at the goal (at the start, the straight line from start to
+    /// goal). Re-anchored at the robot every period, not at the clock or the original line: a
+    /// robot that waited or gave way is neither pulled towards a reference far ahead nor back
+    /// to the line, which for a car-like robot at rest facing away from it is a local minimum.
     pub fn reference(
         &self,
         position: Vector2<f64>,
@@ -45,16 +46,15 @@ impl Task {
         dt: f64,
         h: usize,
     ) -> Vec<Vector2<f64>> {
-        let (a, b) = (self.start(), self.goal());
-        let length = (b - a).norm();
+        let to_goal = self.goal() - position;
+        let length = to_goal.norm();
         let dir = if length > 0.0 {
-            (b - a) / length
+            to_goal / length
         } else {
             Vector2::zeros()
         };
-        let progress = (position - a).dot(&dir).clamp(0.0, length);
         (1..=h)
-            .map(|i| a + dir * (progress + speed * dt * i as f64).min(length))
+            .map(|i| position + dir * (speed * dt * i as f64).min(length))
             .collect()
     }
 }
