@@ -3,6 +3,7 @@
 mod batch;
 mod closed_loop;
 mod collision;
+mod crowd;
 mod detection;
 mod mcap_log;
 mod oracle;

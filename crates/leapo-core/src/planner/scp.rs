@@ -99,7 +99,12 @@ pub(crate) fn run(
         let cand = problem.iterate(problem.inputs_of(&sol.x));
         let pred = sol.predicted_decrease;
         let actual = it.merit - cand.merit;
-        if pred <= s.tol_decrease * (1.0 + it.merit.abs()) {
+        let step = scaled_step(&layout, &sol.x, &x_bar);
+        // A small predicted decrease means convergence only when the trust region did not cut
+        // the step: a radius shrunk in earlier periods (it is kept between them) otherwise
+        // predicts little forever, and a robot at rest would never start again.
+        let bound = step >= 0.99 * radius && radius < s.trust_max;
+        if pred <= s.tol_decrease * (1.0 + it.merit.abs()) && !bound {
             // The model sees nothing left to gain; keep the candidate only if it is no worse.
             if actual >= 0.0 {
                 it = cand;
@@ -109,7 +114,16 @@ pub(crate) fn run(
             break;
         }
         let ratio = actual / pred;
-        let step = scaled_step(&layout, &sol.x, &x_bar);
+        if bound && pred <= s.tol_decrease * (1.0 + it.merit.abs()) {
+            // Cut by the trust region: take the step if it is no worse, and widen the region.
+            if actual >= 0.0 {
+                it = cand;
+                dyn_duals = sol.dyn_duals;
+                accepted += 1;
+            }
+            radius = (2.0 * radius).min(s.trust_max);
+            continue;
+        }
         if ratio >= s.accept_ratio {
             // An accepted step that gained next to nothing: a further subproblem would only
             // confirm it (measured: 3-6% fewer subproblems, fewer infeasible ends).

@@ -1,0 +1,75 @@
+use super::{ethucy, track_lines, write_recording};
+use crate::run_cli;
+
+#[test]
+fn crowd_json_has_the_issue_s_fields_and_one_object_per_predictor() {
+    let a: Vec<(f64, f64)> = (0..=100).map(|k| (0.2 * k as f64, 3.0)).collect();
+    let b: Vec<(f64, f64)> = (0..=100).map(|k| (20.0 - 0.2 * k as f64, 7.0)).collect();
+    let path = write_recording("cli.txt", &(track_lines(1, 0, &a) + &track_lines(2, 0, &b)));
+    let out = run_cli([
+        "crowd".as_ref(),
+        "--input".as_ref(),
+        path.as_os_str(),
+        "--episodes".as_ref(),
+        "2".as_ref(),
+        "--predictor".as_ref(),
+        "cv,lds".as_ref(),
+        "--json".as_ref(),
+    ]);
+    let text = String::from_utf8(out).unwrap();
+    let lines: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2);
+    assert_eq!(lines[0]["predictor"], "cv");
+    assert_eq!(lines[1]["predictor"], "lds");
+    for v in &lines {
+        assert_eq!(v["scene"], "cli");
+        assert_eq!(v["episodes"], 2);
+        for key in [
+            "collision_episodes",
+            "success_episodes",
+            "min_clearance",
+            "time_to_goal_mean",
+            "intrusion_s_mean",
+        ] {
+            assert!(v[key].is_number(), "{key}: {v}");
+        }
+        for q in ["median", "p99", "max"] {
+            assert!(v["plan_ms"][q].as_f64().unwrap() > 0.0, "{v}");
+        }
+    }
+}
+
+#[test]
+fn crowd_on_a_bad_file_fails_naming_file_and_line() {
+    let path = write_recording("bad_cli.txt", "0\t1\t0.0\t0.0\n10\t1\tx\t0.0\n");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["crowd", "--input"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(&format!("{}:2:", path.display())), "{err}");
+}
+
+#[test]
+fn crowd_runs_on_an_ethucy_scene() {
+    let Some(path) = ethucy("crowds_zara01.txt") else {
+        return;
+    };
+    let out = run_cli([
+        "crowd".as_ref(),
+        "--input".as_ref(),
+        path.as_os_str(),
+        "--episodes".as_ref(),
+        "2".as_ref(),
+        "--json".as_ref(),
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(v["scene"], "crowds_zara01");
+    assert_eq!(v["predictor"], "lds");
+    assert_eq!(v["episodes"], 2);
+}

@@ -1,0 +1,76 @@
+use leapo_sim::{
+    PredictorKind,
+    closed_loop::{LoopConfig, PlannerPreset},
+    crowd::{CrowdScenario, EpisodeRecord, Recording, Task, run_episode},
+};
+
+use super::{track_lines, write_recording};
+
+fn run(name: &str, text: &str, task: Task) -> EpisodeRecord {
+    let path = write_recording(name, text);
+    let scenario = CrowdScenario::around(&path);
+    let recording = Recording::load(&path, 0.4, None).unwrap();
+    let config = LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0);
+    run_episode(&scenario, &recording, &task, &config).unwrap()
+}
+
+fn along_x(time_limit: f64) -> Task {
+    Task {
+        start: [0.0, 0.0],
+        goal: [10.0, 0.0],
+        start_time: 0.0,
+        time_limit,
+    }
+}
+
+#[test]
+fn a_person_standing_on_the_path_is_avoided() {
+    // Standing at (5, 0), on the reference, for 40 s.
+    let text = track_lines(1, 0, &vec![(5.0, 0.0); 101]);
+    let r = run("standing.txt", &text, along_x(25.0));
+    let m = &r.metrics;
+    assert!(!m.collided, "{m:?}");
+    // The plan's required margin is 0.1 m beyond the disc.
+    assert!(m.min_clearance > 0.05, "{}", m.min_clearance);
+    // It did drive towards the person, so the margin was the planner's doing.
+    assert!(m.min_clearance < 1.0 && m.path_length > 3.0, "{m:?}");
+}
+
+#[test]
+fn a_person_crossing_the_path_is_avoided() {
+    // Walking +y at 1.25 m/s along x = 4, at y = 0 after 4 s: where the robot is then on a
+    // straight drive at its reference speed.
+    let positions: Vec<(f64, f64)> = (0..=30).map(|k| (4.0, -5.0 + 0.5 * k as f64)).collect();
+    let text = track_lines(1, 0, &positions);
+    let r = run("crossing.txt", &text, along_x(25.0));
+    let m = &r.metrics;
+    assert!(m.reached && !m.collided, "{m:?}");
+    assert!(m.min_clearance > 0.0, "{}", m.min_clearance);
+}
+
+#[test]
+fn replayed_people_are_tracked_only_while_their_tracks_last() {
+    // Person 1 walks beside the path from 0 to 2 s; person 2 from 2.4 to 4.4 s.
+    let first: Vec<(f64, f64)> = (0..=5).map(|k| (1.0 + 0.4 * k as f64, 3.0)).collect();
+    let second: Vec<(f64, f64)> = (0..=5).map(|k| (4.0 + 0.4 * k as f64, -3.0)).collect();
+    let text = track_lines(1, 0, &first) + &track_lines(2, 60, &second);
+    let r = run("appear.txt", &text, along_x(8.0));
+    let tracked_at = |t: f64| -> Vec<u64> {
+        let s = r.steps.iter().find(|s| (s.time - t).abs() < 1e-9).unwrap();
+        s.boxes.iter().map(|(id, _)| *id).collect()
+    };
+    assert_eq!(tracked_at(0.0), vec![0]);
+    assert_eq!(tracked_at(1.9), vec![0]);
+    assert!(tracked_at(2.2).is_empty());
+    assert_eq!(tracked_at(2.5), vec![1]);
+    assert!(tracked_at(4.5).is_empty());
+    for s in &r.steps {
+        for (id, _) in &s.boxes {
+            assert!(
+                s.people.iter().any(|p| p.0 as u64 == *id),
+                "t {}: {id} tracked but absent",
+                s.time
+            );
+        }
+    }
+}

@@ -1,0 +1,39 @@
+//! Crowd tests and the helpers they share: synthetic recordings written to a scratch folder.
+
+mod cli;
+mod episode;
+mod placement;
+mod recording;
+
+use std::path::PathBuf;
+
+/// Writes `text` as recording `name` in this process's scratch folder and returns its path.
+pub fn write_recording(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("leapo-crowd-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// A `frame ped_id x y` text: person `id` at `positions`, one every 10 frames from `first`.
+pub fn track_lines(id: u32, first: u32, positions: &[(f64, f64)]) -> String {
+    positions
+        .iter()
+        .enumerate()
+        .map(|(k, (x, y))| format!("{}\t{id}\t{x}\t{y}\n", first + 10 * k as u32))
+        .collect()
+}
+
+/// The ETH/UCY scene `name`, or `None` (with a visible message) without `../shared`.
+pub fn ethucy(name: &str) -> Option<PathBuf> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/ethucy")
+        .join(name);
+    if path.exists() {
+        Some(path)
+    } else {
+        eprintln!("skipped: {} is absent", path.display());
+        None
+    }
+}
