@@ -109,3 +109,45 @@ pub fn planner_setting(arg: &str) -> Result<PlannerConfig, String> {
     config.validate().map_err(|e| format!("{arg}: {e}"))?;
     Ok(config)
 }
+
+/// A pedestrian-scale planning period: the [`PlannerConfig::pedestrian`] robot at the origin
+/// heading +x at 1.2 m/s along a straight reference at 1.2 m/s, and `n` people placed
+/// uniformly in the 8 m detection disc around it (none within 1 m), each walking at 1.3 m/s in
+/// a uniform direction, predicted as constant velocity with boxes growing by 0.05 m per step
+/// from 0.05 m, radius 0.3 m. Scene `seed`, drawn from its own ChaCha8 stream: the first `n`
+/// people of a scene are the same for every `n`.
+pub fn crowd_period(
+    seed: u64,
+    n: usize,
+) -> (
+    PlannerConfig,
+    RobotState,
+    Vec<Vector2<f64>>,
+    Vec<InflatedObstacle>,
+) {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, StandardUniform};
+    let cfg = PlannerConfig::pedestrian();
+    let (h, dt) = (cfg.horizon, cfg.dt);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut u = || -> f64 { StandardUniform.sample(&mut rng) };
+    let mut people = Vec::with_capacity(n);
+    while people.len() < n {
+        let r = 8.0 * u().sqrt();
+        let (a, heading) = (std::f64::consts::TAU * u(), std::f64::consts::TAU * u());
+        if r < 1.0 {
+            continue;
+        }
+        let p = Vector2::new(r * a.cos(), r * a.sin());
+        let v = 1.3 * Vector2::new(heading.cos(), heading.sin());
+        people.push(InflatedObstacle {
+            centers: (1..=h).map(|i| p + v * (dt * i as f64)).collect(),
+            half_widths: (1..=h).map(|i| Vector2::repeat(0.05 * i as f64)).collect(),
+            radius: 0.3,
+        });
+    }
+    let reference = (1..=h)
+        .map(|i| Vector2::new(1.2 * dt * i as f64, 0.0))
+        .collect();
+    (cfg, RobotState::new(0.0, 0.0, 0.0, 1.2), reference, people)
+}
