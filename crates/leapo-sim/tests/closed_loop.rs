@@ -63,6 +63,7 @@ fn untimed(seed: u64) -> LoopConfig {
 #[test]
 fn issue_3_converging_obstacles_do_not_collide() {
     let scenario = Scenario::builtin("converging").unwrap();
+    let mut flagged = 0;
     for seed in 0..3 {
         let config = untimed(seed);
         assert!(config.recovery);
@@ -72,15 +73,16 @@ fn issue_3_converging_obstacles_do_not_collide() {
             "seed {seed}: {:?}",
             run.metrics
         );
-        // It is hard: the planner alone cannot keep the margin everywhere.
-        let flagged = run
+        flagged += run
             .steps
             .iter()
             .filter_map(|s| s.plan.as_ref())
             .filter(|p| !p.ok())
             .count();
-        assert!(flagged > 0, "seed {seed}: no period was infeasible");
     }
+    // It is hard: the planner alone cannot keep the margin everywhere (on seed 2 it now can,
+    // since the trust-radius fix).
+    assert!(flagged > 0, "no period of seeds 0-2 was infeasible");
 }
 
 /// Runs `name` with `seed` with and without the recovery mode: without it the run collides,

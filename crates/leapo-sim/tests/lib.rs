@@ -27,3 +27,17 @@ fn run_cli<S: AsRef<std::ffi::OsStr>>(args: impl IntoIterator<Item = S>) -> Vec<
     );
     out.stdout
 }
+
+/// The ETH/UCY scene file `name` in `../shared/data/ethucy`, or `None` (with a visible message)
+/// when it is absent.
+fn ethucy_scene(name: &str) -> Option<std::path::PathBuf> {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/ethucy")
+        .join(name);
+    if path.exists() {
+        Some(path)
+    } else {
+        eprintln!("skipped: {} is absent", path.display());
+        None
+    }
+}

@@ -1,5 +1,5 @@
-use super::{ethucy, track_lines, write_recording};
-use crate::run_cli;
+use super::{track_lines, write_recording};
+use crate::{ethucy_scene, run_cli};
 
 #[test]
 fn crowd_json_has_the_issue_s_fields_and_one_object_per_predictor() {
@@ -57,7 +57,7 @@ fn crowd_on_a_bad_file_fails_naming_file_and_line() {
 
 #[test]
 fn crowd_runs_on_an_ethucy_scene() {
-    let Some(path) = ethucy("crowds_zara01.txt") else {
+    let Some(path) = ethucy_scene("crowds_zara01.txt") else {
         return;
     };
     let out = run_cli([

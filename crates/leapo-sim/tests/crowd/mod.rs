@@ -24,16 +24,3 @@ pub fn track_lines(id: u32, first: u32, positions: &[(f64, f64)]) -> String {
         .map(|(k, (x, y))| format!("{}\t{id}\t{x}\t{y}\n", first + 10 * k as u32))
         .collect()
 }
-
-/// The ETH/UCY scene `name`, or `None` (with a visible message) without `../shared`.
-pub fn ethucy(name: &str) -> Option<PathBuf> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/ethucy")
-        .join(name);
-    if path.exists() {
-        Some(path)
-    } else {
-        eprintln!("skipped: {} is absent", path.display());
-        None
-    }
-}

@@ -1,21 +1,9 @@
-use std::path::PathBuf;
-
 use leapo_sim::{
     PredictorKind,
     tracks::{Protocol, TracksConfig, eval_tracks},
 };
 
-fn scene(name: &str) -> Option<PathBuf> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/ethucy")
-        .join(name);
-    if path.exists() {
-        Some(path)
-    } else {
-        eprintln!("skipped: {} is absent", path.display());
-        None
-    }
-}
+use crate::ethucy_scene as scene;
 
 #[test]
 fn ethucy_hotel_constant_velocity_matches_the_published_figures() {
