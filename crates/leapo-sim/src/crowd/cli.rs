@@ -2,10 +2,11 @@
 
 use std::path::PathBuf;
 
-use super::{CrowdReport, CrowdScenario, Recording, place_episodes, run_episodes};
+use super::{CrowdReport, CrowdScenario, Recording, place_episodes, run_episode, run_episodes};
 use crate::{
     PredictorKind, SimError,
     closed_loop::{LoopConfig, PlannerPreset},
+    plot::write_crowd_svg,
     settings_loader::enum_from_name,
 };
 
@@ -34,6 +35,10 @@ pub struct CrowdArgs {
     /// Print one JSON object per predictor (one line each) instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Draw episode 0 and the episodes that collided or did not arrive (at most 6 per
+    /// predictor) as SVG files `<scene>_<predictor>_<episode>.svg` into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub plots: Option<PathBuf>,
 }
 
 fn by_name(name: &str) -> Result<PredictorKind, String> {
@@ -96,7 +101,40 @@ pub fn run(args: &CrowdArgs) -> Result<Vec<CrowdReport>, SimError> {
                 return Err(e);
             }
         };
-        reports.push(CrowdReport::of(&scenario.name, kind.name(), &episodes));
+        let report = CrowdReport::of(&scenario.name, kind.name(), &episodes);
+        if let Some(dir) = &args.plots {
+            let mut chosen = vec![0];
+            chosen.extend(&report.collision_episode_indices);
+            chosen.extend(&report.unreached_episode_indices);
+            chosen.sort_unstable();
+            chosen.dedup();
+            for e in chosen.into_iter().filter(|&e| e < tasks.len()).take(6) {
+                let record = run_episode(
+                    &scenario,
+                    &recording,
+                    &tasks[e],
+                    &config.with_seed(args.seed + e as u64),
+                )?;
+                let m = &record.metrics;
+                let title = format!(
+                    "{} episode {e}, {}: {}, min clearance {:.2} m",
+                    scenario.name,
+                    kind.name(),
+                    if m.success {
+                        "success"
+                    } else if m.collided {
+                        "collision"
+                    } else {
+                        "not arrived"
+                    },
+                    m.min_clearance
+                );
+                let path = dir.join(format!("{}_{}_{e}.svg", scenario.name, kind.name()));
+                let shape = scenario.robot.planner_config().shape;
+                write_crowd_svg(&path, &record, &shape, scenario.recording.radius, &title)?;
+            }
+        }
+        reports.push(report);
     }
     bar.finish_and_clear();
     if args.json {

@@ -73,3 +73,31 @@ fn crowd_runs_on_an_ethucy_scene() {
     assert_eq!(v["predictor"], "lds");
     assert_eq!(v["episodes"], 2);
 }
+
+#[test]
+fn crowd_plots_draw_every_chosen_episode() {
+    let a: Vec<(f64, f64)> = (0..=100).map(|k| (0.2 * k as f64, 3.0)).collect();
+    let b: Vec<(f64, f64)> = (0..=100).map(|k| (20.0 - 0.2 * k as f64, 7.0)).collect();
+    let path = write_recording(
+        "plots.txt",
+        &(track_lines(1, 0, &a) + &track_lines(2, 0, &b)),
+    );
+    let dir = path.with_file_name("plots");
+    let _ = std::fs::remove_dir_all(&dir);
+    run_cli([
+        "crowd".as_ref(),
+        "--input".as_ref(),
+        path.as_os_str(),
+        "--episodes".as_ref(),
+        "1".as_ref(),
+        "--predictor".as_ref(),
+        "cv".as_ref(),
+        "--plots".as_ref(),
+        dir.as_os_str(),
+    ]);
+    let svg = std::fs::read_to_string(dir.join("plots_cv_0.svg")).unwrap();
+    assert!(svg.starts_with("<svg"), "{}", &svg[..80.min(svg.len())]);
+    // The robot's footprints and the people's discs are polygons; their walks are lines.
+    assert!(svg.matches("<polygon").count() >= 4);
+    assert!(svg.contains("<polyline"));
+}
