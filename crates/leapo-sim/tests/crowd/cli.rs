@@ -1,11 +1,9 @@
-use super::{track_lines, write_recording};
+use super::{two_walkers, write_recording};
 use crate::{ethucy_scene, run_cli};
 
 #[test]
 fn crowd_json_has_the_issue_s_fields_and_one_object_per_predictor() {
-    let a: Vec<(f64, f64)> = (0..=100).map(|k| (0.2 * k as f64, 3.0)).collect();
-    let b: Vec<(f64, f64)> = (0..=100).map(|k| (20.0 - 0.2 * k as f64, 7.0)).collect();
-    let path = write_recording("cli.txt", &(track_lines(1, 0, &a) + &track_lines(2, 0, &b)));
+    let path = two_walkers("cli.txt");
     let out = run_cli([
         "crowd".as_ref(),
         "--input".as_ref(),
@@ -76,12 +74,7 @@ fn crowd_runs_on_an_ethucy_scene() {
 
 #[test]
 fn crowd_plots_draw_every_chosen_episode() {
-    let a: Vec<(f64, f64)> = (0..=100).map(|k| (0.2 * k as f64, 3.0)).collect();
-    let b: Vec<(f64, f64)> = (0..=100).map(|k| (20.0 - 0.2 * k as f64, 7.0)).collect();
-    let path = write_recording(
-        "plots.txt",
-        &(track_lines(1, 0, &a) + &track_lines(2, 0, &b)),
-    );
+    let path = two_walkers("plots.txt");
     let dir = path.with_file_name("plots");
     let _ = std::fs::remove_dir_all(&dir);
     run_cli([

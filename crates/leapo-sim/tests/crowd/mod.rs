@@ -24,3 +24,10 @@ pub fn track_lines(id: u32, first: u32, positions: &[(f64, f64)]) -> String {
         .map(|(k, (x, y))| format!("{}\t{id}\t{x}\t{y}\n", first + 10 * k as u32))
         .collect()
 }
+
+/// Recording `name`: two people crossing a 20 m x 4 m strip in opposite directions over 40 s.
+pub fn two_walkers(name: &str) -> PathBuf {
+    let a: Vec<(f64, f64)> = (0..=100).map(|k| (0.2 * k as f64, 3.0)).collect();
+    let b: Vec<(f64, f64)> = (0..=100).map(|k| (20.0 - 0.2 * k as f64, 7.0)).collect();
+    write_recording(name, &(track_lines(1, 0, &a) + &track_lines(2, 0, &b)))
+}
