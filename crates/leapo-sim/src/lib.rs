@@ -7,6 +7,7 @@ mod any_predictor_settings;
 pub mod batch;
 pub mod closed_loop;
 pub mod collision;
+pub mod crowd;
 pub mod detection;
 mod error;
 pub mod mcap_log;

@@ -4,6 +4,7 @@ mod any_predictor_settings;
 mod batch;
 mod closed_loop;
 mod collision;
+mod crowd;
 mod detection;
 mod mcap_log;
 mod oracle;
@@ -26,4 +27,18 @@ fn run_cli<S: AsRef<std::ffi::OsStr>>(args: impl IntoIterator<Item = S>) -> Vec<
         String::from_utf8_lossy(&out.stderr)
     );
     out.stdout
+}
+
+/// The ETH/UCY scene file `name` in `../shared/data/ethucy`, or `None` (with a visible message)
+/// when it is absent.
+fn ethucy_scene(name: &str) -> Option<std::path::PathBuf> {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/ethucy")
+        .join(name);
+    if path.exists() {
+        Some(path)
+    } else {
+        eprintln!("skipped: {} is absent", path.display());
+        None
+    }
 }

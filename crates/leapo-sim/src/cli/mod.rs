@@ -10,8 +10,8 @@ use clap::{Parser, Subcommand};
 use leapo_sim::SimError;
 
 use commands::{
-    batch::BatchArgs, eval_tracks::EvalTracksArgs, predict_eval::PredictEvalArgs, run::RunArgs,
-    scenario::ScenarioCommand,
+    batch::BatchArgs, crowd::CrowdArgs, eval_tracks::EvalTracksArgs, predict_eval::PredictEvalArgs,
+    run::RunArgs, scenario::ScenarioCommand,
 };
 
 #[derive(Parser)]
@@ -31,6 +31,9 @@ enum Command {
     Run(RunArgs),
     /// Many seeds of several scenarios in closed loop, in parallel.
     Batch(BatchArgs),
+    /// Episodes among a recorded crowd (`frame ped_id x y`, e.g. ETH/UCY) replayed as
+    /// non-reactive obstacles: success, collisions, clearance, personal space, planner time.
+    Crowd(CrowdArgs),
     /// Built-in scenarios.
     Scenario {
         #[command(subcommand)]
@@ -51,6 +54,7 @@ pub fn execute(cli: Cli) -> Result<(), SimError> {
     match cli.command {
         Command::Run(args) => commands::run::execute(args),
         Command::Batch(args) => commands::batch::execute(args),
+        Command::Crowd(args) => commands::crowd::execute(args),
         Command::Scenario { command } => commands::scenario::execute(command),
         Command::PredictEval(args) => commands::predict_eval::execute(args),
         Command::EvalTracks(args) => commands::eval_tracks::execute(args),

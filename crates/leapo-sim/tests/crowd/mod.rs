@@ -1,0 +1,33 @@
+//! Crowd tests and the helpers they share: synthetic recordings written to a scratch folder.
+
+mod cli;
+mod episode;
+mod placement;
+mod recording;
+
+use std::path::PathBuf;
+
+/// Writes `text` as recording `name` in this process's scratch folder and returns its path.
+pub fn write_recording(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("leapo-crowd-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// A `frame ped_id x y` text: person `id` at `positions`, one every 10 frames from `first`.
+pub fn track_lines(id: u32, first: u32, positions: &[(f64, f64)]) -> String {
+    positions
+        .iter()
+        .enumerate()
+        .map(|(k, (x, y))| format!("{}\t{id}\t{x}\t{y}\n", first + 10 * k as u32))
+        .collect()
+}
+
+/// Recording `name`: two people crossing a 20 m x 4 m strip in opposite directions over 40 s.
+pub fn two_walkers(name: &str) -> PathBuf {
+    let a: Vec<(f64, f64)> = (0..=100).map(|k| (0.2 * k as f64, 3.0)).collect();
+    let b: Vec<(f64, f64)> = (0..=100).map(|k| (20.0 - 0.2 * k as f64, 7.0)).collect();
+    write_recording(name, &(track_lines(1, 0, &a) + &track_lines(2, 0, &b)))
+}
