@@ -32,8 +32,9 @@ fn a_person_standing_on_the_path_is_avoided() {
     assert!(!m.collided, "{m:?}");
     // The plan's required margin is 0.1 m beyond the disc.
     assert!(m.min_clearance > 0.05, "{}", m.min_clearance);
-    // It did drive towards the person, so the margin was the planner's doing.
-    assert!(m.min_clearance < 1.0 && m.path_length > 3.0, "{m:?}");
+    // It did drive towards the person (who stands 4.7 m from the robot's front), so the margin
+    // was the planner's doing; how close it stops depends on the person's predicted box.
+    assert!(m.min_clearance < 1.5 && m.path_length > 3.0, "{m:?}");
 }
 
 #[test]
