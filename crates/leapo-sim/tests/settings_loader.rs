@@ -118,7 +118,14 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
     assert_eq!(enum_from_name("conformal"), Ok(SceneCalibration::CONFORMAL));
     let e = enum_from_name::<Calibration>("miss_flor").unwrap_err();
     assert!(e.contains("`model`") && e.contains("`miss_floor`"), "{e}");
-    assert_eq!(variant_names::<Calibration>(), ["model", "miss_floor"]);
+    assert_eq!(
+        variant_names::<Calibration>(),
+        ["model", "miss_floor", "miss_ratio"]
+    );
+    assert_eq!(
+        enum_from_name("miss_ratio"),
+        Ok(Calibration::MissRatio { window: 25 })
+    );
     assert_eq!(variant_names::<SceneCombination>(), ["none", "with_cv"]);
     assert!(variant_names::<f64>().is_empty());
     let nav = NavigatorSettings::default();
@@ -153,7 +160,7 @@ fn the_command_line_lists_the_rust_types_names() {
     );
     let help = String::from_utf8(super::run_cli(["eval-tracks", "--help"])).unwrap();
     for names in [
-        "[possible values: model, miss_floor]",
+        "[possible values: model, miss_floor, miss_ratio]",
         "[possible values: none, with_cv]",
         "[possible values: none, fitted]",
         "[possible values: none, conformal]",

@@ -21,6 +21,27 @@ pub enum Calibration {
         #[serde(default = "default_miss_window")]
         window: usize,
     },
+    /// The variance of step i is the model's, times the mean of the obstacle's last `window`
+    /// normalised squared misses (miss² / claimed variance, per axis) of realised i-step
+    /// predictions when that mean exceeds 1, once there are 5 of them; a step without enough
+    /// yet borrows the nearest nearer step's factor. A model whose misses agree with its
+    /// variance keeps its boxes; one that misses by more than it claims (a sudden turn, a
+    /// mean that has not learned the motion yet) is widened by the ratio.
+    MissRatio {
+        /// Misses kept per horizon step (25 when not given).
+        #[serde(default = "default_miss_window")]
+        window: usize,
+    },
+}
+
+impl Calibration {
+    /// The misses kept per step, for the calibrations that keep them.
+    pub(crate) fn window(&self) -> Option<usize> {
+        match *self {
+            Self::Model => None,
+            Self::MissFloor { window } | Self::MissRatio { window } => Some(window),
+        }
+    }
 }
 
 fn default_miss_window() -> usize {
@@ -40,11 +61,13 @@ impl Default for Calibration {
 /// Misses needed before a step's statistics are used.
 pub(crate) const MIN_MISSES: usize = 5;
 
-/// Squared misses per horizon step and axis, most recent last.
+/// Squared misses per horizon step and axis, most recent last, and the same normalised by the
+/// variance the model claimed for them.
 #[derive(Debug, Clone)]
 pub(crate) struct MissStatistics {
     window: usize,
     squared: Vec<VecDeque<Vector2<f64>>>,
+    normalised: Vec<VecDeque<Vector2<f64>>>,
 }
 
 impl MissStatistics {
@@ -52,15 +75,51 @@ impl MissStatistics {
         Self {
             window,
             squared: vec![VecDeque::with_capacity(window + 1); horizon],
+            normalised: vec![VecDeque::with_capacity(window + 1); horizon],
         }
     }
 
-    /// Records the miss of a step-`i` (1-based) prediction.
-    pub(crate) fn record(&mut self, i: usize, miss: Vector2<f64>) {
-        let buffer = &mut self.squared[i - 1];
-        buffer.push_back(miss.component_mul(&miss));
-        if buffer.len() > self.window {
-            buffer.pop_front();
+    /// Records the miss of a step-`i` (1-based) prediction, and its normalised square when the
+    /// model's claimed variance of it is known and positive.
+    pub(crate) fn record(&mut self, i: usize, miss: Vector2<f64>, claimed: Option<Vector2<f64>>) {
+        let squared = miss.component_mul(&miss);
+        let window = self.window;
+        let keep = |buffer: &mut VecDeque<Vector2<f64>>, value| {
+            buffer.push_back(value);
+            if buffer.len() > window {
+                buffer.pop_front();
+            }
+        };
+        keep(&mut self.squared[i - 1], squared);
+        if let Some(v) = claimed
+            && v.x > 0.0
+            && v.y > 0.0
+        {
+            keep(&mut self.normalised[i - 1], squared.component_div(&v));
+        }
+    }
+
+    /// The model's variances of steps 1..H multiplied, in place, by the
+    /// [`Calibration::MissRatio`] factor.
+    pub(crate) fn scale(&self, variance: &mut [Vector2<f64>]) {
+        for i in (1..=variance.len()).rev() {
+            let factor = (1..=i).rev().find_map(|j| {
+                let buffer = &self.normalised[j - 1];
+                (buffer.len() >= MIN_MISSES)
+                    .then(|| buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64)
+            });
+            if let Some(f) = factor {
+                variance[i - 1] = Vector2::from_fn(|a, _| variance[i - 1][a] * f[a].max(1.0));
+            }
+        }
+    }
+
+    /// Applies `calibration` to the model's variances of steps 1..H.
+    pub(crate) fn apply(&self, calibration: &Calibration, variance: &mut [Vector2<f64>]) {
+        match calibration {
+            Calibration::Model => {}
+            Calibration::MissFloor { .. } => self.floor(variance),
+            Calibration::MissRatio { .. } => self.scale(variance),
         }
     }
 
@@ -100,7 +159,10 @@ impl MissStatistics {
     }
 
     pub(crate) fn clear(&mut self) {
-        self.squared.iter_mut().for_each(VecDeque::clear);
+        self.squared
+            .iter_mut()
+            .chain(&mut self.normalised)
+            .for_each(VecDeque::clear);
     }
 }
 
@@ -124,7 +186,7 @@ mod tests {
         // No misses yet: the model.
         assert_eq!(floored(&m), model);
         for _ in 0..MIN_MISSES {
-            m.record(1, Vector2::new(3.0, 0.5));
+            m.record(1, Vector2::new(3.0, 0.5), None);
         }
         let f = floored(&m);
         // Step 1: its own mean squared miss on x (9 > 1); y keeps the larger model variance.
@@ -137,5 +199,35 @@ mod tests {
             m.record(1, Vector2::zeros());
         }
         assert_eq!(floored(&m), model);
+    }
+
+    #[test]
+    fn ratio_widens_only_a_model_that_misses_by_more_than_it_claims() {
+        let model = [Vector2::new(1.0, 4.0), Vector2::new(2.0, 8.0)];
+        let scaled = |m: &MissStatistics| {
+            let mut v = model;
+            m.scale(&mut v);
+            v
+        };
+        let mut m = MissStatistics::new(2, 10);
+        // No misses yet: the model.
+        assert_eq!(scaled(&m), model);
+        // Step 1 misses by 2 m on x with a claimed variance of 1 (ratio 4), and by 1 m on y
+        // with a claimed 4 (ratio 1/4: a model that claims more than it misses keeps its box).
+        for _ in 0..MIN_MISSES {
+            m.record(1, Vector2::new(2.0, 1.0), Some(Vector2::new(1.0, 4.0)));
+        }
+        let v = scaled(&m);
+        assert_eq!(v[0], Vector2::new(4.0, 4.0));
+        // Step 2 has no misses yet and borrows step 1's factor.
+        assert_eq!(v[1], Vector2::new(8.0, 8.0));
+        // A miss without a claimed variance counts for the floor, not for the ratio.
+        let mut unclaimed = MissStatistics::new(2, 10);
+        for _ in 0..MIN_MISSES {
+            unclaimed.record(1, Vector2::new(2.0, 1.0), None);
+        }
+        assert_eq!(scaled(&unclaimed), model);
+        m.clear();
+        assert_eq!(scaled(&m), model);
     }
 }

@@ -134,9 +134,9 @@ impl Predictor for ConstantVelocityPredictor {
         self.window.push(time, position)?;
         let misses = &mut self.misses;
         self.pending
-            .realize(time, position, |i, miss| misses.record(i, miss));
+            .realize(time, position, |i, miss, _| misses.record(i, miss, None));
         if let Some(mean) = self.mean_now() {
-            self.pending.push(time, &mean);
+            self.pending.push(time, &mean, &[]);
         }
         Ok(())
     }

@@ -78,7 +78,7 @@ impl CoordinatedTurnSettings {
                 return bad(field, &v, "must be finite and >= 0");
             }
         }
-        if let Calibration::MissFloor { window } = self.calibration
+        if let Some(window) = self.calibration.window()
             && window < 5
         {
             return bad("calibration.window", &window, "must keep at least 5 misses");
@@ -109,6 +109,8 @@ pub struct CoordinatedTurnPredictor {
     filter: Option<TurnState>,
     calibration: Option<(PendingPredictions, MissStatistics)>,
     current: Option<Prediction>,
+    /// The model's variance of the latest prediction before calibration.
+    claimed: Vec<Vector2<f64>>,
 }
 
 impl CoordinatedTurnPredictor {
@@ -122,14 +124,14 @@ impl CoordinatedTurnPredictor {
             last: None,
             observations: 0,
             filter: None,
-            calibration: match settings.calibration {
-                Calibration::Model => None,
-                Calibration::MissFloor { window } => Some((
+            calibration: settings.calibration.window().map(|window| {
+                (
                     PendingPredictions::new(settings.dt, settings.horizon),
                     MissStatistics::new(settings.horizon, window),
-                )),
-            },
+                )
+            }),
             current: None,
+            claimed: Vec::new(),
             settings,
         })
     }
@@ -305,12 +307,15 @@ impl Predictor for CoordinatedTurnPredictor {
         self.current = None;
         let mut prediction = self.model_prediction(time, position)?;
         if let Some((pending, misses)) = &mut self.calibration {
-            pending.realize(time, position, |i, miss| misses.record(i, miss));
-            misses.floor(&mut prediction.variance);
+            pending.realize(time, position, |i, miss, claimed| {
+                misses.record(i, miss, claimed);
+            });
+            self.claimed.clone_from(&prediction.variance);
+            misses.apply(&self.settings.calibration, &mut prediction.variance);
             prediction.inflate_variance(&self.settings.confidence);
             // No NaN reaches the calibration or predict().
             prediction.check_finite()?;
-            pending.push(time, &prediction.mean);
+            pending.push(time, &prediction.mean, &self.claimed);
         }
         self.current = Some(prediction);
         Ok(())

@@ -38,13 +38,13 @@ impl ModelAverage {
     /// Scores the kept predictions of every model against the position observed at `time`.
     pub(crate) fn realize(&mut self, time: f64, position: Vector2<f64>) {
         for (pending, misses) in &mut self.models {
-            pending.realize(time, position, |i, miss| misses.record(i, miss));
+            pending.realize(time, position, |i, miss, _| misses.record(i, miss, None));
         }
     }
 
     /// Keeps model `model`'s prediction made at `time`.
     pub(crate) fn push(&mut self, model: usize, time: f64, mean: &[Vector2<f64>]) {
-        self.models[model].0.push(time, mean);
+        self.models[model].0.push(time, mean, &[]);
     }
 
     /// The models' weights (summing to 1) from the misses so far.

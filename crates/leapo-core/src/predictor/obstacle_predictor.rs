@@ -4,9 +4,9 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    Calibration, ConstantMean, LinearDynamics, MeanFunction, ObservationWindow, Prediction,
-    Predictor, PredictorError, PredictorSettings, calibration::MissStatistics,
-    model_average::ModelAverage, pending_predictions::PendingPredictions,
+    ConstantMean, LinearDynamics, MeanFunction, ObservationWindow, Prediction, Predictor,
+    PredictorError, PredictorSettings, calibration::MissStatistics, model_average::ModelAverage,
+    pending_predictions::PendingPredictions,
 };
 use crate::{
     gp::{GpFitReport, GpFitter, GpHyperparameters, PriorMean},
@@ -109,6 +109,9 @@ pub struct ObstaclePredictor {
     average: ModelAverage,
     /// The constant-mean GP's prediction while the linear dynamics' is the other model.
     constant_prediction: Prediction,
+    /// The model's variance of the latest prediction before calibration, kept with it so that
+    /// its misses can be normalised.
+    claimed: Vec<Vector2<f64>>,
 }
 
 impl ObstaclePredictor {
@@ -136,15 +139,15 @@ impl ObstaclePredictor {
             workspace: Workspace::default(),
             fitted: None,
             current: None,
-            calibration: match settings.calibration {
-                Calibration::Model => None,
-                Calibration::MissFloor { window } => Some((
+            calibration: settings.calibration.window().map(|window| {
+                (
                     PendingPredictions::new(settings.dt, settings.horizon),
                     MissStatistics::new(settings.horizon, window),
-                )),
-            },
+                )
+            }),
             average: ModelAverage::new(2, settings.dt, settings.horizon, settings.model_window),
             constant_prediction: Prediction::empty(),
+            claimed: Vec::new(),
             settings,
         })
     }
@@ -398,7 +401,9 @@ impl Predictor for ObstaclePredictor {
     fn observe(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
         self.window.push(time, position)?;
         if let Some((pending, misses)) = &mut self.calibration {
-            pending.realize(time, position, |i, miss| misses.record(i, miss));
+            pending.realize(time, position, |i, miss, claimed| {
+                misses.record(i, miss, claimed);
+            });
         }
         self.average.realize(time, position);
         // A failed refit leaves no stale model behind: predict() reports the failure. The last
@@ -410,15 +415,16 @@ impl Predictor for ObstaclePredictor {
         if fitted.mean == FittedMean::Dynamics {
             self.average_with_constant(&fitted, time, position, &mut prediction);
         }
-        if let Some((_, misses)) = &mut self.calibration {
-            misses.floor(&mut prediction.variance);
+        if let Some((_, misses)) = &self.calibration {
+            self.claimed.clone_from(&prediction.variance);
+            misses.apply(&self.settings.calibration, &mut prediction.variance);
         }
         prediction.inflate_variance(&self.settings.confidence);
         // A degenerate fit must not hand out NaN (nor feed it to the calibration): no model
         // until the next good observation.
         prediction.check_finite()?;
         if let Some((pending, _)) = &mut self.calibration {
-            pending.push(time, &prediction.mean);
+            pending.push(time, &prediction.mean, &self.claimed);
         }
         self.fitted = Some(fitted);
         self.current = Some(prediction);

@@ -10,10 +10,10 @@ use nalgebra::Vector2;
 pub(crate) struct PendingPredictions {
     dt: f64,
     horizon: usize,
-    /// (time made, mean of steps 1..H), oldest first.
-    pending: VecDeque<(f64, Vec<Vector2<f64>>)>,
+    /// (time made, mean of steps 1..H, the model's variance of them or nothing), oldest first.
+    pending: VecDeque<(f64, Kept)>,
     /// Buffers of predictions that are over, for the next ones.
-    spare: Vec<Vec<Vector2<f64>>>,
+    spare: Vec<Kept>,
 }
 
 impl PendingPredictions {
@@ -26,28 +26,36 @@ impl PendingPredictions {
         }
     }
 
-    /// Keeps (a copy of) a prediction made at `time`.
-    pub(crate) fn push(&mut self, time: f64, mean: &[Vector2<f64>]) {
+    /// Keeps (a copy of) a prediction made at `time`, with the variance its model claimed for
+    /// it (empty when there is none).
+    pub(crate) fn push(&mut self, time: f64, mean: &[Vector2<f64>], variance: &[Vector2<f64>]) {
         let mut kept = self.spare.pop().unwrap_or_default();
-        kept.clear();
-        kept.extend_from_slice(mean);
+        kept.mean.clear();
+        kept.mean.extend_from_slice(mean);
+        kept.variance.clear();
+        kept.variance.extend_from_slice(variance);
         self.pending.push_back((time, kept));
     }
 
     /// Scores every kept prediction that predicted `time` (within a quarter step):
-    /// `score(i, miss)` for its step i (1-based). Drops predictions that are over.
+    /// `score(i, miss, claimed variance)` for its step i (1-based). Drops predictions that are
+    /// over.
     pub(crate) fn realize(
         &mut self,
         time: f64,
         position: Vector2<f64>,
-        mut score: impl FnMut(usize, Vector2<f64>),
+        mut score: impl FnMut(usize, Vector2<f64>, Option<Vector2<f64>>),
     ) {
-        for (made, mean) in &self.pending {
+        for (made, kept) in &self.pending {
             let steps = (time - made) / self.dt;
             let i = steps.round();
             if (steps - i).abs() < 0.25 && i >= 1.0 && i <= self.horizon as f64 {
                 let i = i as usize;
-                score(i, position - mean[i - 1]);
+                score(
+                    i,
+                    position - kept.mean[i - 1],
+                    kept.variance.get(i - 1).copied(),
+                );
             }
         }
         // Observation times increase, so the predictions that are over are the oldest.
@@ -55,14 +63,21 @@ impl PendingPredictions {
         while let Some((made, _)) = self.pending.front()
             && time - made >= over
         {
-            if let Some((_, mean)) = self.pending.pop_front() {
-                self.spare.push(mean);
+            if let Some((_, kept)) = self.pending.pop_front() {
+                self.spare.push(kept);
             }
         }
     }
 
     pub(crate) fn clear(&mut self) {
         self.spare
-            .extend(self.pending.drain(..).map(|(_, mean)| mean));
+            .extend(self.pending.drain(..).map(|(_, kept)| kept));
     }
+}
+
+/// One kept prediction's buffers.
+#[derive(Debug, Clone, Default)]
+struct Kept {
+    mean: Vec<Vector2<f64>>,
+    variance: Vec<Vector2<f64>>,
 }

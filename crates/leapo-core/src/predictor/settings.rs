@@ -137,7 +137,7 @@ impl PredictorSettings {
                 ));
             }
         }
-        if let Calibration::MissFloor { window } = self.calibration
+        if let Some(window) = self.calibration.window()
             && window < 5
         {
             return Err(invalid(

@@ -106,6 +106,7 @@ impl PredictEvalReport {
             calibration: match config.calibration {
                 leapo_core::predictor::Calibration::Model => "model",
                 leapo_core::predictor::Calibration::MissFloor { .. } => "miss_floor",
+                leapo_core::predictor::Calibration::MissRatio { .. } => "miss_ratio",
             }
             .to_string(),
             confidence: config.confidence.at(1, config.horizon),

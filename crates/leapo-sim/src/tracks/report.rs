@@ -77,6 +77,7 @@ pub fn calibration_name(c: &Calibration) -> &'static str {
     match c {
         Calibration::Model => "model",
         Calibration::MissFloor { .. } => "miss_floor",
+        Calibration::MissRatio { .. } => "miss_ratio",
     }
 }
 
