@@ -196,7 +196,7 @@ mod tests {
         assert_eq!(f[2], Vector2::new(36.0, 4.0));
         // The window forgets old misses.
         for _ in 0..10 {
-            m.record(1, Vector2::zeros());
+            m.record(1, Vector2::zeros(), None);
         }
         assert_eq!(floored(&m), model);
     }
