@@ -15,7 +15,7 @@ use leapo_core::{
     chance::InflatedObstacle,
     planner::ScpStatus,
     robot::RobotState,
-    runtime::{InputSource, Navigator, TrackedObject},
+    runtime::{Decision, InputSource, Navigator, TrackedObject},
 };
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
@@ -82,6 +82,83 @@ pub struct EpisodeMetrics {
     pub plan_ms_summary: Percentiles,
 }
 
+impl EpisodeMetrics {
+    /// The measures before the first period of `task`.
+    fn start(task: &Task) -> Self {
+        Self {
+            task: task.clone(),
+            reached: false,
+            collided: false,
+            success: false,
+            time_to_goal: None,
+            path_length: 0.0,
+            collision_steps: 0,
+            min_clearance: f64::INFINITY,
+            intrusion_s: 0.0,
+            periods: 0,
+            max_tracked: 0,
+            recoveries: 0,
+            fallbacks: 0,
+            statuses: BTreeMap::new(),
+            plan_ms: Vec::new(),
+            plan_ms_summary: Percentiles::of(Vec::new()),
+        }
+    }
+
+    /// Counts one step's clearance to the nearest person.
+    fn measure(&mut self, clearance: f64, personal_space: f64, dt: f64) {
+        self.min_clearance = self.min_clearance.min(clearance);
+        if clearance < 0.0 {
+            self.collision_steps += 1;
+        }
+        if clearance < personal_space {
+            self.intrusion_s += dt;
+        }
+    }
+
+    /// Counts one period's decision.
+    fn count(&mut self, decision: &Decision) {
+        self.periods += 1;
+        self.max_tracked = self.max_tracked.max(decision.obstacles.len());
+        self.plan_ms
+            .push(decision.plan.solve_time.as_secs_f64() * 1e3);
+        *self
+            .statuses
+            .entry(decision.plan.status.name().to_string())
+            .or_default() += 1;
+        self.fallbacks += usize::from(decision.plan.is_fallback());
+        self.recoveries += usize::from(decision.source == InputSource::Recovery);
+    }
+}
+
+/// The people within detection range of the robot at `t`, as the perception reports them; a
+/// person no longer reported is forgotten at once (as the closed loop forgets an obstacle that
+/// leaves the range), so that a track that ended does not linger as a growing box.
+fn perceive(
+    navigator: &mut Navigator<dyn SimPredictor>,
+    people: &[(usize, Vector2<f64>)],
+    state: &RobotState,
+    scenario: &CrowdScenario,
+    t: f64,
+) -> Vec<TrackedObject> {
+    let observed: Vec<TrackedObject> = people
+        .iter()
+        .filter(|(_, p)| (p - state.position()).norm() <= scenario.detection_range)
+        .map(|&(j, position)| TrackedObject {
+            id: j as u64,
+            time: t,
+            position,
+            radius: scenario.recording.radius,
+        })
+        .collect();
+    for id in navigator.tracked_ids() {
+        if !observed.iter().any(|o| o.id == id) {
+            navigator.forget(id);
+        }
+    }
+    observed
+}
+
 /// An episode's steps and measures.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EpisodeRecord {
@@ -122,24 +199,7 @@ pub fn run_episode(
     let last_step = (task.time_limit / dt).ceil() as usize;
     let mut state = RobotState::new(task.start[0], task.start[1], task.heading(), 0.0);
     let mut steps = Vec::new();
-    let mut m = EpisodeMetrics {
-        task: task.clone(),
-        reached: false,
-        collided: false,
-        success: false,
-        time_to_goal: None,
-        path_length: 0.0,
-        collision_steps: 0,
-        min_clearance: f64::INFINITY,
-        intrusion_s: 0.0,
-        periods: 0,
-        max_tracked: 0,
-        recoveries: 0,
-        fallbacks: 0,
-        statuses: BTreeMap::new(),
-        plan_ms: Vec::new(),
-        plan_ms_summary: Percentiles::of(Vec::new()),
-    };
+    let mut m = EpisodeMetrics::start(task);
     for k in 0..=last_step {
         let t = k as f64 * dt;
         let people: Vec<(usize, Vector2<f64>)> = recording.present_at(clock + t).collect();
@@ -147,13 +207,7 @@ pub fn run_episode(
             .iter()
             .map(|(_, p)| robot_disc_clearance(&shape, &state, p, radius))
             .fold(f64::INFINITY, f64::min);
-        m.min_clearance = m.min_clearance.min(clearance);
-        if clearance < 0.0 {
-            m.collision_steps += 1;
-        }
-        if clearance < scenario.personal_space {
-            m.intrusion_s += dt;
-        }
+        m.measure(clearance, scenario.personal_space, dt);
         let mut step = EpisodeStep {
             time: t,
             state,
@@ -173,23 +227,7 @@ pub fn run_episode(
             steps.push(step);
             break;
         }
-        let observed: Vec<TrackedObject> = people
-            .iter()
-            .filter(|(_, p)| (p - state.position()).norm() <= scenario.detection_range)
-            .map(|&(j, position)| TrackedObject {
-                id: j as u64,
-                time: t,
-                position,
-                radius,
-            })
-            .collect();
-        // The perception reports a lost person at once (as the closed loop forgets an obstacle
-        // that leaves the range): a track that ended must not linger as a growing box.
-        for id in navigator.tracked_ids() {
-            if !observed.iter().any(|o| o.id == id) {
-                navigator.forget(id);
-            }
-        }
+        let observed = perceive(&mut navigator, &people, &state, scenario, t);
         let reference = task.reference(state.position(), scenario.speed, dt, h);
         let decision = navigator.step(t, &state, &reference, &observed)?;
         for person in &mut step.people {
@@ -198,14 +236,7 @@ pub fn run_episode(
                 .iter()
                 .any(|(id, _)| *id == person.0 as u64);
         }
-        m.periods += 1;
-        m.max_tracked = m.max_tracked.max(decision.obstacles.len());
-        m.plan_ms.push(decision.plan.solve_time.as_secs_f64() * 1e3);
-        *m.statuses
-            .entry(decision.plan.status.name().to_string())
-            .or_default() += 1;
-        m.fallbacks += usize::from(decision.plan.is_fallback());
-        m.recoveries += usize::from(decision.source == InputSource::Recovery);
+        m.count(&decision);
         step.status = Some(decision.plan.status);
         step.recovery = decision.source == InputSource::Recovery;
         step.plan = decision.plan.states;
