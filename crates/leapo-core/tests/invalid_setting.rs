@@ -6,7 +6,7 @@ use leapo_core::{
     gp::{GpError, GpSettings},
     gru::{GruError, GruSettings},
     planner::{PlannerConfig, PlannerError},
-    predictor::{PredictorError, PredictorSettings},
+    predictor::{Calibration, PredictorError, PredictorSettings},
     runtime::{Navigator, NavigatorSettings, RuntimeError},
 };
 
@@ -58,11 +58,19 @@ fn predictor_names_the_full_path_into_gp_gru_and_linear_dynamics() {
         window: 1,
         ..PredictorSettings::default()
     };
+    let w = PredictorSettings {
+        calibration: Calibration::MissRatio {
+            window: 25,
+            manoeuvre_significance: 1.0,
+        },
+        ..PredictorSettings::default()
+    };
     for (s, field, value) in [
         (s, "gp.max_iterations", "0"),
         (t, "gru.hidden", "0"),
         (u, "linear_dynamics.ridge", "inf"),
         (v, "window", "1"),
+        (w, "calibration.manoeuvre_significance", "1"),
     ] {
         match s.validate() {
             Err(PredictorError::InvalidSetting(e)) => expect(&e, field, value),

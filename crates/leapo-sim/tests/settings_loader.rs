@@ -124,7 +124,10 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
     );
     assert_eq!(
         enum_from_name("miss_ratio"),
-        Ok(Calibration::MissRatio { window: 25 })
+        Ok(Calibration::MissRatio {
+            window: 25,
+            manoeuvre_significance: 1e-3
+        })
     );
     assert_eq!(variant_names::<SceneCombination>(), ["none", "with_cv"]);
     assert!(variant_names::<f64>().is_empty());

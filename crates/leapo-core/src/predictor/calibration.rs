@@ -6,7 +6,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 /// How the γ-boxes are sized.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Calibration {
     /// d_i = Φ⁻¹((1 + √γ_i)/2) √v_i exactly as Prop. 5.1, trusting the model's variance.
@@ -23,14 +23,29 @@ pub enum Calibration {
     },
     /// The variance of step i is the model's, times the mean of the obstacle's last `window`
     /// normalised squared misses (miss² / claimed variance, per axis) of realised i-step
-    /// predictions when that mean exceeds 1, once there are 5 of them; a step without enough
-    /// yet borrows the nearest nearer step's factor. A model whose misses agree with its
-    /// variance keeps its boxes; one that misses by more than it claims (a sudden turn, a
-    /// mean that has not learned the motion yet) is widened by the ratio.
+    /// predictions when that mean exceeds 1, once there are 5 of them. A model whose misses
+    /// agree with its variance keeps its boxes; one that misses by more than it claims (a
+    /// sudden turn, a mean that has not learned the motion yet) is widened by the ratio.
+    ///
+    /// A step without 5 misses of its own yet (the first i + 5 periods of a track) borrows the
+    /// nearest nearer step's factor and also keeps [`MissFloor`](Self::MissFloor)'s floor,
+    /// the larger of the two: early in a track the model's variance shrinks with every point
+    /// while its misses so far were made with fewer, so a ratio borrowed from those would
+    /// trust it too soon.
+    ///
+    /// Those ratios are realised only i periods after a prediction is made, so a manoeuvre
+    /// would widen step i's box i periods late. The latest one-step miss is also tested, as a
+    /// tracking filter tests its innovation: when its normalised square, summed over the two
+    /// axes (χ² with 2 degrees of freedom for a model that is right), exceeds the (1 −
+    /// `manoeuvre_significance`) quantile, every step is widened at once by it, per axis.
     MissRatio {
         /// Misses kept per horizon step (25 when not given).
         #[serde(default = "default_miss_window")]
         window: usize,
+        /// The false-alarm probability per period of the one-step test (0.001 when not
+        /// given); 0 switches the test off.
+        #[serde(default = "default_manoeuvre_significance")]
+        manoeuvre_significance: f64,
     },
 }
 
@@ -39,7 +54,7 @@ impl Calibration {
     pub(crate) fn window(&self) -> Option<usize> {
         match *self {
             Self::Model => None,
-            Self::MissFloor { window } | Self::MissRatio { window } => Some(window),
+            Self::MissFloor { window } | Self::MissRatio { window, .. } => Some(window),
         }
     }
 }
@@ -48,9 +63,15 @@ fn default_miss_window() -> usize {
     25
 }
 
+fn default_manoeuvre_significance() -> f64 {
+    1e-3
+}
+
 impl Default for Calibration {
     /// `MissFloor { window: 25 }`: the model variance alone under-covers, most of all soon after
-    /// a detection and when the GRU takes over (README, coverage table).
+    /// a detection and when the GRU takes over; the miss ratio is calibrated and narrower, but
+    /// in the closed loop its boxes collided in 12 of 3,500 runs where the floor's collided in
+    /// none (README, coverage table).
     fn default() -> Self {
         Self::MissFloor {
             window: default_miss_window(),
@@ -101,16 +122,42 @@ impl MissStatistics {
 
     /// The model's variances of steps 1..H multiplied, in place, by the
     /// [`Calibration::MissRatio`] factor.
-    pub(crate) fn scale(&self, variance: &mut [Vector2<f64>]) {
+    pub(crate) fn scale(&self, variance: &mut [Vector2<f64>], manoeuvre_significance: f64) {
+        let manoeuvre = self.manoeuvre(manoeuvre_significance);
+        // Step i reads the model variance of steps j <= i, so going down leaves those unscaled.
         for i in (1..=variance.len()).rev() {
-            let factor = (1..=i).rev().find_map(|j| {
-                let buffer = &self.normalised[j - 1];
-                (buffer.len() >= MIN_MISSES)
-                    .then(|| buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64)
-            });
-            if let Some(f) = factor {
-                variance[i - 1] = Vector2::from_fn(|a, _| variance[i - 1][a] * f[a].max(1.0));
-            }
+            let own = self.mean_normalised(i);
+            let factor = own
+                .or_else(|| (1..i).rev().find_map(|j| self.mean_normalised(j)))
+                .unwrap_or_else(|| Vector2::repeat(1.0))
+                .sup(&manoeuvre);
+            let scaled = Vector2::from_fn(|a, _| variance[i - 1][a] * factor[a].max(1.0));
+            // Without misses of its own, a step's factor is borrowed from a shorter lag; until
+            // it has them it also keeps the miss floor, the larger of the two borrowings.
+            variance[i - 1] = match own {
+                None => scaled.sup(&self.floor_of(i, variance).unwrap_or(scaled)),
+                _ => scaled,
+            };
+        }
+    }
+
+    /// The mean normalised squared miss of step `i`, once it has [`MIN_MISSES`].
+    fn mean_normalised(&self, i: usize) -> Option<Vector2<f64>> {
+        mean_of(&self.normalised[i - 1])
+    }
+
+    /// The latest one-step normalised squared miss when it fails the χ²(2) test at
+    /// `significance`, else 1 on both axes.
+    fn manoeuvre(&self, significance: f64) -> Vector2<f64> {
+        let calm = Vector2::repeat(1.0);
+        if significance <= 0.0 {
+            return calm;
+        }
+        // The (1 − α) quantile of χ² with 2 degrees of freedom is −2 ln α.
+        let threshold = -2.0 * significance.ln();
+        match self.normalised.first().and_then(VecDeque::back) {
+            Some(e) if e.x + e.y > threshold => *e,
+            _ => calm,
         }
     }
 
@@ -119,15 +166,16 @@ impl MissStatistics {
         match calibration {
             Calibration::Model => {}
             Calibration::MissFloor { .. } => self.floor(variance),
-            Calibration::MissRatio { .. } => self.scale(variance),
+            Calibration::MissRatio {
+                manoeuvre_significance,
+                ..
+            } => self.scale(variance, *manoeuvre_significance),
         }
     }
 
     /// The mean squared miss of step `i`, once it has [`MIN_MISSES`].
     pub(crate) fn mean_squared(&self, i: usize) -> Option<Vector2<f64>> {
-        let buffer = &self.squared[i - 1];
-        (buffer.len() >= MIN_MISSES)
-            .then(|| buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64)
+        mean_of(&self.squared[i - 1])
     }
 
     /// Misses kept for step `i`.
@@ -140,22 +188,26 @@ impl MissStatistics {
     pub(crate) fn floor(&self, variance: &mut [Vector2<f64>]) {
         // Step i reads the model variance of steps j <= i, so going down leaves those unraised.
         for i in (1..=variance.len()).rev() {
-            let nearest = (1..=i)
-                .rev()
-                .find_map(|j| self.mean_squared(j).map(|m| (j, m)));
-            let Some((j, misses)) = nearest else {
-                continue;
-            };
-            let (vi, vj) = (variance[i - 1], variance[j - 1]);
-            variance[i - 1] = Vector2::from_fn(|a, _| {
-                let floor = if j == i || vj[a] <= 0.0 {
-                    misses[a]
-                } else {
-                    misses[a] * vi[a] / vj[a]
-                };
-                vi[a].max(floor)
-            });
+            if let Some(floor) = self.floor_of(i, variance) {
+                variance[i - 1] = variance[i - 1].sup(&floor);
+            }
         }
+    }
+
+    /// The miss floor of step `i` from the model variances of steps 1..=i: its own mean squared
+    /// miss, or the nearest nearer step's scaled by the ratio of their model variances.
+    fn floor_of(&self, i: usize, variance: &[Vector2<f64>]) -> Option<Vector2<f64>> {
+        let (j, misses) = (1..=i)
+            .rev()
+            .find_map(|j| self.mean_squared(j).map(|m| (j, m)))?;
+        let (vi, vj) = (variance[i - 1], variance[j - 1]);
+        Some(Vector2::from_fn(|a, _| {
+            if j == i || vj[a] <= 0.0 {
+                misses[a]
+            } else {
+                misses[a] * vi[a] / vj[a]
+            }
+        }))
     }
 
     pub(crate) fn clear(&mut self) {
@@ -164,6 +216,11 @@ impl MissStatistics {
             .chain(&mut self.normalised)
             .for_each(VecDeque::clear);
     }
+}
+
+/// The mean of `buffer`, once it holds [`MIN_MISSES`].
+fn mean_of(buffer: &VecDeque<Vector2<f64>>) -> Option<Vector2<f64>> {
+    (buffer.len() >= MIN_MISSES).then(|| buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64)
 }
 
 #[cfg(test)]
@@ -206,7 +263,7 @@ mod tests {
         let model = [Vector2::new(1.0, 4.0), Vector2::new(2.0, 8.0)];
         let scaled = |m: &MissStatistics| {
             let mut v = model;
-            m.scale(&mut v);
+            m.scale(&mut v, 0.0);
             v
         };
         let mut m = MissStatistics::new(2, 10);
@@ -221,13 +278,71 @@ mod tests {
         assert_eq!(v[0], Vector2::new(4.0, 4.0));
         // Step 2 has no misses yet and borrows step 1's factor.
         assert_eq!(v[1], Vector2::new(8.0, 8.0));
-        // A miss without a claimed variance counts for the floor, not for the ratio.
+        // A miss without a claimed variance gives no ratio, so every step keeps the floor
+        // (step 1's own mean squared miss (4, 1), step 2 that scaled by 2 / 1 and 8 / 4).
         let mut unclaimed = MissStatistics::new(2, 10);
         for _ in 0..MIN_MISSES {
             unclaimed.record(1, Vector2::new(2.0, 1.0), None);
         }
-        assert_eq!(scaled(&unclaimed), model);
+        assert_eq!(
+            scaled(&unclaimed),
+            [Vector2::new(4.0, 4.0), Vector2::new(8.0, 8.0)]
+        );
         m.clear();
         assert_eq!(scaled(&m), model);
+    }
+
+    #[test]
+    fn a_step_without_misses_of_its_own_keeps_the_floor_until_it_has_them() {
+        // Early in a track the model claimed 4 for step 1 and missed by 2: ratio 1. It now
+        // claims 1 for step 1 and 2 for step 2.
+        let model = [Vector2::new(1.0, 1.0), Vector2::new(2.0, 2.0)];
+        let scaled = |m: &MissStatistics| {
+            let mut v = model;
+            m.scale(&mut v, 0.0);
+            v
+        };
+        let mut m = MissStatistics::new(2, 10);
+        for _ in 0..MIN_MISSES {
+            m.record(1, Vector2::new(2.0, 2.0), Some(Vector2::new(4.0, 4.0)));
+        }
+        // Step 1 has its own ratio (1) and keeps the model's variance; step 2 would borrow that
+        // ratio (2) but keeps the floor, step 1's mean squared miss 4 scaled by 2 / 1.
+        assert_eq!(scaled(&m), [Vector2::new(1.0, 1.0), Vector2::new(8.0, 8.0)]);
+        // Once step 2 has misses of its own that agree with its claims, the model is trusted.
+        for _ in 0..MIN_MISSES {
+            m.record(2, Vector2::new(1.0, 1.0), Some(Vector2::new(1.0, 1.0)));
+        }
+        assert_eq!(scaled(&m), model);
+    }
+
+    #[test]
+    fn a_one_step_miss_that_fails_the_test_widens_every_step_at_once() {
+        let model = [Vector2::new(0.25, 0.25), Vector2::new(1.0, 1.0)];
+        let mut m = MissStatistics::new(2, 10);
+        for _ in 0..MIN_MISSES {
+            m.record(1, Vector2::new(0.5, 0.5), Some(model[0]));
+            m.record(2, Vector2::new(1.0, 1.0), Some(model[1]));
+        }
+        let scaled = |m: &MissStatistics, significance| {
+            let mut v = model;
+            m.scale(&mut v, significance);
+            v
+        };
+        // Calm: misses as claimed, the model's boxes.
+        assert_eq!(scaled(&m, 1e-3), model);
+        // A sudden 3 m one-step miss on y against a claimed 0.5 m standard deviation: a
+        // normalised square of 36, beyond χ²(2)'s 0.999 quantile (13.8).
+        m.record(1, Vector2::new(0.5, 3.0), Some(model[0]));
+        let v = scaled(&m, 1e-3);
+        for (i, (vi, mi)) in v.iter().zip(&model).enumerate() {
+            assert_eq!(vi.x, mi.x, "step {}: x is calm", i + 1);
+            assert_eq!(vi.y, 36.0 * mi.y, "step {}: y widened", i + 1);
+        }
+        // The test switched off: step 1's windowed ratio rose to (5 + 36) / 6, and step 2,
+        // whose own misses are calm, keeps the model's variance.
+        let off = scaled(&m, 0.0);
+        assert!((off[0].y - 0.25 * 41.0 / 6.0).abs() < 1e-12);
+        assert_eq!(off[1], model[1]);
     }
 }

@@ -146,6 +146,18 @@ impl PredictorSettings {
                 "must keep at least 5 misses",
             ));
         }
+        if let Calibration::MissRatio {
+            manoeuvre_significance,
+            ..
+        } = self.calibration
+            && !(0.0..1.0).contains(&manoeuvre_significance)
+        {
+            return Err(invalid(
+                "calibration.manoeuvre_significance",
+                manoeuvre_significance,
+                "must be in [0, 1): a probability, 0 for no test",
+            ));
+        }
         if self.model_window < 5 {
             return Err(invalid(
                 "model_window",

@@ -16,7 +16,7 @@ pub struct PredictEvalReport {
     pub predictor: String,
     /// `independent` or `joint`.
     pub propagation: String,
-    /// `model` or `miss_floor`.
+    /// `model`, `miss_floor` or `miss_ratio`.
     pub calibration: String,
     /// γ.
     pub confidence: f64,

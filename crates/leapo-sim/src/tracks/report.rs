@@ -53,7 +53,7 @@ pub struct TracksReport {
     pub pred: usize,
     /// `pedestrian` or `core`.
     pub preset: String,
-    /// Box calibration of the GP-based predictor: `model` or `miss_floor`.
+    /// Box calibration of the GP-based predictor: `model`, `miss_floor` or `miss_ratio`.
     pub calibration: String,
     /// Variance propagation of the GP-based predictor: `independent` or `joint`.
     pub propagation: String,

@@ -41,7 +41,8 @@ pub struct EvalTracksArgs {
     /// Settings the predictors start from.
     #[arg(long, value_parser = ByName::<Preset>::new(), default_value = "pedestrian")]
     preset: Preset,
-    /// Overrides the preset's box calibration (GP-based predictors): `model` or `miss_floor`.
+    /// Overrides the preset's box calibration (GP-based predictors): `model`, `miss_floor` or
+    /// `miss_ratio`.
     #[arg(long, value_parser = ByName::<Calibration>::new())]
     calibration: Option<Calibration>,
     /// Overrides the preset's variance propagation (GP-based predictors).
