@@ -53,16 +53,21 @@ fn predictor_names_the_full_path_into_gp_gru_and_linear_dynamics() {
     let mut t = PredictorSettings::default();
     t.gru.hidden = 0;
     let mut u = PredictorSettings::default();
-    u.linear_dynamics.ridge = f64::INFINITY;
+    u.linear_dynamics[1].ridge = f64::INFINITY;
     let v = PredictorSettings {
         window: 1,
+        ..PredictorSettings::default()
+    };
+    let w = PredictorSettings {
+        linear_dynamics: Vec::new(),
         ..PredictorSettings::default()
     };
     for (s, field, value) in [
         (s, "gp.max_iterations", "0"),
         (t, "gru.hidden", "0"),
-        (u, "linear_dynamics.ridge", "inf"),
+        (u, "linear_dynamics[1].ridge", "inf"),
         (v, "window", "1"),
+        (w, "linear_dynamics", "[]"),
     ] {
         match s.validate() {
             Err(PredictorError::InvalidSetting(e)) => expect(&e, field, value),

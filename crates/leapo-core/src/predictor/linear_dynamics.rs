@@ -9,6 +9,21 @@ use super::{
 };
 use crate::InvalidSetting;
 
+/// Which 2 × 2 gains G_j the dynamics may have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Symmetry {
+    /// Any G_j: 4 coefficients per difference. The axes of the plane may behave differently.
+    #[default]
+    General,
+    /// G_j = a_j I + b_j J (J the rotation by a right angle), the gains that commute with every
+    /// rotation of the plane: 2 coefficients per difference. The dynamics have no preferred
+    /// axis; in the complex velocity z = v_x + i v_y they are Δz_{k+1} = Σ_j (a_j + i b_j)
+    /// Δ^j z_k (+ b). Order 1 is a constant turn rate with a constant rate of speed change;
+    /// order 2 with the offset also holds an oscillation along one axis about a drift.
+    Rotation,
+}
+
 /// Settings of [`LinearDynamics`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -37,6 +52,8 @@ pub struct LinearDynamicsSettings {
     /// deterministic model explains exactly must not make the filter ignore new data.
     /// Default 1e-4.
     pub min_process_noise: f64,
+    /// Which gains the fit may have. Default [`Symmetry::General`].
+    pub symmetry: Symmetry,
 }
 
 impl Default for LinearDynamicsSettings {
@@ -48,6 +65,7 @@ impl Default for LinearDynamicsSettings {
             offset: false,
             em_iterations: 1,
             min_process_noise: 1e-4,
+            symmetry: Symmetry::General,
         }
     }
 }
@@ -70,6 +88,92 @@ const STABILITY_BISECTIONS: usize = 12;
 
 fn binomial(n: usize, k: usize) -> f64 {
     (0..k).fold(1.0, |c, i| c * (n - i) as f64 / (i + 1) as f64)
+}
+
+/// Solves `gram` X = `rhs` in place by Cholesky. Gives the factor's buffer back for reuse and
+/// whether X is finite; the ridge makes `gram` positive definite, so only overflow fails (the
+/// buffer is made anew next time then).
+fn solve_positive_definite(gram: DMatrix<f64>, rhs: &mut DMatrix<f64>) -> (DMatrix<f64>, bool) {
+    match gram.cholesky() {
+        Some(factor) => {
+            factor.solve_mut(rhs);
+            (factor.unpack(), rhs.iter().all(|v| v.is_finite()))
+        }
+        None => (DMatrix::zeros(0, 0), false),
+    }
+}
+
+/// The normal equations of [`Symmetry::Rotation`]: the unknowns are (a_j, b_j)_j, then the
+/// offset's x and y; both axes of every transition are an observation of the same unknowns,
+/// Δv_{k+1} ≈ Σ_j (a_j φ_j + b_j J φ_j) + b with φ_j = Δ^j v_k.
+#[derive(Debug, Clone, Default)]
+struct RotationNormalEquations {
+    gram: DMatrix<f64>,
+    rhs: DMatrix<f64>,
+}
+
+impl RotationNormalEquations {
+    /// From the general normal equations' data terms: `gram` = E[ΦᵀΦ] (the offset's row last),
+    /// `rhs` = E[ΦᵀΔV] with a column per axis.
+    fn reduce(&mut self, gram: &DMatrix<f64>, rhs: &DMatrix<f64>, order: usize, offset: bool) {
+        let d = 2 * order;
+        let width = d + 2 * usize::from(offset);
+        if self.gram.shape() != (width, width) {
+            self.gram = DMatrix::zeros(width, width);
+        }
+        if self.rhs.shape() != (width, 1) {
+            self.rhs = DMatrix::zeros(width, 1);
+        }
+        // E[φ_iᵀ φ_j] = E[(Jφ_i)ᵀ Jφ_j] and E[φ_iᵀ J φ_j], from the 2 × 2 blocks of E[φ φᵀ].
+        let dot = |i: usize, j: usize| gram[(2 * i, 2 * j)] + gram[(2 * i + 1, 2 * j + 1)];
+        let turn = |i: usize, j: usize| gram[(2 * i + 1, 2 * j)] - gram[(2 * i, 2 * j + 1)];
+        let (g, r) = (&mut self.gram, &mut self.rhs);
+        for i in 0..order {
+            for j in 0..order {
+                g[(2 * i, 2 * j)] = dot(i, j);
+                g[(2 * i + 1, 2 * j + 1)] = dot(i, j);
+                g[(2 * i, 2 * j + 1)] = turn(i, j);
+                g[(2 * i + 1, 2 * j)] = turn(j, i);
+            }
+            r[2 * i] = rhs[(2 * i, 0)] + rhs[(2 * i + 1, 1)];
+            r[2 * i + 1] = rhs[(2 * i, 1)] - rhs[(2 * i + 1, 0)];
+        }
+        if offset {
+            for i in 0..order {
+                // E[φ_i] and E[Jφ_i] = (−E[φ_i^y], E[φ_i^x]) against the offset's x and y.
+                let (mx, my) = (gram[(d, 2 * i)], gram[(d, 2 * i + 1)]);
+                for (col, a, b) in [(d, mx, -my), (d + 1, my, mx)] {
+                    g[(2 * i, col)] = a;
+                    g[(col, 2 * i)] = a;
+                    g[(2 * i + 1, col)] = b;
+                    g[(col, 2 * i + 1)] = b;
+                }
+            }
+            g[(d, d)] = gram[(d, d)];
+            g[(d + 1, d + 1)] = gram[(d, d)];
+            g[(d, d + 1)] = 0.0;
+            g[(d + 1, d)] = 0.0;
+            r[d] = rhs[(d, 0)];
+            r[d + 1] = rhs[(d, 1)];
+        }
+    }
+
+    /// The solution, left in `rhs` by the solve, as Θ: G_j = [[a_j, −b_j], [b_j, a_j]].
+    fn expand_into(&self, order: usize, offset: bool, coefficients: &mut DMatrix<f64>) {
+        let r = &self.rhs;
+        for j in 0..order {
+            let (a, b) = (r[2 * j], r[2 * j + 1]);
+            coefficients[(2 * j, 0)] = a;
+            coefficients[(2 * j + 1, 0)] = -b;
+            coefficients[(2 * j, 1)] = b;
+            coefficients[(2 * j + 1, 1)] = a;
+        }
+        if offset {
+            let d = 2 * order;
+            coefficients[(d, 0)] = r[d];
+            coefficients[(d, 1)] = r[d + 1];
+        }
+    }
 }
 
 impl LinearDynamicsSettings {
@@ -154,6 +258,8 @@ pub struct LinearDynamics {
     initial_covariance: DMatrix<f64>,
     /// Dᵀ.
     differencing_transpose: DMatrix<f64>,
+    /// Scratch of the fit with [`Symmetry::Rotation`].
+    reduced: RotationNormalEquations,
     scratch: Scratch,
 }
 
@@ -224,6 +330,7 @@ impl LinearDynamics {
             initial_mean: DVector::zeros(d),
             initial_covariance: DMatrix::zeros(d, d),
             differencing_transpose,
+            reduced: RotationNormalEquations::default(),
             scratch: Scratch::new(d),
             settings,
         };
@@ -421,22 +528,40 @@ impl LinearDynamics {
         }
         // The ridge prior at Θ = 0: (E[ΦᵀΦ] + Λ) Θ = E[ΦᵀΔV].
         let floor = self.settings.min_speed.powi(2);
-        for i in 0..width {
-            let scale = mean_square.get(i / 2).map_or(1.0, |m| m.max(floor));
-            gram[(i, i)] += self.settings.ridge * scale;
+        let ridge =
+            |i: usize| self.settings.ridge * mean_square.get(i / 2).map_or(1.0, |m| m.max(floor));
+        let solved = match self.settings.symmetry {
+            Symmetry::General => {
+                for i in 0..width {
+                    gram[(i, i)] += ridge(i);
+                }
+                let (buffer, solved) = solve_positive_definite(gram, &mut rhs);
+                self.gram = buffer;
+                solved
+            }
+            Symmetry::Rotation => {
+                let reduced = &mut self.reduced;
+                reduced.reduce(&gram, &rhs, p, self.settings.offset);
+                // ‖a I + b J‖²_F = 2 (a² + b²); the offset keeps its own two coefficients.
+                for i in 0..reduced.gram.nrows() {
+                    reduced.gram[(i, i)] += if i < d { 2.0 * ridge(i) } else { ridge(d) };
+                }
+                let taken = std::mem::replace(&mut reduced.gram, DMatrix::zeros(0, 0));
+                let (buffer, solved) = solve_positive_definite(taken, &mut reduced.rhs);
+                reduced.gram = buffer;
+                if solved {
+                    reduced.expand_into(p, self.settings.offset, &mut rhs);
+                }
+                self.gram = gram;
+                solved
+            }
+        };
+        if solved {
+            self.coefficients.rows_mut(0, width).copy_from(&rhs);
+            self.keep_stable();
+            self.build_transition();
         }
         self.mean_square = mean_square;
-        // Λ > 0 makes the Gram matrix positive definite; a failure can only come from overflow
-        // (the buffers are made anew next time).
-        if let Some(factor) = gram.cholesky() {
-            factor.solve_mut(&mut rhs);
-            if rhs.iter().all(|v| v.is_finite()) {
-                self.coefficients.rows_mut(0, width).copy_from(&rhs);
-                self.keep_stable();
-                self.build_transition();
-            }
-            self.gram = factor.unpack();
-        }
         self.rhs = rhs;
         self.process_noise = self
             .expected_innovation(n)

@@ -4,9 +4,9 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    ConstantMean, LinearDynamics, MeanFunction, ObservationWindow, Prediction, Predictor,
-    PredictorError, PredictorSettings, calibration::MissStatistics, model_average::ModelAverage,
-    pending_predictions::PendingPredictions,
+    ConstantMean, MeanFunction, ObservationWindow, Prediction, Predictor, PredictorError,
+    PredictorSettings, calibration::MissStatistics, dynamics_average::DynamicsAverage,
+    model_average::ModelAverage, pending_predictions::PendingPredictions,
 };
 use crate::{
     gp::{GpFitReport, GpFitter, GpHyperparameters, PriorMean},
@@ -98,7 +98,7 @@ pub struct ObstaclePredictor {
     /// GPs of the residual about the GRU's mean, x and y.
     residual_fitters: [GpFitter; 2],
     gru: OnlineGru,
-    dynamics: LinearDynamics,
+    dynamics: DynamicsAverage,
     workspace: Workspace,
     fitted: Option<FittedModel>,
     /// The calibrated prediction after the latest observation.
@@ -135,7 +135,12 @@ impl ObstaclePredictor {
             constant_fitters: [fitter.clone(), fitter],
             residual_fitters: [residual.clone(), residual],
             gru: OnlineGru::new(settings.gru.clone())?,
-            dynamics: LinearDynamics::new(settings.linear_dynamics)?,
+            dynamics: DynamicsAverage::new(
+                &settings.linear_dynamics,
+                settings.dt,
+                settings.horizon,
+                settings.model_window,
+            )?,
             workspace: Workspace::default(),
             fitted: None,
             current: None,
@@ -188,9 +193,13 @@ impl ObstaclePredictor {
         out.variance.clear();
         out.variance.resize(h, Vector2::zeros());
         if fitted.mean == FittedMean::Dynamics {
-            self.dynamics.rollout_into(h, &mut ws.future_velocity);
-            self.dynamics
-                .future_covariance_into(h, &mut ws.future_covariance);
+            self.dynamics.predict_into(
+                t_last,
+                p_last,
+                h,
+                &mut ws.future_velocity,
+                &mut ws.future_covariance,
+            );
             let noise = self.dynamics.observation_noise();
             for axis in 0..2 {
                 ws.velocity_mean.clear();
@@ -325,10 +334,9 @@ impl ObstaclePredictor {
             ws.velocities.extend(displacements.iter().map(|d| d / dt));
             let noise =
                 0.5 * (rx.hyperparameters.noise_variance + ry.hyperparameters.noise_variance);
-            self.dynamics.fit(&ws.velocities, noise)?;
             // A filter that could not run (only non-finite moments cause it) leaves the
             // constant-mean GP's prediction, which stands on its own.
-            if self.dynamics.log_likelihood().is_none() {
+            if !self.dynamics.fit(&ws.velocities, noise)? {
                 return Ok(FittedModel {
                     mean: FittedMean::Constant,
                     stats: PredictorStats::new(MeanSource::Constant, n, [&rx, &ry], None),
@@ -406,6 +414,7 @@ impl Predictor for ObstaclePredictor {
             });
         }
         self.average.realize(time, position);
+        self.dynamics.realize(time, position);
         // A failed refit leaves no stale model behind: predict() reports the failure. The last
         // prediction's buffers are reused for the new one.
         self.fitted = None;

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Calibration, LinearDynamicsSettings, PredictorError, Propagation};
+use super::{Calibration, LinearDynamicsSettings, PredictorError, Propagation, Symmetry};
 use crate::{InvalidSetting, chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings, nested};
 
 /// The prior mean of the GP.
@@ -67,8 +67,10 @@ pub struct PredictorSettings {
     pub gp: GpSettings,
     /// The GRU and its online training.
     pub gru: GruSettings,
-    /// The linear dynamics (with [`MeanFunction::LinearDynamics`]).
-    pub linear_dynamics: LinearDynamicsSettings,
+    /// The candidate linear dynamics (with [`MeanFunction::LinearDynamics`]), averaged by
+    /// their recent misses. Default [`default_dynamics`]: rotation-commuting order 1, then
+    /// general order 2.
+    pub linear_dynamics: Vec<LinearDynamicsSettings>,
 }
 
 impl Default for PredictorSettings {
@@ -86,9 +88,24 @@ impl Default for PredictorSettings {
             model_window: 25,
             gp: GpSettings::default(),
             gru: GruSettings::default(),
-            linear_dynamics: LinearDynamicsSettings::default(),
+            linear_dynamics: default_dynamics(),
         }
     }
+}
+
+/// The default candidates of [`PredictorSettings::linear_dynamics`], simplest first: the
+/// dynamics that commute with rotations, of order 1 (2 coefficients: a turn and a speed change,
+/// learned from a short window), and the general dynamics of order 2 (8 coefficients: also an
+/// oscillation along one axis, learned from a longer one).
+pub fn default_dynamics() -> Vec<LinearDynamicsSettings> {
+    vec![
+        LinearDynamicsSettings {
+            order: 1,
+            symmetry: Symmetry::Rotation,
+            ..LinearDynamicsSettings::default()
+        },
+        LinearDynamicsSettings::default(),
+    ]
 }
 
 fn invalid(
@@ -160,9 +177,19 @@ impl PredictorSettings {
         self.gru
             .validate()
             .map_err(nested("gru", PredictorError::InvalidSetting))?;
-        self.linear_dynamics
-            .validate()
-            .map_err(nested("linear_dynamics", PredictorError::InvalidSetting))?;
+        if self.linear_dynamics.is_empty() {
+            return Err(invalid(
+                "linear_dynamics",
+                "[]",
+                "must hold at least one dynamics",
+            ));
+        }
+        for (i, dynamics) in self.linear_dynamics.iter().enumerate() {
+            let field = format!("linear_dynamics[{i}]");
+            dynamics
+                .validate()
+                .map_err(nested(&field, PredictorError::InvalidSetting))?;
+        }
         Ok(())
     }
 }

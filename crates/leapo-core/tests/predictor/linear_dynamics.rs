@@ -1,7 +1,7 @@
 use leapo_core::gp::GpSettings;
 use leapo_core::predictor::{
     LinearDynamics, LinearDynamicsSettings, MeanFunction, MeanSource, ObstaclePredictor, Predictor,
-    PredictorError, PredictorSettings,
+    PredictorError, PredictorSettings, Symmetry,
 };
 use nalgebra::Vector2;
 
@@ -68,6 +68,81 @@ fn an_order_one_fit_of_a_turn_is_the_rotation() {
 /// Errors in variables: the same noisy circle (σ = 1 m/s per axis, 6 s), fitted as latent
 /// dynamics, finds the turn (the skew part of G_0, sin ωτ = 0.078) within 25 %; a regression of
 /// the noisy velocities on themselves would find a fraction of it.
+/// The same weak prior, with gains that commute with rotations.
+fn converging_rotation(order: usize, offset: bool) -> LinearDynamicsSettings {
+    LinearDynamicsSettings {
+        symmetry: Symmetry::Rotation,
+        offset,
+        ..converging(order)
+    }
+}
+
+#[test]
+fn with_rotation_symmetry_order_one_is_the_turn_and_order_two_with_offset_the_sine() {
+    let v: Vec<_> = (0..20).map(|k| circle_velocity(0.1 * k as f64)).collect();
+    let mut model = LinearDynamics::new(converging_rotation(1, false)).unwrap();
+    model.fit(&v, EXACT).unwrap();
+    let g = model.gain(0).unwrap();
+    let (s, c) = (W * 0.1).sin_cos();
+    let generator = [[c - 1.0, -s], [s, c - 1.0]];
+    for i in 0..2 {
+        for j in 0..2 {
+            assert!((g[i][j] - generator[i][j]).abs() < 1e-4, "{g:?}");
+        }
+    }
+    // The sine is an oscillation of v_y about a drift along x: no rotation-commuting dynamics
+    // of order 1 holds it, order 2 with the offset does.
+    for (velocity, settings) in [
+        (
+            circle_velocity as fn(f64) -> Vector2<f64>,
+            converging_rotation(1, false),
+        ),
+        (sine_velocity, converging_rotation(2, true)),
+    ] {
+        let v: Vec<_> = (0..30).map(|k| velocity(0.1 * k as f64)).collect();
+        let mut model = LinearDynamics::new(settings).unwrap();
+        model.fit(&v, EXACT).unwrap();
+        let mut future = Vec::new();
+        model.rollout_into(8, &mut future);
+        for (i, f) in future.iter().enumerate() {
+            let truth = velocity(0.1 * (30 + i) as f64);
+            assert!((f - truth).norm() < 1e-2, "step {i}: {f:?} vs {truth:?}");
+        }
+    }
+}
+
+#[test]
+fn with_rotation_symmetry_every_gain_commutes_with_a_right_angle() {
+    // An anisotropic motion: the general fit would give a gain with a preferred axis.
+    let v: Vec<_> = (0..30)
+        .map(|k| {
+            let t = 0.1 * k as f64;
+            Vector2::new(3.0 + t, (2.0 * t).sin())
+        })
+        .collect();
+    for offset in [false, true] {
+        let mut model = LinearDynamics::new(LinearDynamicsSettings {
+            order: 2,
+            offset,
+            symmetry: Symmetry::Rotation,
+            ..LinearDynamicsSettings::default()
+        })
+        .unwrap();
+        for n in 3..=v.len() {
+            model.fit(&v[..n], 0.5).unwrap();
+        }
+        for j in 0..2 {
+            let g = model.gain(j).unwrap();
+            assert!((g[0][0] - g[1][1]).abs() < 1e-12, "{g:?}");
+            assert!((g[0][1] + g[1][0]).abs() < 1e-12, "{g:?}");
+        }
+        assert!(
+            model.gain(0).unwrap()[1][0].abs() > 1e-6,
+            "a turn is fitted"
+        );
+    }
+}
+
 #[test]
 fn from_noisy_velocities_the_turn_is_found_without_the_errors_in_variables_bias() {
     use rand::SeedableRng;
@@ -242,5 +317,41 @@ fn the_learned_mean_predicts_a_noise_free_circle_and_sine_after_three_seconds() 
         };
         let learned = rmse(MeanFunction::LinearDynamics);
         assert!(learned < 0.05, "learned mean RMSE {learned} m");
+    }
+}
+
+proptest::proptest! {
+    /// The fit has no preferred direction: rotating the observed velocities rotates the
+    /// predicted ones, for either symmetry (the ridge prior and s_0's prior are isotropic).
+    #[test]
+    fn rotating_the_data_rotates_the_prediction(
+        velocities in proptest::collection::vec((-10.0f64..10.0, -10.0f64..10.0), 3..40),
+        angle in -3.2f64..3.2,
+        rotation: bool,
+        offset: bool,
+    ) {
+        let settings = LinearDynamicsSettings {
+            symmetry: if rotation { Symmetry::Rotation } else { Symmetry::General },
+            offset,
+            ..LinearDynamicsSettings::default()
+        };
+        let turn = nalgebra::Rotation2::new(angle);
+        let v: Vec<_> = velocities.iter().map(|&(x, y)| Vector2::new(x, y)).collect();
+        let turned: Vec<_> = v.iter().map(|x| turn * x).collect();
+        let predict = |data: &[Vector2<f64>]| {
+            let mut model = LinearDynamics::new(settings).unwrap();
+            // Warm starts too: the fit after each new point, as online.
+            for n in 1..=data.len() {
+                model.fit(&data[..n], 1.0).unwrap();
+            }
+            let mut future = Vec::new();
+            model.rollout_into(8, &mut future);
+            future
+        };
+        let (plain, rotated) = (predict(&v), predict(&turned));
+        proptest::prop_assert_eq!(plain.len(), 8);
+        for (p, r) in plain.iter().zip(&rotated) {
+            proptest::prop_assert!((turn * p - r).norm() < 1e-6 * (1.0 + p.norm()), "{p:?} {r:?}");
+        }
     }
 }

@@ -7,6 +7,7 @@ use leapo_core::{
         ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
         CoordinatedTurnSettings, LinearDynamics, LinearDynamicsSettings, MeanFunction,
         ObstaclePredictor, Prediction, Predictor, PredictorError, PredictorSettings, Propagation,
+        Symmetry,
     },
 };
 use nalgebra::{DMatrix, DVector, Vector2};
@@ -105,9 +106,13 @@ proptest! {
         velocities in prop::collection::vec((wild_f64(), wild_f64()), 0..40),
         noise in wild_f64(),
         order in 1usize..4,
+        offset: bool,
+        rotation: bool,
     ) {
         let mut model = LinearDynamics::new(LinearDynamicsSettings {
             order,
+            offset,
+            symmetry: if rotation { Symmetry::Rotation } else { Symmetry::General },
             ..LinearDynamicsSettings::default()
         })
         .unwrap();
