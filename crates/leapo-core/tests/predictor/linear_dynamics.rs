@@ -47,27 +47,6 @@ fn with_a_weak_prior_it_recovers_a_rotation_and_an_oscillation() {
     }
 }
 
-#[test]
-fn an_order_one_fit_of_a_turn_is_the_rotation() {
-    let v: Vec<_> = (0..20).map(|k| circle_velocity(0.1 * k as f64)).collect();
-    let mut model = LinearDynamics::new(converging(1)).unwrap();
-    model.fit(&v, EXACT).unwrap();
-    // Δv_{k+1} = (R(ωτ) − I) v_k.
-    let g = model.gain(0).unwrap();
-    let (s, c) = (W * 0.1).sin_cos();
-    let generator = [[c - 1.0, -s], [s, c - 1.0]];
-    for i in 0..2 {
-        for j in 0..2 {
-            assert!((g[i][j] - generator[i][j]).abs() < 1e-4, "{g:?}");
-        }
-    }
-    assert!(model.gain(1).is_none());
-    assert_eq!(model.offset(), Vector2::zeros());
-}
-
-/// Errors in variables: the same noisy circle (σ = 1 m/s per axis, 6 s), fitted as latent
-/// dynamics, finds the turn (the skew part of G_0, sin ωτ = 0.078) within 25 %; a regression of
-/// the noisy velocities on themselves would find a fraction of it.
 /// The same weak prior, with gains that commute with rotations.
 fn converging_rotation(order: usize, offset: bool) -> LinearDynamicsSettings {
     LinearDynamicsSettings {
@@ -78,18 +57,27 @@ fn converging_rotation(order: usize, offset: bool) -> LinearDynamicsSettings {
 }
 
 #[test]
-fn with_rotation_symmetry_order_one_is_the_turn_and_order_two_with_offset_the_sine() {
+fn an_order_one_fit_of_a_turn_is_the_rotation_with_either_symmetry() {
     let v: Vec<_> = (0..20).map(|k| circle_velocity(0.1 * k as f64)).collect();
-    let mut model = LinearDynamics::new(converging_rotation(1, false)).unwrap();
-    model.fit(&v, EXACT).unwrap();
-    let g = model.gain(0).unwrap();
-    let (s, c) = (W * 0.1).sin_cos();
-    let generator = [[c - 1.0, -s], [s, c - 1.0]];
-    for i in 0..2 {
-        for j in 0..2 {
-            assert!((g[i][j] - generator[i][j]).abs() < 1e-4, "{g:?}");
+    for settings in [converging(1), converging_rotation(1, false)] {
+        let mut model = LinearDynamics::new(settings).unwrap();
+        model.fit(&v, EXACT).unwrap();
+        // Δv_{k+1} = (R(ωτ) − I) v_k.
+        let g = model.gain(0).unwrap();
+        let (s, c) = (W * 0.1).sin_cos();
+        let generator = [[c - 1.0, -s], [s, c - 1.0]];
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((g[i][j] - generator[i][j]).abs() < 1e-4, "{g:?}");
+            }
         }
+        assert!(model.gain(1).is_none());
+        assert_eq!(model.offset(), Vector2::zeros());
     }
+}
+
+#[test]
+fn with_rotation_symmetry_order_one_predicts_the_turn_and_order_two_with_offset_the_sine() {
     // The sine is an oscillation of v_y about a drift along x: no rotation-commuting dynamics
     // of order 1 holds it, order 2 with the offset does.
     for (velocity, settings) in [
@@ -143,6 +131,9 @@ fn with_rotation_symmetry_every_gain_commutes_with_a_right_angle() {
     }
 }
 
+/// Errors in variables: the same noisy circle (σ = 1 m/s per axis, 6 s), fitted as latent
+/// dynamics, finds the turn (the skew part of G_0, sin ωτ = 0.078) within 25 %; a regression of
+/// the noisy velocities on themselves would find a fraction of it.
 #[test]
 fn from_noisy_velocities_the_turn_is_found_without_the_errors_in_variables_bias() {
     use rand::SeedableRng;
