@@ -18,6 +18,7 @@ mod pending_predictions;
 mod prediction;
 mod predictor_trait;
 mod propagation;
+mod rotation_normal_equations;
 mod settings;
 
 pub use calibration::Calibration;
