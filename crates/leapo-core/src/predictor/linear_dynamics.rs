@@ -6,8 +6,24 @@ use serde::{Deserialize, Serialize};
 use super::{
     PredictorError,
     kalman_smoother::{KalmanSmoother, StateSpaceModel},
+    rotation_normal_equations::RotationNormalEquations,
 };
 use crate::InvalidSetting;
+
+/// Which 2 × 2 gains G_j the dynamics may have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Symmetry {
+    /// Any G_j: 4 coefficients per difference. The axes of the plane may behave differently.
+    #[default]
+    General,
+    /// G_j = a_j I + b_j J (J the rotation by a right angle), the gains that commute with every
+    /// rotation of the plane: 2 coefficients per difference. The dynamics have no preferred
+    /// axis; in the complex velocity z = v_x + i v_y they are Δz_{k+1} = Σ_j (a_j + i b_j)
+    /// Δ^j z_k (+ b). Order 1 is a constant turn rate with a constant rate of speed change;
+    /// order 2 with the offset also holds an oscillation along one axis about a drift.
+    Rotation,
+}
 
 /// Settings of [`LinearDynamics`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -37,6 +53,8 @@ pub struct LinearDynamicsSettings {
     /// deterministic model explains exactly must not make the filter ignore new data.
     /// Default 1e-4.
     pub min_process_noise: f64,
+    /// Which gains the fit may have. Default [`Symmetry::General`].
+    pub symmetry: Symmetry,
 }
 
 impl Default for LinearDynamicsSettings {
@@ -48,6 +66,7 @@ impl Default for LinearDynamicsSettings {
             offset: false,
             em_iterations: 1,
             min_process_noise: 1e-4,
+            symmetry: Symmetry::General,
         }
     }
 }
@@ -70,6 +89,19 @@ const STABILITY_BISECTIONS: usize = 12;
 
 fn binomial(n: usize, k: usize) -> f64 {
     (0..k).fold(1.0, |c, i| c * (n - i) as f64 / (i + 1) as f64)
+}
+
+/// Solves `gram` X = `rhs` in place by Cholesky. Gives the factor's buffer back for reuse and
+/// whether X is finite; the ridge makes `gram` positive definite, so only overflow fails (the
+/// buffer is made anew next time then).
+fn solve_positive_definite(gram: DMatrix<f64>, rhs: &mut DMatrix<f64>) -> (DMatrix<f64>, bool) {
+    match gram.cholesky() {
+        Some(factor) => {
+            factor.solve_mut(rhs);
+            (factor.unpack(), rhs.iter().all(|v| v.is_finite()))
+        }
+        None => (DMatrix::zeros(0, 0), false),
+    }
 }
 
 impl LinearDynamicsSettings {
@@ -154,6 +186,8 @@ pub struct LinearDynamics {
     initial_covariance: DMatrix<f64>,
     /// Dᵀ.
     differencing_transpose: DMatrix<f64>,
+    /// Scratch of the fit with [`Symmetry::Rotation`].
+    reduced: RotationNormalEquations,
     scratch: Scratch,
 }
 
@@ -224,6 +258,7 @@ impl LinearDynamics {
             initial_mean: DVector::zeros(d),
             initial_covariance: DMatrix::zeros(d, d),
             differencing_transpose,
+            reduced: RotationNormalEquations::default(),
             scratch: Scratch::new(d),
             settings,
         };
@@ -421,22 +456,40 @@ impl LinearDynamics {
         }
         // The ridge prior at Θ = 0: (E[ΦᵀΦ] + Λ) Θ = E[ΦᵀΔV].
         let floor = self.settings.min_speed.powi(2);
-        for i in 0..width {
-            let scale = mean_square.get(i / 2).map_or(1.0, |m| m.max(floor));
-            gram[(i, i)] += self.settings.ridge * scale;
+        let ridge =
+            |i: usize| self.settings.ridge * mean_square.get(i / 2).map_or(1.0, |m| m.max(floor));
+        let solved = match self.settings.symmetry {
+            Symmetry::General => {
+                for i in 0..width {
+                    gram[(i, i)] += ridge(i);
+                }
+                let (buffer, solved) = solve_positive_definite(gram, &mut rhs);
+                self.gram = buffer;
+                solved
+            }
+            Symmetry::Rotation => {
+                let reduced = &mut self.reduced;
+                reduced.reduce(&gram, &rhs, p, self.settings.offset);
+                // ‖a I + b J‖²_F = 2 (a² + b²); the offset keeps its own two coefficients.
+                for i in 0..reduced.gram.nrows() {
+                    reduced.gram[(i, i)] += if i < d { 2.0 * ridge(i) } else { ridge(d) };
+                }
+                let taken = std::mem::replace(&mut reduced.gram, DMatrix::zeros(0, 0));
+                let (buffer, solved) = solve_positive_definite(taken, &mut reduced.rhs);
+                reduced.gram = buffer;
+                if solved {
+                    reduced.expand_into(p, self.settings.offset, &mut rhs);
+                }
+                self.gram = gram;
+                solved
+            }
+        };
+        if solved {
+            self.coefficients.rows_mut(0, width).copy_from(&rhs);
+            self.keep_stable();
+            self.build_transition();
         }
         self.mean_square = mean_square;
-        // Λ > 0 makes the Gram matrix positive definite; a failure can only come from overflow
-        // (the buffers are made anew next time).
-        if let Some(factor) = gram.cholesky() {
-            factor.solve_mut(&mut rhs);
-            if rhs.iter().all(|v| v.is_finite()) {
-                self.coefficients.rows_mut(0, width).copy_from(&rhs);
-                self.keep_stable();
-                self.build_transition();
-            }
-            self.gram = factor.unpack();
-        }
         self.rhs = rhs;
         self.process_noise = self
             .expected_innovation(n)

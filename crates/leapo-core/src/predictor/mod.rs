@@ -7,6 +7,7 @@
 mod calibration;
 mod constant_velocity;
 mod coordinated_turn;
+mod dynamics_average;
 mod error;
 mod kalman_smoother;
 mod linear_dynamics;
@@ -17,16 +18,17 @@ mod pending_predictions;
 mod prediction;
 mod predictor_trait;
 mod propagation;
+mod rotation_normal_equations;
 mod settings;
 
 pub use calibration::Calibration;
 pub use constant_velocity::{ConstantVelocityPredictor, ConstantVelocitySettings};
 pub use coordinated_turn::{CoordinatedTurnPredictor, CoordinatedTurnSettings};
 pub use error::PredictorError;
-pub use linear_dynamics::{LinearDynamics, LinearDynamicsSettings};
+pub use linear_dynamics::{LinearDynamics, LinearDynamicsSettings, Symmetry};
 pub use observation_window::{MAX_ABS_POSITION, ObservationWindow};
 pub use obstacle_predictor::{MeanSource, ObstaclePredictor, PredictorStats};
 pub use prediction::Prediction;
 pub use predictor_trait::Predictor;
 pub use propagation::Propagation;
-pub use settings::{ConstantMean, MeanFunction, PredictorSettings};
+pub use settings::{ConstantMean, MeanFunction, PredictorSettings, rotation_and_general_dynamics};

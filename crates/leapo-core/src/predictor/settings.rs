@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Calibration, LinearDynamicsSettings, PredictorError, Propagation};
+use super::{Calibration, LinearDynamicsSettings, PredictorError, Propagation, Symmetry};
 use crate::{InvalidSetting, chance::ConfidenceSchedule, gp::GpSettings, gru::GruSettings, nested};
 
 /// The prior mean of the GP.
@@ -67,8 +67,11 @@ pub struct PredictorSettings {
     pub gp: GpSettings,
     /// The GRU and its online training.
     pub gru: GruSettings,
-    /// The linear dynamics (with [`MeanFunction::LinearDynamics`]).
-    pub linear_dynamics: LinearDynamicsSettings,
+    /// The candidate linear dynamics (with [`MeanFunction::LinearDynamics`]), averaged by
+    /// their recent misses when there are several. Default: the general dynamics of order 2
+    /// alone ([`LinearDynamicsSettings::default`]); [`rotation_and_general_dynamics`] is the
+    /// measured alternative (README, "What the default predictor is").
+    pub linear_dynamics: Vec<LinearDynamicsSettings>,
 }
 
 impl Default for PredictorSettings {
@@ -86,9 +89,26 @@ impl Default for PredictorSettings {
             model_window: 25,
             gp: GpSettings::default(),
             gru: GruSettings::default(),
-            linear_dynamics: LinearDynamicsSettings::default(),
+            linear_dynamics: vec![LinearDynamicsSettings::default()],
         }
     }
+}
+
+/// Candidates for [`PredictorSettings::linear_dynamics`], simplest first: the dynamics that
+/// commute with rotations, of order 1 (2 coefficients: a turn and a speed change, learned from
+/// a short window), and the general dynamics of order 2 (8 coefficients: also an oscillation
+/// along one axis, learned from a longer one). More accurate than the default on the paper's
+/// circle and two-obstacle scenarios, slightly less on the four held-out ones, and in the
+/// closed loop no better (README): an option, not the default.
+pub fn rotation_and_general_dynamics() -> Vec<LinearDynamicsSettings> {
+    vec![
+        LinearDynamicsSettings {
+            order: 1,
+            symmetry: Symmetry::Rotation,
+            ..LinearDynamicsSettings::default()
+        },
+        LinearDynamicsSettings::default(),
+    ]
 }
 
 fn invalid(
@@ -172,9 +192,19 @@ impl PredictorSettings {
         self.gru
             .validate()
             .map_err(nested("gru", PredictorError::InvalidSetting))?;
-        self.linear_dynamics
-            .validate()
-            .map_err(nested("linear_dynamics", PredictorError::InvalidSetting))?;
+        if self.linear_dynamics.is_empty() {
+            return Err(invalid(
+                "linear_dynamics",
+                "[]",
+                "must hold at least one dynamics",
+            ));
+        }
+        for (i, dynamics) in self.linear_dynamics.iter().enumerate() {
+            let field = format!("linear_dynamics[{i}]");
+            dynamics
+                .validate()
+                .map_err(nested(&field, PredictorError::InvalidSetting))?;
+        }
         Ok(())
     }
 }
