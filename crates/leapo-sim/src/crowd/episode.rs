@@ -9,20 +9,21 @@
 //! plans along the task's reference; and the robot moves by RK4 on the continuous model. The
 //! people do not see the robot.
 
-use std::collections::BTreeMap;
+use std::{collections::BTreeMap, sync::Arc};
 
 use leapo_core::{
     chance::InflatedObstacle,
     planner::ScpStatus,
     robot::RobotState,
-    runtime::{Decision, InputSource, Navigator, TrackedObject},
+    runtime::{Decision, InputSource, Navigator, PredictorFactory, TrackedObject},
 };
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::{CrowdScenario, Recording, Task};
+use super::{CollisionKind, CrowdScenario, RecordedOracle, Recording, Task};
 use crate::{
-    Percentiles, SimError, SimPredictor, closed_loop::LoopConfig, collision::robot_disc_clearance,
+    Percentiles, PredictorKind, SimError, SimPredictor, closed_loop::LoopConfig,
+    collision::robot_disc_clearance,
 };
 
 /// One period of an episode, for pictures and logs.
@@ -53,6 +54,8 @@ pub struct EpisodeMetrics {
     pub reached: bool,
     /// Whether the robot's rectangle overlapped a person's disc at any step.
     pub collided: bool,
+    /// The kind of the first collision, judged at its first step.
+    pub collision_kind: Option<CollisionKind>,
     /// Reached and never collided.
     pub success: bool,
     /// Seconds to the goal, when reached.
@@ -89,6 +92,7 @@ impl EpisodeMetrics {
             task: task.clone(),
             reached: false,
             collided: false,
+            collision_kind: None,
             success: false,
             time_to_goal: None,
             path_length: 0.0,
@@ -159,6 +163,34 @@ fn perceive(
     observed
 }
 
+/// The kind of a collision with person `j` at recording time `time`, observed for
+/// `observed_for` seconds; their velocity is the recording's over the last period.
+fn classify(
+    recording: &Recording,
+    j: usize,
+    time: f64,
+    dt: f64,
+    state: &RobotState,
+    observed_for: f64,
+) -> CollisionKind {
+    let track = &recording.tracks[j];
+    let now = track.position_at(time, recording.step);
+    let before = track.position_at(time - dt, recording.step);
+    let (person, person_velocity) = match (now, before) {
+        (Some(p), Some(q)) => (p, (p - q) / dt),
+        (Some(p), None) => (p, Vector2::zeros()),
+        _ => (state.position(), Vector2::zeros()),
+    };
+    let heading = Vector2::new(state.theta.cos(), state.theta.sin());
+    CollisionKind::classify(
+        observed_for,
+        state.position(),
+        heading * state.v,
+        person,
+        person_velocity,
+    )
+}
+
 /// An episode's steps and measures.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EpisodeRecord {
@@ -191,10 +223,20 @@ pub fn run_episode(
     let settings = loop_config.navigator_settings(dt);
     let (shape, model) = (settings.planner.shape, settings.planner.model);
     let predictors = loop_config.predictor_config(dt);
-    let mut navigator: Navigator<dyn SimPredictor> =
-        Navigator::with_predictors(settings, Box::new(move |_| predictors.build_sim(None)))?;
-    let radius = scenario.recording.radius;
     let clock = scenario.recording.time_offset + task.start_time;
+    let factory: PredictorFactory<dyn SimPredictor> = if config.predictor == PredictorKind::Oracle {
+        let (tracks, step) = (Arc::new(recording.tracks.clone()), recording.step);
+        Box::new(move |id| {
+            let track = tracks[id as usize].clone();
+            Ok(Box::new(RecordedOracle::new(track, step, clock, h, dt)) as Box<dyn SimPredictor>)
+        })
+    } else {
+        Box::new(move |_| predictors.build_sim(None))
+    };
+    let mut navigator: Navigator<dyn SimPredictor> = Navigator::with_predictors(settings, factory)?;
+    let radius = scenario.recording.radius;
+    // Since when each observed person has been observed without a break.
+    let mut observed_since: BTreeMap<usize, f64> = BTreeMap::new();
     let goal = task.goal();
     let last_step = (task.time_limit / dt).ceil() as usize;
     let mut state = RobotState::new(task.start[0], task.start[1], task.heading(), 0.0);
@@ -203,11 +245,23 @@ pub fn run_episode(
     for k in 0..=last_step {
         let t = k as f64 * dt;
         let people: Vec<(usize, Vector2<f64>)> = recording.present_at(clock + t).collect();
-        let clearance = people
+        let (clearance, nearest) = people
             .iter()
-            .map(|(_, p)| robot_disc_clearance(&shape, &state, p, radius))
-            .fold(f64::INFINITY, f64::min);
+            .map(|(j, p)| (robot_disc_clearance(&shape, &state, p, radius), *j))
+            .fold((f64::INFINITY, None), |best, (c, j)| {
+                if c < best.0 { (c, Some(j)) } else { best }
+            });
         m.measure(clearance, scenario.personal_space, dt);
+        if let (true, None, Some(j)) = (clearance < 0.0, m.collision_kind, nearest) {
+            m.collision_kind = Some(classify(
+                recording,
+                j,
+                clock + t,
+                dt,
+                &state,
+                t - observed_since.get(&j).copied().unwrap_or(t),
+            ));
+        }
         let mut step = EpisodeStep {
             time: t,
             state,
@@ -228,6 +282,10 @@ pub fn run_episode(
             break;
         }
         let observed = perceive(&mut navigator, &people, &state, scenario, t);
+        observed_since.retain(|j, _| observed.iter().any(|o| o.id == *j as u64));
+        for o in &observed {
+            observed_since.entry(o.id as usize).or_insert(t);
+        }
         let reference = task.reference(state.position(), scenario.speed, dt, h);
         let decision = navigator.step(t, &state, &reference, &observed)?;
         for person in &mut step.people {

@@ -11,21 +11,25 @@
 //! [`place_episodes`] draws tasks deterministically, [`run_episode`] runs one, [`run_episodes`]
 //! many in parallel, and [`CrowdReport`] summarises them.
 
+mod collision_kind;
 mod crowd_scenario;
 mod episode;
 mod episodes;
 mod error;
 mod placement;
+mod recorded_oracle;
 mod recording;
 mod report;
 mod robot_spec;
 mod task;
 
+pub use collision_kind::{AT_REST_SPEED, CollisionKind, MIN_WARNING};
 pub use crowd_scenario::{CrowdScenario, RecordingSpec};
 pub use episode::{EpisodeMetrics, EpisodeRecord, EpisodeStep, run_episode};
 pub use episodes::run_episodes;
 pub use error::CrowdError;
 pub use placement::place_episodes;
+pub use recorded_oracle::RecordedOracle;
 pub use recording::{Bounds, RecordedTrack, Recording};
 pub use report::CrowdReport;
 pub use robot_spec::{RobotPreset, RobotSpec};

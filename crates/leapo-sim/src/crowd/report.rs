@@ -1,8 +1,10 @@
 //! A scene's episodes summarised for one predictor: what `crowd` prints.
 
+use std::collections::BTreeMap;
+
 use serde::{Deserialize, Serialize};
 
-use super::EpisodeMetrics;
+use super::{CollisionKind, EpisodeMetrics};
 use crate::Percentiles;
 
 /// What `leapo-sim crowd --json` prints per predictor.
@@ -16,6 +18,8 @@ pub struct CrowdReport {
     pub episodes: usize,
     /// Episodes with at least one step in collision.
     pub collision_episodes: usize,
+    /// Collision episodes per kind of their first collision ([`CollisionKind::name`]).
+    pub collision_kinds: BTreeMap<String, usize>,
     /// Episodes that reached the goal within the time limit without a collision.
     pub success_episodes: usize,
     /// Episodes that reached the goal within the time limit.
@@ -61,6 +65,16 @@ impl CrowdReport {
             predictor: predictor.to_string(),
             episodes: episodes.len(),
             collision_episodes: episodes.iter().filter(|e| e.collided).count(),
+            collision_kinds: CollisionKind::ALL
+                .iter()
+                .map(|k| {
+                    let n = episodes
+                        .iter()
+                        .filter(|e| e.collision_kind == Some(*k))
+                        .count();
+                    (k.name().to_string(), n)
+                })
+                .collect(),
             success_episodes: episodes.iter().filter(|e| e.success).count(),
             reached_episodes: episodes.iter().filter(|e| e.reached).count(),
             min_clearance: episodes
@@ -80,21 +94,32 @@ impl CrowdReport {
 
     /// The table's header line.
     pub fn table_header() -> &'static str {
-        "| scene | predictor | episodes | success | with a collision | min clearance [m] | \
+        "| scene | predictor | episodes | success | with a collision | of which appeared / at rest \
+         / robot closed / person closed | min clearance [m] | \
          time to goal, mean [s] | path, mean [m] | personal-space intrusion, mean [s] | \
          planner ms, median / p99 / max | most tracked |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|"
+         |---|---|---|---|---|---|---|---|---|---|---|---|"
     }
 
     /// This report as a table row.
     pub fn table_row(&self) -> String {
         format!(
-            "| {} | {} | {} | {} | {} | {:.2} | {:.1} | {:.1} | {:.2} | {:.2} / {:.1} / {:.0} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {:.2} | {:.1} | {:.1} | {:.2} | {:.2} / {:.1} / {:.0} | {} |",
             self.scene,
             self.predictor,
             self.episodes,
             self.success_episodes,
             self.collision_episodes,
+            CollisionKind::ALL
+                .iter()
+                .map(|k| self
+                    .collision_kinds
+                    .get(k.name())
+                    .copied()
+                    .unwrap_or(0)
+                    .to_string())
+                .collect::<Vec<_>>()
+                .join(" / "),
             self.min_clearance,
             self.time_to_goal_mean,
             self.path_length_mean,

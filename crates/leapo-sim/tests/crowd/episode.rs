@@ -1,7 +1,7 @@
 use leapo_sim::{
     PredictorKind,
     closed_loop::{LoopConfig, PlannerPreset},
-    crowd::{CrowdScenario, EpisodeRecord, Recording, Task, run_episode},
+    crowd::{CollisionKind, CrowdScenario, EpisodeRecord, Recording, Task, run_episode},
 };
 
 use super::{track_lines, write_recording};
@@ -74,4 +74,34 @@ fn replayed_people_are_tracked_only_while_their_tracks_last() {
             );
         }
     }
+}
+
+#[test]
+fn a_person_who_appears_on_the_robot_is_a_collision_of_kind_appeared() {
+    // A track that starts overlapping the robot's front at t = 0 and stays.
+    let text = track_lines(1, 0, &vec![(0.5, 0.0); 20]);
+    let r = run("appears.txt", &text, along_x(5.0));
+    let m = &r.metrics;
+    assert!(m.collided, "{m:?}");
+    assert_eq!(m.collision_kind, Some(CollisionKind::Appeared));
+}
+
+#[test]
+fn the_oracle_runs_an_episode_among_recorded_people() {
+    let positions: Vec<(f64, f64)> = (0..=30).map(|k| (4.0, -5.0 + 0.5 * k as f64)).collect();
+    let path = write_recording("oracle_episode.txt", &track_lines(1, 0, &positions));
+    let scenario = CrowdScenario::around(&path);
+    let recording = Recording::load(&path, 0.4, None).unwrap();
+    let config = LoopConfig::new(PredictorKind::Oracle, PlannerPreset::Default, 8, 0);
+    let r = run_episode(&scenario, &recording, &along_x(25.0), &config).unwrap();
+    let m = &r.metrics;
+    assert!(
+        m.reached && !m.collided && m.collision_kind.is_none(),
+        "{m:?}"
+    );
+    // Its boxes are the person's future positions, not a spread around the present one.
+    let s = r.steps.iter().find(|s| !s.boxes.is_empty()).unwrap();
+    let (_, b) = &s.boxes[0];
+    assert!(b.half_widths.iter().all(|d| d.norm() < 1e-9));
+    assert!(b.centers[7].y - b.centers[0].y > 0.8, "{:?}", b.centers);
 }

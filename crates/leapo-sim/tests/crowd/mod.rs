@@ -3,6 +3,7 @@
 mod cli;
 mod episode;
 mod placement;
+mod recorded_oracle;
 mod recording;
 
 use std::path::PathBuf;

@@ -25,6 +25,8 @@ pub struct CrowdArgs {
     #[arg(long, default_value_t = 50)]
     pub episodes: usize,
     /// The predictor of every person; comma-separated for several, run on the same episodes.
+    /// `oracle` reads each person's future from the recording (zero variance): the ceiling of
+    /// any predictor.
     #[arg(long, value_delimiter = ',', value_parser = ByName::<PredictorKind>::new(), default_value = "lds")]
     pub predictor: Vec<PredictorKind>,
     /// Seed of the episodes' placement (and, plus the episode's index, of the GRU's weights).
@@ -55,12 +57,6 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
         return Err(SimError::InvalidOption {
             option: "--horizon",
             reason: "must be at least 1".into(),
-        });
-    }
-    if args.predictor.contains(&PredictorKind::Oracle) {
-        return Err(SimError::InvalidOption {
-            option: "--predictor",
-            reason: "the oracle needs a formula motion; recorded people have none".into(),
         });
     }
     let invalid = |e: CrowdError| SimError::InvalidOption {
