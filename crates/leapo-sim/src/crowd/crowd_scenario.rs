@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::{CrowdError, RobotSpec, Task, recording::Bounds};
+use crate::tracks::Preset;
 
 /// Where the people come from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -44,9 +45,20 @@ pub struct CrowdScenario {
     /// Name, for reports (default: the recording's file stem).
     #[serde(default)]
     pub name: String,
-    /// Control period τ \[s\] (default 0.1).
+    /// Control period \[s\] (default 0.1): the robot is moved, people are observed and a plan
+    /// is made this often.
     #[serde(default = "default_dt")]
     pub dt: f64,
+    /// Step τ of the plan and of the predictions \[s\] (default: the control period); with H
+    /// steps the plan looks H τ ahead. A step longer than the period looks further ahead at the
+    /// same problem size; the plan is still remade every period.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plan_step: Option<f64>,
+    /// The settings every person's predictor starts from (default `pedestrian`: the walker
+    /// preset of `eval-tracks`, [`crate::tracks::pedestrian_settings`]; `core`: the simulation
+    /// defaults).
+    #[serde(default = "default_predictor_preset")]
+    pub predictor_preset: Preset,
     /// The people.
     pub recording: RecordingSpec,
     /// A person is observed while their centre is this close to the robot's \[m\] (default 8).
@@ -73,6 +85,9 @@ pub struct CrowdScenario {
 fn default_dt() -> f64 {
     0.1
 }
+fn default_predictor_preset() -> Preset {
+    Preset::Pedestrian
+}
 fn default_detection_range() -> f64 {
     8.0
 }
@@ -92,6 +107,8 @@ impl CrowdScenario {
         Self {
             name: String::new(),
             dt: default_dt(),
+            plan_step: None,
+            predictor_preset: default_predictor_preset(),
             recording: RecordingSpec {
                 path: path.to_path_buf(),
                 step_seconds: default_step(),
@@ -138,6 +155,11 @@ impl CrowdScenario {
         Ok(scenario)
     }
 
+    /// The plan's step τ \[s\]: `plan_step`, or the control period.
+    pub fn plan_step(&self) -> f64 {
+        self.plan_step.unwrap_or(self.dt)
+    }
+
     fn named(mut self) -> Self {
         if self.name.is_empty() {
             self.name = self
@@ -163,6 +185,7 @@ impl CrowdScenario {
         };
         let positive = [
             ("dt", self.dt),
+            ("plan_step", self.plan_step()),
             ("recording.step_seconds", self.recording.step_seconds),
             ("detection_range", self.detection_range),
             ("speed", self.speed),

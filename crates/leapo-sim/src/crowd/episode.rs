@@ -1,20 +1,20 @@
 //! One episode: the robot's navigator among the replayed crowd, from the start until the goal
 //! is reached or the time limit passes, and its measures.
 //!
-//! Per period k (t = kτ from the episode's start): every person present in the recording at
+//! Per control period k (t = k dt from the episode's start): every person present in the recording at
 //! that time is placed at their interpolated position; the exact clearance of the robot's
 //! rectangle to each person's disc is measured; the goal test is made; each person within the
 //! detection range is observed by the navigator (its id is the track's index; a person no longer
 //! observed is forgotten at once, as by a perception that reports lost tracks); the navigator
-//! plans along the task's reference; and the robot moves by RK4 on the continuous model. The
-//! people do not see the robot.
+//! plans along the task's reference (H steps of the scenario's plan step τ); and the robot moves
+//! by RK4 on the continuous model for one period. The people do not see the robot.
 
 use std::{collections::BTreeMap, sync::Arc};
 
 use leapo_core::{
     chance::InflatedObstacle,
-    planner::ScpStatus,
-    robot::RobotState,
+    planner::Plan,
+    robot::{RobotInput, RobotState},
     runtime::{Decision, InputSource, Navigator, PredictorFactory, TrackedObject},
 };
 use nalgebra::Vector2;
@@ -22,9 +22,15 @@ use serde::{Deserialize, Serialize};
 
 use super::{CollisionKind, CrowdScenario, RecordedOracle, Recording, Task};
 use crate::{
-    Percentiles, PredictorKind, SimError, SimPredictor, closed_loop::LoopConfig,
+    Percentiles, PredictorKind, SimError, SimPredictor,
+    closed_loop::LoopConfig,
     collision::robot_disc_clearance,
+    tracks::{Preset, TracksConfig},
 };
+
+/// The recovery mode's look-ahead \[s\]: the navigator's default (20 steps of 0.1 s), kept in
+/// seconds whatever the plan's step.
+const RECOVERY_LOOKAHEAD: f64 = 2.0;
 
 /// One period of an episode, for pictures and logs.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,12 +41,17 @@ pub struct EpisodeStep {
     pub state: RobotState,
     /// Every person present: (track index, position, whether the navigator tracks them).
     pub people: Vec<(usize, Vector2<f64>, bool)>,
-    /// The plan's states (empty at the last step).
-    pub plan: Vec<RobotState>,
-    /// The plan's status (none at the last step).
-    pub status: Option<ScpStatus>,
+    /// The period's reference r_1..r_H (empty at the last step).
+    pub reference: Vec<Vector2<f64>>,
+    /// The plan (none at the last step).
+    pub plan: Option<Plan>,
+    /// The input applied (zero at the last step).
+    pub input: RobotInput,
     /// Whether the recovery mode chose the input.
     pub recovery: bool,
+    /// Exact clearance of the robot's rectangle to the nearest person's disc \[m\] (∞ with
+    /// nobody present).
+    pub clearance: f64,
     /// The tracked people's predicted boxes the navigator planned around, by id.
     pub boxes: Vec<(u64, InflatedObstacle)>,
 }
@@ -200,8 +211,9 @@ pub struct EpisodeRecord {
     pub metrics: EpisodeMetrics,
 }
 
-/// Runs `task` among `recording`'s people with `config`'s predictor, horizon, seed and
-/// recovery; the planner's settings are the scenario robot's.
+/// Runs `task` among `recording`'s people with `config`'s predictor kind, horizon, seed and
+/// recovery; the planner's settings are the scenario robot's, the predictors' settings the
+/// scenario's preset (the oracle reads the recording).
 ///
 /// # Errors
 /// [`SimError`] for invalid settings, or a navigator rejecting its input.
@@ -216,21 +228,33 @@ pub fn run_episode(
         reason: e.to_string(),
     })?;
     let dt = scenario.dt;
+    let tau = scenario.plan_step();
     let h = config.horizon;
     let mut loop_config = config.clone();
     loop_config.planner = scenario.robot.planner_config();
     loop_config.planner.scp.time_budget_ms = config.planner.scp.time_budget_ms;
-    let settings = loop_config.navigator_settings(dt);
+    let mut settings = loop_config.navigator_settings(tau);
+    settings.recovery_settings.lookahead = (RECOVERY_LOOKAHEAD / tau).round() as usize;
     let (shape, model) = (settings.planner.shape, settings.planner.model);
-    let predictors = loop_config.predictor_config(dt);
     let clock = scenario.recording.time_offset + task.start_time;
     let factory: PredictorFactory<dyn SimPredictor> = if config.predictor == PredictorKind::Oracle {
         let (tracks, step) = (Arc::new(recording.tracks.clone()), recording.step);
         Box::new(move |id| {
             let track = tracks[id as usize].clone();
-            Ok(Box::new(RecordedOracle::new(track, step, clock, h, dt)) as Box<dyn SimPredictor>)
+            Ok(Box::new(RecordedOracle::new(track, step, clock, h, tau)) as Box<dyn SimPredictor>)
         })
     } else {
+        let predictors = match scenario.predictor_preset {
+            Preset::Core => loop_config.predictor_config(tau).settings(),
+            Preset::Pedestrian => TracksConfig {
+                dt: tau,
+                pred: h,
+                confidence: config.confidence,
+                seed: config.seed,
+                ..TracksConfig::new(config.predictor)
+            }
+            .settings(config.predictor)?,
+        };
         Box::new(move |_| predictors.build_sim(None))
     };
     let mut navigator: Navigator<dyn SimPredictor> = Navigator::with_predictors(settings, factory)?;
@@ -266,9 +290,11 @@ pub fn run_episode(
             time: t,
             state,
             people: people.iter().map(|&(j, p)| (j, p, false)).collect(),
-            plan: Vec::new(),
-            status: None,
+            reference: Vec::new(),
+            plan: None,
+            input: RobotInput::default(),
             recovery: false,
+            clearance,
             boxes: Vec::new(),
         };
         if (state.position() - goal).norm() <= scenario.goal_tolerance {
@@ -286,7 +312,7 @@ pub fn run_episode(
         for o in &observed {
             observed_since.entry(o.id as usize).or_insert(t);
         }
-        let reference = task.reference(state.position(), scenario.speed, dt, h);
+        let reference = task.reference(state.position(), scenario.speed, tau, h);
         let decision = navigator.step(t, &state, &reference, &observed)?;
         for person in &mut step.people {
             person.2 = decision
@@ -295,10 +321,11 @@ pub fn run_episode(
                 .any(|(id, _)| *id == person.0 as u64);
         }
         m.count(&decision);
-        step.status = Some(decision.plan.status);
         step.recovery = decision.source == InputSource::Recovery;
-        step.plan = decision.plan.states;
+        step.input = decision.input;
+        step.plan = Some(decision.plan);
         step.boxes = decision.obstacles;
+        step.reference = reference;
         steps.push(step);
         let next = model.step_rk4(&state, &decision.input, dt, config.rk4_substeps);
         m.path_length += (next.position() - state.position()).norm();

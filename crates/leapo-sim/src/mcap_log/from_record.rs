@@ -2,7 +2,7 @@
 
 use leapo_core::{
     planner::Plan,
-    predictor::{MeanSource, Prediction, PredictorStats as CoreStats},
+    predictor::{MeanSource, PredictorStats as CoreStats},
     robot::{RobotShape, RobotState},
 };
 use nalgebra::Vector2;
@@ -30,19 +30,19 @@ pub const ROBOT_FRAME: &str = "robot";
 
 const ROBOT_COLOR: Color = rgba(0.12, 0.47, 0.71, 0.85);
 const REFERENCE_COLOR: Color = rgba(0.5, 0.5, 0.5, 1.0);
-const OBSTACLE_TRACKED: Color = rgba(0.84, 0.15, 0.16, 0.85);
-const OBSTACLE_UNTRACKED: Color = rgba(0.6, 0.6, 0.6, 0.6);
+pub(crate) const OBSTACLE_TRACKED: Color = rgba(0.84, 0.15, 0.16, 0.85);
+pub(crate) const OBSTACLE_UNTRACKED: Color = rgba(0.6, 0.6, 0.6, 0.6);
 const PLAN_OK: Color = rgba(0.17, 0.63, 0.17, 1.0);
 const PLAN_NOT_OK: Color = rgba(1.0, 0.5, 0.05, 1.0);
 const PLAN_FALLBACK: Color = rgba(0.84, 0.15, 0.16, 1.0);
 /// Height of the flat cubes and cylinders \[m\].
-const SLAB: f64 = 0.2;
+pub(crate) const SLAB: f64 = 0.2;
 
 const fn rgba(r: f64, g: f64, b: f64, a: f64) -> Color {
     Color { r, g, b, a }
 }
 
-fn v3(x: f64, y: f64, z: f64) -> Option<Vector3> {
+pub(crate) fn v3(x: f64, y: f64, z: f64) -> Option<Vector3> {
     Some(Vector3 { x, y, z })
 }
 
@@ -62,14 +62,14 @@ fn yaw(yaw: f64) -> Option<Quaternion> {
 }
 
 /// A planar pose: (x, y, z) and a heading \[rad\].
-fn pose(x: f64, y: f64, z: f64, heading: f64) -> Option<Pose> {
+pub(crate) fn pose(x: f64, y: f64, z: f64, heading: f64) -> Option<Pose> {
     Some(Pose {
         position: v3(x, y, z),
         orientation: yaw(heading),
     })
 }
 
-fn entity(stamp: Timestamp, id: impl Into<String>) -> SceneEntity {
+pub(crate) fn entity(stamp: Timestamp, id: impl Into<String>) -> SceneEntity {
     SceneEntity {
         timestamp: Some(stamp),
         frame_id: WORLD_FRAME.into(),
@@ -362,9 +362,14 @@ fn predictions(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
     for (j, o) in step.obstacles.iter().enumerate() {
         let id = format!("prediction_{j}");
         match &o.prediction {
-            Some(p) => update
-                .entities
-                .push(prediction_entity(stamp, id, &o.truth, p, o.radius)),
+            Some(p) => update.entities.push(prediction_entity(
+                stamp,
+                id,
+                &o.truth,
+                p.mean(),
+                p.half_widths(),
+                o.radius,
+            )),
             None => update.deletions.push(deletion(stamp, id)),
         }
     }
@@ -380,20 +385,21 @@ pub(crate) fn deletion(stamp: Timestamp, id: String) -> SceneEntityDeletion {
     }
 }
 
-/// Entity `id` of one obstacle's prediction: a cube per horizon step i = 1..H, the γ-box of
-/// the centre grown by the disc `radius` (what the planner keeps the robot out of, up to the
-/// rounded corners), fading with i, and the line of predicted centres from `now` (the centre
-/// now).
+/// Entity `id` of one obstacle's prediction: a cube per horizon step i = 1..H, the γ-box
+/// (`centres`, `half_widths`) grown by the disc `radius` (what the planner keeps the robot out
+/// of, up to the rounded corners), fading with i, and the line of predicted centres from `now`
+/// (the centre now).
 pub(crate) fn prediction_entity(
     stamp: Timestamp,
     id: String,
     now: &Vector2<f64>,
-    p: &Prediction,
+    centres: &[Vector2<f64>],
+    half_widths: &[Vector2<f64>],
     radius: f64,
 ) -> SceneEntity {
     let mut e = entity(stamp, id);
-    let h = p.mean().len().max(1) as f64;
-    for (i, (m, d)) in p.mean().iter().zip(p.half_widths()).enumerate() {
+    let h = centres.len().max(1) as f64;
+    for (i, (m, d)) in centres.iter().zip(half_widths).enumerate() {
         let fade = 1.0 - i as f64 / h;
         e.cubes.push(CubePrimitive {
             pose: pose(m.x, m.y, 0.01 * (i + 1) as f64, 0.0),
@@ -401,12 +407,12 @@ pub(crate) fn prediction_entity(
             color: Some(rgba(1.0, 0.5, 0.05, 0.08 + 0.22 * fade)),
         });
     }
-    let centres = std::iter::once(now)
-        .chain(p.mean())
+    let line_points = std::iter::once(now)
+        .chain(centres)
         .map(|m| p3(m.x, m.y, SLAB))
         .collect();
     e.lines.push(line(
-        centres,
+        line_points,
         rgba(1.0, 0.5, 0.05, 1.0),
         0.1,
         LineType::LineStrip,

@@ -12,6 +12,7 @@
 //! See [`TOPICS`].
 
 mod channels;
+mod crowd_episode;
 mod error;
 mod from_record;
 #[cfg(feature = "live")]
@@ -22,6 +23,7 @@ pub mod stats;
 mod topics;
 mod writer;
 
+pub use crowd_episode::{episode_messages, write_episode_file};
 pub use error::LogError;
 pub use from_record::{
     LogMessage, ROBOT_FRAME, WORLD_FRAME, run_messages, step_messages, step_nanos,

@@ -13,7 +13,7 @@ use std::{
 use foxglove::{Context, FoxgloveError, McapCompression, McapWriteOptions, McapWriter};
 use leapo_core::robot::RobotShape;
 
-use super::{LogError, TOPICS, channels::Channels, from_record::run_messages};
+use super::{LogError, LogMessage, TOPICS, channels::Channels, from_record::run_messages};
 use crate::closed_loop::RunRecord;
 
 /// Target uncompressed chunk size \[bytes\].
@@ -51,6 +51,21 @@ pub fn write_run<W: Write + Seek + Send + 'static>(
     shape: &RobotShape,
 ) -> Result<(W, u64), LogError> {
     let messages = run_messages(record, shape);
+    let w = write_messages(w, &messages, "leapo.run", run_metadata(record))?;
+    Ok((w, messages.len() as u64))
+}
+
+/// Writes `messages` and one metadata record `name` to `w` as an MCAP log, and returns the
+/// stream (flushed).
+///
+/// # Errors
+/// [`LogError::Mcap`] when the MCAP writer fails, including its `finish`.
+pub(crate) fn write_messages<W: Write + Seek + Send + 'static>(
+    w: W,
+    messages: &[LogMessage],
+    name: &str,
+    metadata: BTreeMap<String, String>,
+) -> Result<W, LogError> {
     let options = McapWriteOptions::new()
         .compression(Some(McapCompression::Zstd))
         // zstd level 1 on the calling thread: a log is small, and worker threads or higher
@@ -68,14 +83,13 @@ pub fn write_run<W: Write + Seek + Send + 'static>(
         .create(w)
         .map_err(sdk_err("header"))?;
     let channels = Channels::new(&context)?;
-    for message in &messages {
+    for message in messages {
         channels.log(message)?;
     }
     writer
-        .write_metadata("leapo.run", run_metadata(record))
+        .write_metadata(name, metadata)
         .map_err(sdk_err("metadata"))?;
-    let w = writer.close().map_err(sdk_err("finish"))?;
-    Ok((w, messages.len() as u64))
+    writer.close().map_err(sdk_err("finish"))
 }
 
 fn run_metadata(record: &RunRecord) -> BTreeMap<String, String> {
@@ -103,6 +117,17 @@ pub fn write_run_file(
     record: &RunRecord,
     shape: &RobotShape,
 ) -> Result<LogSummary, LogError> {
+    write_file(path, |file| write_run(file, record, shape))
+}
+
+/// Creates the file `path` (and its folder), has `write` write a log to it, and flushes it.
+///
+/// # Errors
+/// [`LogError::Io`] when the folder or file cannot be created or written, or `write`'s error.
+pub(crate) fn write_file(
+    path: &Path,
+    write: impl FnOnce(BufWriter<File>) -> Result<(BufWriter<File>, u64), LogError>,
+) -> Result<LogSummary, LogError> {
     let start = Instant::now();
     let io = |e: std::io::Error| LogError::Io {
         path: path.display().to_string(),
@@ -112,7 +137,7 @@ pub fn write_run_file(
         std::fs::create_dir_all(dir).map_err(io)?;
     }
     let file = BufWriter::new(File::create(path).map_err(io)?);
-    let (file, messages) = write_run(file, record, shape)?;
+    let (file, messages) = write(file)?;
     // Flushes the buffer; a flush error is an error of the log.
     let file = file.into_inner().map_err(|e| io(e.into_error()))?;
     let bytes = file.metadata().map_err(io)?.len();

@@ -84,7 +84,12 @@ pub fn crowd_svg(
             chart
                 .draw_series(std::iter::once(Polygon::new(corners, ROBOT.mix(0.3))))
                 .map_err(draw_err(what))?;
-            let plan: Vec<(f64, f64)> = s.plan.iter().map(|p| (p.x, p.y)).collect();
+            let plan: Vec<(f64, f64)> = s
+                .plan
+                .iter()
+                .flat_map(|p| &p.states)
+                .map(|p| (p.x, p.y))
+                .collect();
             chart
                 .draw_series(std::iter::once(PathElement::new(
                     plan,

@@ -2,6 +2,7 @@
 
 mod cli;
 mod episode;
+mod episode_log;
 mod placement;
 mod recorded_oracle;
 mod recording;

@@ -9,6 +9,7 @@ use leapo_sim::{
         CrowdError, CrowdReport, CrowdScenario, Recording, place_episodes, run_episode,
         run_episodes,
     },
+    mcap_log::write_episode_file,
     plot::write_crowd_svg,
 };
 
@@ -45,6 +46,10 @@ pub struct CrowdArgs {
     /// predictor) as SVG files `<scene>_<predictor>_<episode>.svg` into DIR.
     #[arg(long, value_name = "DIR")]
     pub plots: Option<PathBuf>,
+    /// Write the same episodes as `--plots` as MCAP logs `<scene>_<predictor>_<episode>.mcap`
+    /// into DIR: the robot, every person (tracked or not), the boxes planned around, the plan.
+    #[arg(long, value_name = "DIR")]
+    pub mcap: Option<PathBuf>,
 }
 
 /// Runs the command: places the episodes, runs them for every predictor (progress on stderr)
@@ -98,7 +103,7 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
             }
         };
         let report = CrowdReport::of(&scenario.name, kind.name(), &episodes);
-        if let Some(dir) = &args.plots {
+        if args.plots.is_some() || args.mcap.is_some() {
             let mut chosen = vec![0];
             chosen.extend(&report.collision_episode_indices);
             chosen.extend(&report.unreached_episode_indices);
@@ -125,9 +130,22 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
                     },
                     m.min_clearance
                 );
-                let path = dir.join(format!("{}_{}_{e}.svg", scenario.name, kind.name()));
+                let stem = format!("{}_{}_{e}", scenario.name, kind.name());
                 let shape = scenario.robot.planner_config().shape;
-                write_crowd_svg(&path, &record, &shape, scenario.recording.radius, &title)?;
+                let radius = scenario.recording.radius;
+                if let Some(dir) = &args.plots {
+                    let path = dir.join(format!("{stem}.svg"));
+                    write_crowd_svg(&path, &record, &shape, radius, &title)?;
+                }
+                if let Some(dir) = &args.mcap {
+                    let labels = [
+                        ("scene", scenario.name.clone()),
+                        ("episode", e.to_string()),
+                        ("predictor", kind.name().to_string()),
+                    ];
+                    let path = dir.join(format!("{stem}.mcap"));
+                    write_episode_file(&path, &record, &shape, radius, labels)?;
+                }
             }
         }
         reports.push(report);
