@@ -94,3 +94,35 @@ fn crowd_plots_draw_every_chosen_episode() {
     assert!(svg.matches("<polygon").count() >= 4);
     assert!(svg.contains("<polyline"));
 }
+
+#[test]
+fn crowd_mcap_writes_a_log_per_chosen_episode_and_the_oracle_runs() {
+    let path = two_walkers("mcap.txt");
+    let dir = path.with_file_name("mcap");
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = run_cli([
+        "crowd".as_ref(),
+        "--input".as_ref(),
+        path.as_os_str(),
+        "--episodes".as_ref(),
+        "1".as_ref(),
+        "--predictor".as_ref(),
+        "cv,oracle".as_ref(),
+        "--json".as_ref(),
+        "--mcap".as_ref(),
+        dir.as_os_str(),
+    ]);
+    let text = String::from_utf8(out).unwrap();
+    assert_eq!(text.lines().count(), 2, "{text}");
+    for name in ["mcap_cv_0.mcap", "mcap_oracle_0.mcap"] {
+        let bytes = std::fs::read(dir.join(name)).unwrap();
+        let summary = mcap::Summary::read(&bytes).unwrap().expect("a summary");
+        let people = summary
+            .channels
+            .values()
+            .find(|c| c.topic == "/obstacles/truth")
+            .expect("the people's channel");
+        let stats = summary.stats.as_ref().expect("statistics");
+        assert!(stats.channel_message_counts[&people.id] > 10, "{name}");
+    }
+}

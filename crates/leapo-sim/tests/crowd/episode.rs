@@ -105,3 +105,32 @@ fn the_oracle_runs_an_episode_among_recorded_people() {
     assert!(b.half_widths.iter().all(|d| d.norm() < 1e-9));
     assert!(b.centers[7].y - b.centers[0].y > 0.8, "{:?}", b.centers);
 }
+
+#[test]
+fn a_plan_step_longer_than_the_period_looks_further_ahead_and_a_bad_one_is_named() {
+    let positions: Vec<(f64, f64)> = (0..=30).map(|k| (4.0, -5.0 + 0.5 * k as f64)).collect();
+    let path = write_recording("plan_step.txt", &track_lines(1, 0, &positions));
+    let mut scenario = CrowdScenario::around(&path);
+    scenario.plan_step = Some(0.25);
+    let recording = Recording::load(&path, 0.4, None).unwrap();
+    let config = LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0);
+    let r = run_episode(&scenario, &recording, &along_x(25.0), &config).unwrap();
+    // r_1 is 1.2 m/s x 0.25 s ahead, r_H 2 s ahead; the robot still moves every 0.1 s.
+    let first = &r.steps[0];
+    assert!(
+        (first.reference[0].x - 0.3).abs() < 1e-9,
+        "{:?}",
+        first.reference
+    );
+    assert!(
+        (first.reference[7].x - 2.4).abs() < 1e-9,
+        "{:?}",
+        first.reference
+    );
+    assert!((r.steps[1].time - 0.1).abs() < 1e-12);
+    assert!(r.metrics.reached && !r.metrics.collided, "{:?}", r.metrics);
+
+    scenario.plan_step = Some(-0.1);
+    let err = scenario.validate().unwrap_err().to_string();
+    assert!(err.contains("plan_step"), "{err}");
+}
