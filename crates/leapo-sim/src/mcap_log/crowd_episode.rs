@@ -15,10 +15,10 @@ use foxglove::messages::{
 use leapo_core::robot::RobotShape;
 
 use super::{
-    LogError, LogMessage, LogSummary, Payload,
+    LogError, LogMessage, LogSummary,
     from_record::{
-        OBSTACLE_TRACKED, OBSTACLE_UNTRACKED, SLAB, entity, p3, plan_scene, plan_stats, pose,
-        prediction_entity, reference, robot_messages, timestamp, v3,
+        OBSTACLE_TRACKED, OBSTACLE_UNTRACKED, PeriodScene, SLAB, entity, p3, period_messages,
+        plan_stats, pose, prediction_entity, timestamp, v3,
     },
     stats::{InputStats, PlannerStats, finite},
     writer::{write_file, write_messages},
@@ -41,41 +41,13 @@ pub fn episode_messages(
     for (k, step) in record.steps.iter().enumerate() {
         let log_time = (step.time * 1e9).round().max(0.0) as u64;
         let stamp = timestamp(log_time);
-        let mut push = |topic: &'static str, payload: Payload| {
-            out.push(LogMessage {
-                topic,
-                log_time,
-                payload,
-            })
-        };
-        for (topic, payload) in robot_messages(stamp, &step.state, shape) {
-            push(topic, payload);
-        }
         let now = step
             .reference
             .first()
             .copied()
             .unwrap_or(step.state.position());
-        push(
-            "/reference",
-            Payload::SceneUpdate(reference(stamp, &line, &now)),
-        );
-        push(
-            "/obstacles/truth",
-            Payload::SceneUpdate(people(stamp, step, radius)),
-        );
-        let Some(plan) = &step.plan else { continue };
-        push(
-            "/robot/plan",
-            Payload::SceneUpdate(plan_scene(stamp, &step.state, plan)),
-        );
-        push(
-            "/obstacles/prediction",
-            Payload::SceneUpdate(boxes(stamp, step)),
-        );
-        push(
-            "/planner/stats",
-            Payload::PlannerStats(PlannerStats {
+        let planned = step.plan.as_ref().map(|plan| {
+            let stats = PlannerStats {
                 recovery: step.recovery,
                 true_clearance: finite(step.clearance),
                 planned_obstacles: step.boxes.len() as u32,
@@ -84,7 +56,20 @@ pub fn episode_messages(
                     accel: step.input.accel,
                 },
                 ..plan_stats(stamp, k as u32, plan, &step.state, &now)
-            }),
+            };
+            (plan, boxes(stamp, step), stats)
+        });
+        period_messages(
+            PeriodScene {
+                log_time,
+                state: &step.state,
+                shape,
+                reference_path: &line,
+                reference_now: now,
+                truth: people(stamp, step, radius),
+                planned,
+            },
+            &mut out,
         );
     }
     out

@@ -138,40 +138,15 @@ pub fn step_messages(
     let reference_path: Vec<Point3> = reference_path.iter().map(|r| p3(r.x, r.y, 0.0)).collect();
     let log_time = step_nanos(step);
     let stamp = timestamp(log_time);
-    let mut push = |topic: &'static str, payload: Payload| {
-        out.push(LogMessage {
-            topic,
-            log_time,
-            payload,
-        })
-    };
     let s = &step.state;
-    for (topic, payload) in robot_messages(stamp, s, shape) {
-        push(topic, payload);
-    }
-    push(
-        "/reference",
-        Payload::SceneUpdate(reference(stamp, &reference_path, &step.reference)),
-    );
-    push("/obstacles/truth", Payload::SceneUpdate(truth(stamp, step)));
-    let Some(plan) = &step.plan else { return };
-    push(
-        "/robot/plan",
-        Payload::SceneUpdate(plan_scene(stamp, &step.state, plan)),
-    );
-    push(
-        "/obstacles/prediction",
-        Payload::SceneUpdate(predictions(stamp, step)),
-    );
-    let true_clearance = step
-        .obstacles
-        .iter()
-        .map(|o| o.clearance)
-        .fold(f64::INFINITY, f64::min);
-    let input = step.input.unwrap_or_default();
-    push(
-        "/planner/stats",
-        Payload::PlannerStats(PlannerStats {
+    let planned = step.plan.as_ref().map(|plan| {
+        let true_clearance = step
+            .obstacles
+            .iter()
+            .map(|o| o.clearance)
+            .fold(f64::INFINITY, f64::min);
+        let input = step.input.unwrap_or_default();
+        let stats = PlannerStats {
             recovery: step.recovery,
             true_clearance: finite(true_clearance),
             planned_obstacles: step.planned_obstacles.len() as u32,
@@ -180,11 +155,29 @@ pub fn step_messages(
                 accel: input.accel,
             },
             ..plan_stats(stamp, step.step as u32, plan, s, &step.reference)
-        }),
+        };
+        (plan, predictions(stamp, step), stats)
+    });
+    let has_plan = planned.is_some();
+    period_messages(
+        PeriodScene {
+            log_time,
+            state: s,
+            shape,
+            reference_path: &reference_path,
+            reference_now: step.reference,
+            truth: truth(stamp, step),
+            planned,
+        },
+        out,
     );
-    push(
-        "/predictor/stats",
-        Payload::PredictorStats(PredictorStats {
+    if !has_plan {
+        return;
+    }
+    out.push(LogMessage {
+        topic: "/predictor/stats",
+        log_time,
+        payload: Payload::PredictorStats(PredictorStats {
             timestamp: stamp,
             step: step.step as u32,
             predictor: predictor.into(),
@@ -199,7 +192,56 @@ pub fn step_messages(
                 })
                 .collect(),
         }),
+    });
+}
+
+/// What one period shows, in a run or a crowd episode.
+pub(crate) struct PeriodScene<'a> {
+    /// Log time \[ns\].
+    pub log_time: u64,
+    /// The robot's state.
+    pub state: &'a RobotState,
+    /// The robot rectangle.
+    pub shape: &'a RobotShape,
+    /// The reference line.
+    pub reference_path: &'a [Point3],
+    /// The reference point now.
+    pub reference_now: Vector2<f64>,
+    /// The obstacles' (people's) true positions.
+    pub truth: SceneUpdate,
+    /// When a plan was made: the plan, the boxes planned around and the planner's statistics.
+    pub planned: Option<(&'a Plan, SceneUpdate, PlannerStats)>,
+}
+
+/// The period's messages, appended to `out` in [`super::TOPICS`] order (but
+/// `/predictor/stats`, which only a run has).
+pub(crate) fn period_messages(scene: PeriodScene<'_>, out: &mut Vec<LogMessage>) {
+    let log_time = scene.log_time;
+    let stamp = timestamp(log_time);
+    let mut push = |topic: &'static str, payload: Payload| {
+        out.push(LogMessage {
+            topic,
+            log_time,
+            payload,
+        })
+    };
+    for (topic, payload) in robot_messages(stamp, scene.state, scene.shape) {
+        push(topic, payload);
+    }
+    push(
+        "/reference",
+        Payload::SceneUpdate(reference(stamp, scene.reference_path, &scene.reference_now)),
     );
+    push("/obstacles/truth", Payload::SceneUpdate(scene.truth));
+    let Some((plan, boxes, stats)) = scene.planned else {
+        return;
+    };
+    push(
+        "/robot/plan",
+        Payload::SceneUpdate(plan_scene(stamp, scene.state, plan)),
+    );
+    push("/obstacles/prediction", Payload::SceneUpdate(boxes));
+    push("/planner/stats", Payload::PlannerStats(stats));
 }
 
 /// The robot's messages: `/tf`, `/robot/pose` and `/robot/footprint`.
