@@ -2,7 +2,9 @@
 
 mod cli;
 mod episode;
+mod episode_log;
 mod placement;
+mod recorded_oracle;
 mod recording;
 
 use std::path::PathBuf;
