@@ -21,7 +21,7 @@ use super::{
         plan_stats, pose, prediction_entity, timestamp, v3,
     },
     stats::{InputStats, PlannerStats, finite},
-    writer::{write_file, write_messages},
+    writer::{metrics_json, write_file, write_messages},
 };
 use crate::crowd::{EpisodeRecord, EpisodeStep};
 
@@ -155,10 +155,7 @@ pub fn write_episode_file(
         .into_iter()
         .map(|(k, v)| (k.to_string(), v))
         .collect();
-    metadata.insert(
-        "metrics".into(),
-        serde_json::to_string(&record.metrics).expect("metrics serialise"),
-    );
+    metadata.insert("metrics".into(), metrics_json(&record.metrics)?);
     write_file(path, |file| {
         let file = write_messages(file, &messages, "leapo.crowd_episode", metadata)?;
         Ok((file, messages.len() as u64))

@@ -51,7 +51,7 @@ pub fn write_run<W: Write + Seek + Send + 'static>(
     shape: &RobotShape,
 ) -> Result<(W, u64), LogError> {
     let messages = run_messages(record, shape);
-    let w = write_messages(w, &messages, "leapo.run", run_metadata(record))?;
+    let w = write_messages(w, &messages, "leapo.run", run_metadata(record)?)?;
     Ok((w, messages.len() as u64))
 }
 
@@ -92,19 +92,24 @@ pub(crate) fn write_messages<W: Write + Seek + Send + 'static>(
     writer.close().map_err(sdk_err("finish"))
 }
 
-fn run_metadata(record: &RunRecord) -> BTreeMap<String, String> {
-    BTreeMap::from([
+fn run_metadata(record: &RunRecord) -> Result<BTreeMap<String, String>, LogError> {
+    Ok(BTreeMap::from([
         ("scenario".into(), record.scenario.clone()),
         ("seed".into(), record.seed.to_string()),
         ("predictor".into(), record.predictor.clone()),
         ("planner".into(), record.planner.clone()),
         ("horizon".into(), record.horizon.to_string()),
         ("dt".into(), record.dt.to_string()),
-        (
-            "metrics".into(),
-            serde_json::to_string(&record.metrics).expect("metrics serialise"),
-        ),
-    ])
+        ("metrics".into(), metrics_json(&record.metrics)?),
+    ]))
+}
+
+/// A log's measures as the JSON of its `metrics` metadata entry.
+pub(super) fn metrics_json(metrics: &impl serde::Serialize) -> Result<String, LogError> {
+    serde_json::to_string(metrics).map_err(|e| LogError::Mcap {
+        stage: "metadata",
+        reason: e.to_string(),
+    })
 }
 
 /// Writes `record` as an MCAP log to the file `path`, creating its folder.
