@@ -81,7 +81,9 @@ impl DynamicsAverage {
 
     /// Scores the members' kept predictions against the position observed at `time`.
     pub(crate) fn realize(&mut self, time: f64, position: Vector2<f64>) {
-        self.average.realize(time, position);
+        if self.members.len() > 1 {
+            self.average.realize(time, position);
+        }
     }
 
     /// The mixture of the members' predictions of the next `steps` latent velocities after
@@ -96,6 +98,14 @@ impl DynamicsAverage {
         velocity: &mut Vec<Vector2<f64>>,
         covariance: &mut [Vec<f64>; 2],
     ) {
+        // One member is its own prediction: nothing to score or mix.
+        if let [member] = self.members.as_mut_slice()
+            && member.fitted
+        {
+            member.dynamics.rollout_into(steps, velocity);
+            member.dynamics.future_covariance_into(steps, covariance);
+            return;
+        }
         for (m, member) in self.members.iter_mut().enumerate() {
             if !member.fitted {
                 continue;
