@@ -114,20 +114,22 @@ fn boxes(stamp: Timestamp, step: &EpisodeStep) -> SceneUpdate {
     let entities = step
         .boxes
         .iter()
-        .map(|(id, o)| {
+        .filter_map(|(id, o)| {
+            // Drawn from the person's present position (the first box's centre without it).
             let now = step
                 .people
                 .iter()
                 .find(|p| p.0 as u64 == *id)
-                .map_or(o.centers[0], |p| p.1);
-            prediction_entity(
+                .map(|p| p.1)
+                .or_else(|| o.centers.first().copied())?;
+            Some(prediction_entity(
                 stamp,
                 format!("prediction_{id}"),
                 &now,
                 &o.centers,
                 &o.half_widths,
                 o.radius,
-            )
+            ))
         })
         .collect();
     SceneUpdate {
