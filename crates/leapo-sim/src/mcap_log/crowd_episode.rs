@@ -9,16 +9,14 @@
 use std::{collections::BTreeMap, path::Path};
 
 use foxglove::messages::{
-    CylinderPrimitive, SceneEntityDeletion, SceneUpdate, Timestamp,
-    scene_entity_deletion::Type as DeletionType,
+    SceneEntityDeletion, SceneUpdate, Timestamp, scene_entity_deletion::Type as DeletionType,
 };
 use leapo_core::robot::RobotShape;
 
 use super::{
     LogError, LogMessage, LogSummary,
     from_record::{
-        OBSTACLE_TRACKED, OBSTACLE_UNTRACKED, PeriodScene, SLAB, entity, p3, period_messages,
-        plan_stats, pose, prediction_entity, timestamp, v3,
+        PeriodScene, disc_entity, p3, period_messages, plan_stats, prediction_entity, timestamp,
     },
     stats::{InputStats, PlannerStats, finite},
     writer::{metrics_json, write_file, write_messages},
@@ -88,21 +86,7 @@ fn people(stamp: Timestamp, step: &EpisodeStep, radius: f64) -> SceneUpdate {
     let entities = step
         .people
         .iter()
-        .map(|&(j, p, tracked)| {
-            let mut e = entity(stamp, format!("person_{j}"));
-            e.cylinders.push(CylinderPrimitive {
-                pose: pose(p.x, p.y, 0.5 * SLAB, 0.0),
-                size: v3(2.0 * radius, 2.0 * radius, SLAB),
-                bottom_scale: 1.0,
-                top_scale: 1.0,
-                color: Some(if tracked {
-                    OBSTACLE_TRACKED
-                } else {
-                    OBSTACLE_UNTRACKED
-                }),
-            });
-            e
-        })
+        .map(|&(j, p, tracked)| disc_entity(stamp, format!("person_{j}"), &p, radius, tracked))
         .collect();
     SceneUpdate {
         deletions: delete_all(stamp),

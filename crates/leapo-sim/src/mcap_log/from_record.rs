@@ -30,19 +30,19 @@ pub const ROBOT_FRAME: &str = "robot";
 
 const ROBOT_COLOR: Color = rgba(0.12, 0.47, 0.71, 0.85);
 const REFERENCE_COLOR: Color = rgba(0.5, 0.5, 0.5, 1.0);
-pub(crate) const OBSTACLE_TRACKED: Color = rgba(0.84, 0.15, 0.16, 0.85);
-pub(crate) const OBSTACLE_UNTRACKED: Color = rgba(0.6, 0.6, 0.6, 0.6);
+const OBSTACLE_TRACKED: Color = rgba(0.84, 0.15, 0.16, 0.85);
+const OBSTACLE_UNTRACKED: Color = rgba(0.6, 0.6, 0.6, 0.6);
 const PLAN_OK: Color = rgba(0.17, 0.63, 0.17, 1.0);
 const PLAN_NOT_OK: Color = rgba(1.0, 0.5, 0.05, 1.0);
 const PLAN_FALLBACK: Color = rgba(0.84, 0.15, 0.16, 1.0);
 /// Height of the flat cubes and cylinders \[m\].
-pub(crate) const SLAB: f64 = 0.2;
+const SLAB: f64 = 0.2;
 
 const fn rgba(r: f64, g: f64, b: f64, a: f64) -> Color {
     Color { r, g, b, a }
 }
 
-pub(crate) fn v3(x: f64, y: f64, z: f64) -> Option<Vector3> {
+fn v3(x: f64, y: f64, z: f64) -> Option<Vector3> {
     Some(Vector3 { x, y, z })
 }
 
@@ -62,14 +62,14 @@ fn yaw(yaw: f64) -> Option<Quaternion> {
 }
 
 /// A planar pose: (x, y, z) and a heading \[rad\].
-pub(crate) fn pose(x: f64, y: f64, z: f64, heading: f64) -> Option<Pose> {
+fn pose(x: f64, y: f64, z: f64, heading: f64) -> Option<Pose> {
     Some(Pose {
         position: v3(x, y, z),
         orientation: yaw(heading),
     })
 }
 
-pub(crate) fn entity(stamp: Timestamp, id: impl Into<String>) -> SceneEntity {
+fn entity(stamp: Timestamp, id: impl Into<String>) -> SceneEntity {
     SceneEntity {
         timestamp: Some(stamp),
         frame_id: WORLD_FRAME.into(),
@@ -360,22 +360,40 @@ fn truth(stamp: Timestamp, step: &StepRecord) -> SceneUpdate {
         .iter()
         .enumerate()
         .map(|(j, o)| {
-            let mut e = entity(stamp, format!("obstacle_{j}"));
-            e.cylinders.push(CylinderPrimitive {
-                pose: pose(o.truth.x, o.truth.y, 0.5 * SLAB, 0.0),
-                size: v3(2.0 * o.radius, 2.0 * o.radius, SLAB),
-                bottom_scale: 1.0,
-                top_scale: 1.0,
-                color: Some(if o.tracked {
-                    OBSTACLE_TRACKED
-                } else {
-                    OBSTACLE_UNTRACKED
-                }),
-            });
-            e
+            disc_entity(
+                stamp,
+                format!("obstacle_{j}"),
+                &o.truth,
+                o.radius,
+                o.tracked,
+            )
         })
         .collect();
     scene(entities)
+}
+
+/// Entity `id` of an obstacle's (or a person's) true disc at `centre`, red when tracked,
+/// grey when not.
+pub(crate) fn disc_entity(
+    stamp: Timestamp,
+    id: String,
+    centre: &Vector2<f64>,
+    radius: f64,
+    tracked: bool,
+) -> SceneEntity {
+    let mut e = entity(stamp, id);
+    e.cylinders.push(CylinderPrimitive {
+        pose: pose(centre.x, centre.y, 0.5 * SLAB, 0.0),
+        size: v3(2.0 * radius, 2.0 * radius, SLAB),
+        bottom_scale: 1.0,
+        top_scale: 1.0,
+        color: Some(if tracked {
+            OBSTACLE_TRACKED
+        } else {
+            OBSTACLE_UNTRACKED
+        }),
+    });
+    e
 }
 
 /// The plan from `state` as a line, coloured by its kind (the optimiser's and safe, the
