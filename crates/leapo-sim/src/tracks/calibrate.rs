@@ -20,7 +20,7 @@ use leapo_core::chance::box_quantile;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    NLL_MIN_VARIANCE, WindowRecord,
+    NLL_MIN_VARIANCE, TracksError, WindowRecord,
     order::{SceneEvent, SceneOrder},
 };
 
@@ -79,20 +79,24 @@ fn score(r: &WindowRecord, i: usize) -> f64 {
 /// Calibrates the windows of one scene in place. `tracks` holds the windows of each track;
 /// `frame_step` is the scene's frame step, so that step i of a prediction made at frame f is
 /// realised at frame f + i · `frame_step`.
+///
+/// # Errors
+/// [`TracksError::MismatchedWindows`] for windows of different step counts; `tracks` is
+/// unchanged then.
 pub fn calibrate_scene(
     tracks: &mut [Vec<WindowRecord>],
     frame_step: f64,
     confidence: f64,
     calibration: SceneCalibration,
-) {
+) -> Result<(), TracksError> {
     let SceneCalibration::Conformal { window, min_scores } = calibration else {
-        return;
+        return Ok(());
     };
     let z = box_quantile(confidence);
     // Scores use the model's variance, which calibration leaves untouched until the window
     // itself is calibrated below (a window is calibrated when it is made, before any of its
     // steps is realised).
-    let order = SceneOrder::new(tracks, frame_step);
+    let order = SceneOrder::new(tracks, frame_step)?;
     let h = order.horizon();
     let model_scores: Vec<Vec<Vec<f64>>> = tracks
         .iter()
@@ -138,4 +142,5 @@ pub fn calibrate_scene(
             }
         }
     }
+    Ok(())
 }

@@ -16,7 +16,7 @@ use leapo_core::chance::box_quantile;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    WindowRecord,
+    TracksError, WindowRecord,
     evaluate::box_holds,
     leader::{StepLeader, grid},
     order::SceneOrder,
@@ -63,34 +63,24 @@ impl SceneCombination {
 /// errors, displacements, variances and box membership at `confidence`. Returns the weights
 /// w_1..w_H in force at the scene's last prediction (empty without windows).
 ///
-/// # Panics
-/// If `cv` does not hold the same windows as `records` (same tracks, same ends): both come from
-/// [`super::evaluate_track`] over the same tracks, so this is a bug, not bad input.
+/// # Errors
+/// [`TracksError::MismatchedWindows`] if `cv` does not hold the same windows as `records`
+/// (same tracks, same ends, same horizon); `records` is unchanged then.
 pub fn combine_scene(
     records: &mut [Vec<WindowRecord>],
     cv: &[Vec<WindowRecord>],
     frame_step: f64,
     confidence: f64,
     combination: SceneCombination,
-) -> Vec<f64> {
+) -> Result<Vec<f64>, TracksError> {
     let SceneCombination::WithCv { min_realised } = combination else {
-        return Vec::new();
+        return Ok(Vec::new());
     };
-    assert_eq!(
-        records.len(),
-        cv.len(),
-        "records and cv hold different tracks"
-    );
-    for (r, c) in records.iter().zip(cv) {
-        assert!(
-            r.len() == c.len() && r.iter().zip(c).all(|(a, b)| a.end == b.end),
-            "records and cv hold different windows"
-        );
-    }
-    let order = SceneOrder::new(records, frame_step);
+    check_same_windows(records, cv)?;
+    let order = SceneOrder::new(records, frame_step)?;
     let h = order.horizon();
     if h == 0 {
-        return Vec::new();
+        return Ok(Vec::new());
     }
     // The original errors: a window's realisations feed the leader with the two predictors' own
     // errors, whatever weight it was itself combined with.
@@ -113,5 +103,42 @@ pub fn combine_scene(
             r.inside[i] = box_holds(e, v, z);
         },
     );
-    (0..h).map(|i| leader.choice(i).unwrap_or(0.5)).collect()
+    Ok((0..h).map(|i| leader.choice(i).unwrap_or(0.5)).collect())
+}
+
+/// Whether `records` and `cv` hold the same windows (same tracks, same ends) with as many steps;
+/// each set's own consistency is [`SceneOrder::new`]'s check.
+fn check_same_windows(
+    records: &[Vec<WindowRecord>],
+    cv: &[Vec<WindowRecord>],
+) -> Result<(), TracksError> {
+    let mismatch = |reason: String| Err(TracksError::MismatchedWindows { reason });
+    if records.len() != cv.len() {
+        return mismatch(format!(
+            "{} tracks against constant velocity's {}",
+            records.len(),
+            cv.len()
+        ));
+    }
+    for (t, (r, c)) in records.iter().zip(cv).enumerate() {
+        if r.len() != c.len() {
+            return mismatch(format!(
+                "track {t}: {} windows against constant velocity's {}",
+                r.len(),
+                c.len()
+            ));
+        }
+        for (k, (a, b)) in r.iter().zip(c).enumerate() {
+            if a.end != b.end || a.errors.len() != b.errors.len() {
+                return mismatch(format!(
+                    "track {t}, window {k}: ends at {} with {} steps against {} with {}",
+                    a.end,
+                    a.errors.len(),
+                    b.end,
+                    b.errors.len()
+                ));
+            }
+        }
+    }
+    SceneOrder::new(cv, 1.0).map(|_| ())
 }

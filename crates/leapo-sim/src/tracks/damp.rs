@@ -15,7 +15,7 @@ use leapo_core::chance::box_quantile;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    WindowRecord,
+    TracksError, WindowRecord,
     evaluate::box_holds,
     leader::{StepLeader, grid},
     order::SceneOrder,
@@ -59,19 +59,23 @@ impl SceneDamping {
 /// Damps the displacements of one scene's windows (`records`, per track) in place: errors,
 /// displacements and box membership at `confidence`. Returns the factors α_1..α_H in force at
 /// the scene's last prediction (empty without windows or without damping).
+///
+/// # Errors
+/// [`TracksError::MismatchedWindows`] for windows of different step counts; `records` is
+/// unchanged then.
 pub fn damp_scene(
     records: &mut [Vec<WindowRecord>],
     frame_step: f64,
     confidence: f64,
     damping: SceneDamping,
-) -> Vec<f64> {
+) -> Result<Vec<f64>, TracksError> {
     let SceneDamping::Fitted { min_realised } = damping else {
-        return Vec::new();
+        return Ok(Vec::new());
     };
-    let order = SceneOrder::new(records, frame_step);
+    let order = SceneOrder::new(records, frame_step)?;
     let h = order.horizon();
     if h == 0 {
-        return Vec::new();
+        return Ok(Vec::new());
     }
     // Undamped errors and displacements: what the leader learns from.
     let own = records.to_vec();
@@ -94,5 +98,5 @@ pub fn damp_scene(
             r.inside[i] = box_holds(e, r.variance[i], z);
         },
     );
-    (0..h).map(|i| leader.choice(i).unwrap_or(1.0)).collect()
+    Ok((0..h).map(|i| leader.choice(i).unwrap_or(1.0)).collect())
 }

@@ -72,6 +72,13 @@ pub enum TracksError {
         /// Why.
         reason: String,
     },
+    /// Two sets of a scene's windows that must match (the predictor's and constant velocity's,
+    /// to be combined) do not.
+    #[error("scene combination: {reason}")]
+    MismatchedWindows {
+        /// How they differ.
+        reason: String,
+    },
     /// The predictor settings are invalid.
     #[error("predictor settings: {0}")]
     Settings(PredictorError),

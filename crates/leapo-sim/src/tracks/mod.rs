@@ -139,15 +139,15 @@ pub fn predict_files(
                 step,
                 config.confidence,
                 config.scene_combination,
-            );
+            )?;
             f.damping_factors = damp_scene(
                 &mut f.records,
                 step,
                 config.confidence,
                 config.scene_damping,
-            );
+            )?;
             for records in [&mut f.records, &mut f.cv_records] {
-                calibrate_scene(records, step, config.confidence, config.scene_calibration);
+                calibrate_scene(records, step, config.confidence, config.scene_calibration)?;
             }
         }
     }

@@ -2,7 +2,7 @@
 //! learners ([`super::combine_scene`], [`super::damp_scene`], [`super::calibrate_scene`]) walk
 //! through, so that each stays causal.
 
-use super::WindowRecord;
+use super::{TracksError, WindowRecord};
 
 /// A scene's windows in prediction order (frame, then track, then position: deterministic), and
 /// every step's realisation in frame order: step i (from 0) of a prediction made at frame f is
@@ -16,7 +16,29 @@ pub(super) struct SceneOrder {
 }
 
 impl SceneOrder {
-    pub(super) fn new(tracks: &[Vec<WindowRecord>], frame_step: f64) -> Self {
+    /// # Errors
+    /// [`TracksError::MismatchedWindows`] unless every window has the same number of steps in
+    /// each of its fields: the learners index them all by step.
+    pub(super) fn new(tracks: &[Vec<WindowRecord>], frame_step: f64) -> Result<Self, TracksError> {
+        let horizon = tracks.iter().flatten().next().map_or(0, |r| r.errors.len());
+        for (t, windows) in tracks.iter().enumerate() {
+            for (k, r) in windows.iter().enumerate() {
+                let steps = [
+                    r.errors.len(),
+                    r.displacement.len(),
+                    r.variance.len(),
+                    r.inside.len(),
+                ];
+                if steps.iter().any(|&n| n != horizon) {
+                    return Err(TracksError::MismatchedWindows {
+                        reason: format!(
+                            "track {t}, window {k}: {steps:?} steps (errors, displacement, \
+                             variance, inside) where the scene's first window has {horizon}"
+                        ),
+                    });
+                }
+            }
+        }
         let mut predictions: Vec<(f64, usize, usize)> = tracks
             .iter()
             .enumerate()
@@ -34,14 +56,11 @@ impl SceneOrder {
             a.0.total_cmp(&b.0)
                 .then((a.1, a.2, a.3).cmp(&(b.1, b.2, b.3)))
         });
-        let horizon = predictions
-            .first()
-            .map_or(0, |&(_, t, k)| tracks[t][k].errors.len());
-        Self {
+        Ok(Self {
             predictions,
             realisations,
             horizon,
-        }
+        })
     }
 
     /// Steps per prediction (0 for a scene without windows).

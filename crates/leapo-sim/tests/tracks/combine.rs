@@ -1,6 +1,8 @@
 use leapo_sim::{
     PredictorKind,
-    tracks::{SceneCombination, TracksConfig, WindowRecord, combine_scene, eval_tracks},
+    tracks::{
+        SceneCombination, TracksConfig, TracksError, WindowRecord, combine_scene, eval_tracks,
+    },
 };
 use nalgebra::Vector2;
 
@@ -21,7 +23,8 @@ fn the_weight_moves_to_the_predictor_that_is_right() {
         STEP,
         0.95,
         SceneCombination::WithCv { min_realised: 5 },
-    );
+    )
+    .unwrap();
     assert_eq!(w, vec![0.0; H]);
     // The first window has nothing realised: an even mixture, error ½.
     assert_eq!(p[0][0].errors[0], Vector2::new(0.5, 0.0));
@@ -37,7 +40,8 @@ fn the_weight_moves_to_the_predictor_that_is_right() {
         STEP,
         0.95,
         SceneCombination::WithCv { min_realised: 5 },
-    );
+    )
+    .unwrap();
     assert_eq!(w, vec![1.0; H]);
     assert_eq!(p_right[0][39].errors, vec![Vector2::zeros(); H]);
 }
@@ -52,7 +56,8 @@ fn a_window_uses_only_steps_realised_by_its_frame() {
         STEP,
         0.95,
         SceneCombination::WithCv { min_realised: 1 },
-    );
+    )
+    .unwrap();
     let ex = |k: usize| -> Vec<f64> { p[0][k].errors.iter().map(|e| e.x).collect() };
     // Frame 0: nothing realised. Frame 10: step 1 of window 0. Frame 20: steps 1-2.
     assert_eq!(ex(0), vec![0.5, 0.5, 0.5]);
@@ -75,7 +80,33 @@ fn without_a_combination_nothing_changes() {
     let cv = windows(10, Vector2::zeros(), 0.01);
     let mut p = windows(10, Vector2::new(1.0, 0.0), 0.01);
     let before = p.clone();
-    assert!(combine_scene(&mut p, &cv, STEP, 0.95, SceneCombination::None).is_empty());
+    assert!(
+        combine_scene(&mut p, &cv, STEP, 0.95, SceneCombination::None)
+            .unwrap()
+            .is_empty()
+    );
+    assert_eq!(p, before);
+}
+
+#[test]
+fn windows_that_do_not_match_are_an_error_and_change_nothing() {
+    let with_cv = SceneCombination::WithCv { min_realised: 1 };
+    let cv = windows(10, Vector2::zeros(), 0.01);
+    let mut p = windows(9, Vector2::new(1.0, 0.0), 0.01);
+    let before = p.clone();
+    let err = combine_scene(&mut p, &cv, STEP, 0.95, with_cv).unwrap_err();
+    assert!(
+        matches!(err, TracksError::MismatchedWindows { .. }),
+        "{err}"
+    );
+    assert!(err.to_string().contains("9 windows"), "{err}");
+    assert_eq!(p, before);
+    // A window with a step missing from one of its fields.
+    let mut p = windows(10, Vector2::new(1.0, 0.0), 0.01);
+    p[0][3].inside.pop();
+    let before = p.clone();
+    let err = combine_scene(&mut p, &cv, STEP, 0.95, with_cv).unwrap_err();
+    assert!(err.to_string().contains("window 3"), "{err}");
     assert_eq!(p, before);
 }
 

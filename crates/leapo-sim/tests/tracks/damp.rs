@@ -12,7 +12,7 @@ fn the_factor_moves_to_the_share_of_the_displacement_that_is_realised() {
     // so the error is −0.2 of it.
     let d = Vector2::new(1.0, 0.5);
     let mut p = windows(40, d * -0.2, d, 0.04);
-    let a = damp_scene(&mut p, STEP, 0.95, SceneDamping::Fitted { min_realised: 5 });
+    let a = damp_scene(&mut p, STEP, 0.95, SceneDamping::Fitted { min_realised: 5 }).unwrap();
     assert_eq!(a.len(), H);
     assert!(a.iter().all(|a| (a - 0.8).abs() < 1e-9), "{a:?}");
     // Undamped before any step is realised; exact once it is learnt; the variance is kept.
@@ -24,7 +24,7 @@ fn the_factor_moves_to_the_share_of_the_displacement_that_is_realised() {
 
     // A prediction that is right keeps its length.
     let mut right = windows(40, Vector2::zeros(), d, 0.04);
-    let a = damp_scene(&mut right, STEP, 0.95, SceneDamping::FITTED);
+    let a = damp_scene(&mut right, STEP, 0.95, SceneDamping::FITTED).unwrap();
     assert_eq!(a, vec![1.0; H]);
     assert_eq!(right, windows(40, Vector2::zeros(), d, 0.04));
 }
@@ -34,7 +34,7 @@ fn a_window_is_damped_only_by_steps_realised_by_its_frame() {
     // Truth at 0.6 of a displacement (2, 0): error (−0.8, 0); box half-width 2.236 · 0.1.
     let d = Vector2::new(2.0, 0.0);
     let mut p = windows(3, d * -0.4, d, 0.01);
-    damp_scene(&mut p, STEP, 0.95, SceneDamping::Fitted { min_realised: 1 });
+    damp_scene(&mut p, STEP, 0.95, SceneDamping::Fitted { min_realised: 1 }).unwrap();
     let ex = |k: usize| -> Vec<f64> { p[0][k].errors.iter().map(|e| e.x).collect() };
     // Frame 0: nothing realised. Frame 10: step 1 of window 0. Frame 20: steps 1-2.
     let (undamped, damped) = (-0.8, 0.0);
@@ -61,7 +61,22 @@ fn without_damping_nothing_changes() {
     let d = Vector2::new(1.0, 0.0);
     let mut p = windows(10, d * -0.5, d, 0.01);
     let before = p.clone();
-    assert!(damp_scene(&mut p, STEP, 0.95, SceneDamping::None).is_empty());
+    assert!(
+        damp_scene(&mut p, STEP, 0.95, SceneDamping::None)
+            .unwrap()
+            .is_empty()
+    );
+    assert_eq!(p, before);
+}
+
+#[test]
+fn windows_of_different_step_counts_are_an_error_and_change_nothing() {
+    let d = Vector2::new(1.0, 0.0);
+    let mut p = windows(10, d * -0.5, d, 0.01);
+    p[0][4].displacement.pop();
+    let before = p.clone();
+    let err = damp_scene(&mut p, STEP, 0.95, SceneDamping::FITTED).unwrap_err();
+    assert!(err.to_string().contains("track 0, window 4"), "{err}");
     assert_eq!(p, before);
 }
 
