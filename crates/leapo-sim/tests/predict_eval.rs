@@ -1,7 +1,7 @@
 use leapo_core::{chance::ConfidenceSchedule, predictor::Propagation};
 use leapo_sim::{
     PredictorConfig, PredictorKind, SimError,
-    predict_eval::{TABLE_STEPS, predict_eval},
+    predict_eval::{OBSERVATION_BAND, TABLE_STEPS, predict_eval},
     scenario::Scenario,
 };
 
@@ -49,6 +49,26 @@ fn report_has_the_table_steps_and_is_reproducible() {
         assert!(json.get(field).is_some(), "missing {field}");
     }
     assert!(json["update_us"]["median"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn update_times_are_banded_by_the_observations_held() {
+    let scenario = Scenario::builtin("circle").unwrap();
+    let r = predict_eval(&scenario, &config(PredictorKind::Cv), 2).unwrap();
+    let bands = &r.update_us_by_observations;
+    // Every update is in exactly one band, and the bands are consecutive tens in order.
+    assert_eq!(
+        bands.iter().map(|b| b.updates).sum::<usize>(),
+        r.predictions
+    );
+    assert_eq!((bands[0].first, bands[0].last), (1, OBSERVATION_BAND));
+    for pair in bands.windows(2) {
+        assert_eq!(pair[1].first, pair[0].last + 1);
+    }
+    // Circle's obstacle is observed for about 45 steps after its detection.
+    assert!((4..=7).contains(&bands.len()), "{} bands", bands.len());
+    let slowest = bands.iter().map(|b| b.update_us.max).fold(0.0, f64::max);
+    assert_eq!(slowest, r.update_us.max);
 }
 
 #[test]

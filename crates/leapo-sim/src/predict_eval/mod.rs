@@ -8,7 +8,7 @@ use std::time::Instant;
 use leapo_core::predictor::Predictor;
 use nalgebra::Vector2;
 
-pub use report::PredictEvalReport;
+pub use report::{OBSERVATION_BAND, PredictEvalReport, UpdateBand};
 
 use crate::{
     PredictorConfig, SimError,
@@ -29,6 +29,8 @@ struct Scores {
     half_width_sum_by_step: Vec<f64>,
     predictions: usize,
     update_us: Vec<f64>,
+    /// Observations the predictor held after each update, beside `update_us`.
+    update_observations: Vec<usize>,
 }
 
 /// Runs `seeds` seeds (0..seeds) of `scenario` with predictors built from `config`.
@@ -60,6 +62,7 @@ pub fn predict_eval(
         &scores.half_width_sum_by_step,
         scores.predictions,
         scores.update_us,
+        &scores.update_observations,
     ))
 }
 
@@ -95,6 +98,7 @@ fn evaluate_seed(
             predictor.observe(t, track[k])?;
             let prediction = predictor.predict()?;
             scores.update_us.push(start.elapsed().as_secs_f64() * 1e6);
+            scores.update_observations.push(predictor.n_observations());
             let future: &[Vector2<f64>] = &track[k + 1..=k + h];
             let squared: f64 = future
                 .iter()

@@ -47,6 +47,49 @@ pub struct PredictEvalReport {
     pub predictions: usize,
     /// One predictor update plus prediction, µs.
     pub update_us: Percentiles,
+    /// The same by the observations the predictor holds after the update, in bands of
+    /// [`OBSERVATION_BAND`] (1-10, 11-20, …, in order; bands without updates are left out): an
+    /// update's cost grows with its data, and the p99 of `update_us` is that of the largest.
+    pub update_us_by_observations: Vec<UpdateBand>,
+}
+
+/// Width of the bands of `update_us_by_observations`, observations.
+pub const OBSERVATION_BAND: usize = 10;
+
+/// The updates made with `first..=last` observations.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct UpdateBand {
+    /// Fewest observations of the band.
+    pub first: usize,
+    /// Most observations of the band.
+    pub last: usize,
+    /// Updates in the band.
+    pub updates: usize,
+    /// Their update plus prediction, µs.
+    pub update_us: Percentiles,
+}
+
+/// `update_us` grouped by the band of its observation count, bands in order.
+fn by_observations(update_us: &[f64], observations: &[usize]) -> Vec<UpdateBand> {
+    let mut bands: BTreeMap<usize, Vec<f64>> = BTreeMap::new();
+    for (&us, &n) in update_us.iter().zip(observations) {
+        bands
+            .entry(n.saturating_sub(1) / OBSERVATION_BAND)
+            .or_default()
+            .push(us);
+    }
+    bands
+        .into_iter()
+        .map(|(band, us)| {
+            let first = band * OBSERVATION_BAND + 1;
+            UpdateBand {
+                first,
+                last: first + OBSERVATION_BAND - 1,
+                updates: us.len(),
+                update_us: Percentiles::of(us),
+            }
+        })
+        .collect()
 }
 
 fn mean(values: &[f64]) -> Option<f64> {
@@ -63,6 +106,7 @@ impl PredictEvalReport {
         half_width_sum_by_step: &[f64],
         predictions: usize,
         update_us: Vec<f64>,
+        update_observations: &[usize],
     ) -> Self {
         let rmse_at: BTreeMap<String, Option<f64>> = TABLE_STEPS
             .iter()
@@ -121,6 +165,7 @@ impl PredictEvalReport {
             half_width_mean: mean(&half_width_by_step).unwrap_or(0.0),
             half_width_by_step,
             predictions,
+            update_us_by_observations: by_observations(&update_us, update_observations),
             update_us: Percentiles::of(update_us),
         }
     }
