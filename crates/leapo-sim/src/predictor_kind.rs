@@ -43,14 +43,7 @@ impl PredictorKind {
 
     /// Its name on the command line and in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::Lds => "lds",
-            Self::Gru => "gru",
-            Self::Gp => "gp",
-            Self::Cv => "cv",
-            Self::Ct => "ct",
-            Self::Oracle => "oracle",
-        }
+        crate::settings_loader::variant_name(self)
     }
 }
 

@@ -95,6 +95,26 @@ pub fn enum_from_name<T: DeserializeOwned>(name: &str) -> Result<T, String> {
     T::deserialize(with_defaults).map_err(|e| format!("`{name}` needs its fields given: {e}"))
 }
 
+/// The serde name of `value`'s variant (what a settings file, the command line and a report
+/// call it), so that a type's `name()` cannot drift from its serde attributes; empty for a
+/// value that is not a variant of an externally tagged enum.
+pub fn variant_name<T: Serialize + DeserializeOwned>(value: &T) -> &'static str {
+    let json = serde_json::to_value(value).ok();
+    let name = match &json {
+        Some(serde_json::Value::String(name)) => Some(name.as_str()),
+        // A variant with fields: `{ "name": { fields } }`.
+        Some(serde_json::Value::Object(map)) if map.len() == 1 => {
+            map.keys().next().map(String::as_str)
+        }
+        _ => None,
+    };
+    variant_names::<T>()
+        .iter()
+        .find(|&&v| Some(v) == name)
+        .copied()
+        .unwrap_or_default()
+}
+
 /// The serde names of the variants of the enum `T`, as the type declares them (for help
 /// texts); empty for a type that is not an enum.
 pub fn variant_names<T: DeserializeOwned>() -> &'static [&'static str] {

@@ -147,6 +147,26 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
     assert_eq!(from_file.predictor.calibration, Calibration::default());
 }
 
+/// A value's name is its variant's serde name, with or without fields, and reads back as it.
+#[test]
+fn a_name_is_the_serde_name_of_the_variant() {
+    use leapo_core::predictor::Calibration;
+    use leapo_sim::{
+        PredictorKind,
+        crowd::CollisionKind,
+        settings_loader::{enum_from_name, variant_name},
+        tracks::{SceneCombination, SceneDamping},
+    };
+    assert_eq!(variant_name(&Calibration::default()), "miss_floor");
+    assert_eq!(variant_name(&SceneCombination::WITH_CV), "with_cv");
+    assert_eq!(variant_name(&SceneDamping::None), "none");
+    assert_eq!(CollisionKind::AtRest.name(), "at_rest");
+    for kind in PredictorKind::ALL {
+        assert_eq!(enum_from_name::<PredictorKind>(kind.name()), Ok(kind));
+    }
+    assert_eq!(variant_name(&1.5), "");
+}
+
 /// The command line takes data-carrying enums by their serde names, and a wrong one is refused
 /// with the names the Rust type accepts.
 #[test]

@@ -44,10 +44,7 @@ pub enum PlannerPreset {
 impl PlannerPreset {
     /// Its name on the command line and in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::Default => "default",
-            Self::Reference => "reference",
-        }
+        crate::settings_loader::variant_name(self)
     }
 
     /// Its configuration.

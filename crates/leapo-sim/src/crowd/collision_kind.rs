@@ -40,12 +40,7 @@ impl CollisionKind {
 
     /// Its name in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::Appeared => "appeared",
-            Self::AtRest => "at_rest",
-            Self::RobotClosed => "robot_closed",
-            Self::PersonClosed => "person_closed",
-        }
+        crate::settings_loader::variant_name(self)
     }
 
     /// Classifies a collision with a person observed for `observed_for` seconds, at

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::TABLE_STEPS;
-use crate::{Percentiles, PredictorConfig, scenario::Scenario};
+use crate::{Percentiles, PredictorConfig, scenario::Scenario, settings_loader::variant_name};
 
 /// What `leapo-sim predict-eval --json` prints.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -142,17 +142,8 @@ impl PredictEvalReport {
         Self {
             scenario: scenario.name.clone(),
             predictor: config.kind.name().to_string(),
-            propagation: match config.propagation {
-                leapo_core::predictor::Propagation::Independent => "independent",
-                leapo_core::predictor::Propagation::Joint => "joint",
-            }
-            .to_string(),
-            calibration: match config.calibration {
-                leapo_core::predictor::Calibration::Model => "model",
-                leapo_core::predictor::Calibration::MissFloor { .. } => "miss_floor",
-                leapo_core::predictor::Calibration::MissRatio { .. } => "miss_ratio",
-            }
-            .to_string(),
+            propagation: variant_name(&config.propagation).to_string(),
+            calibration: variant_name(&config.calibration).to_string(),
             confidence: config.confidence.at(1, config.horizon),
             seeds,
             horizon: config.horizon,

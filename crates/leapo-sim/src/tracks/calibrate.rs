@@ -62,10 +62,7 @@ impl SceneCalibration {
 
     /// Its name in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::None => "none",
-            Self::Conformal { .. } => "conformal",
-        }
+        crate::settings_loader::variant_name(self)
     }
 }
 

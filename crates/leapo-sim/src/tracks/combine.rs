@@ -51,10 +51,7 @@ impl SceneCombination {
 
     /// Its name in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::None => "none",
-            Self::WithCv { .. } => "with_cv",
-        }
+        crate::settings_loader::variant_name(self)
     }
 }
 

@@ -32,10 +32,7 @@ pub enum Protocol {
 impl Protocol {
     /// Its name on the command line and in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::Strict => "strict",
-            Self::Online => "online",
-        }
+        crate::settings_loader::variant_name(self)
     }
 }
 
@@ -53,10 +50,7 @@ pub enum Preset {
 impl Preset {
     /// Its name on the command line and in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::Pedestrian => "pedestrian",
-            Self::Core => "core",
-        }
+        crate::settings_loader::variant_name(self)
     }
 }
 

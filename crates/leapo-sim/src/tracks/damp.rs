@@ -49,10 +49,7 @@ impl SceneDamping {
 
     /// Its name in reports.
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::None => "none",
-            Self::Fitted { .. } => "fitted",
-        }
+        crate::settings_loader::variant_name(self)
     }
 }
 
