@@ -165,5 +165,10 @@ def test_predict_eval_matches_cli_json(leapo_sim):
                      "--horizon", "6", "--json")
     python = leapo.predict_eval("sine", predictor="gru", seeds=2, horizon=6)
     assert set(python) == set(rust)
-    rust.pop("update_us"), python.pop("update_us")  # wall times
+    # Wall times: the bands' update counts must agree, not their times.
+    for report in (rust, python):
+        report.pop("update_us")
+        for band in report["update_us_by_observations"]:
+            band.pop("update_us")
+    assert rust["update_us_by_observations"], "no update bands"
     assert_same(python, rust)
