@@ -32,11 +32,11 @@ pub use error::TracksError;
 pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
 pub use pedestrian::{pedestrian_ct_settings, pedestrian_cv_settings, pedestrian_settings};
 pub use read::{Row, parse_rows, read_rows};
-pub use report::{FileScores, PredictorScores, TracksReport, calibration_name, propagation_name};
+pub use report::{FileScores, PredictorScores, TracksReport};
 pub use score::{NLL_MIN_VARIANCE, TrackScores};
 pub use split::{SceneTracks, Track, split_tracks, window_ends};
 
-use crate::PredictorKind;
+use crate::{PredictorKind, settings_loader::variant_name};
 use leapo_core::predictor::MeanFunction;
 
 /// The predictions of one file's windows, per track, for the evaluated predictor and for
@@ -198,8 +198,8 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
         obs: config.obs,
         pred: config.pred,
         preset: config.preset.name().into(),
-        calibration: calibration_name(&settings.calibration).into(),
-        propagation: propagation_name(&settings.propagation).into(),
+        calibration: variant_name(&settings.calibration).into(),
+        propagation: variant_name(&settings.propagation).into(),
         scene_combination: config.scene_combination.name().into(),
         scene_damping: config.scene_damping.name().into(),
         scene_calibration: config.scene_calibration.name().into(),

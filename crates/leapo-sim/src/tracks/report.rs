@@ -2,7 +2,6 @@
 
 use std::fmt::Write as _;
 
-use leapo_core::predictor::{Calibration, Propagation};
 use serde::{Deserialize, Serialize};
 
 use super::TrackScores;
@@ -70,23 +69,6 @@ pub struct TracksReport {
     pub files: Vec<FileScores>,
     /// Constant velocity on the same windows in the same run.
     pub cv: PredictorScores,
-}
-
-/// The name of a calibration in reports.
-pub fn calibration_name(c: &Calibration) -> &'static str {
-    match c {
-        Calibration::Model => "model",
-        Calibration::MissFloor { .. } => "miss_floor",
-        Calibration::MissRatio { .. } => "miss_ratio",
-    }
-}
-
-/// The name of a propagation in reports.
-pub fn propagation_name(p: &Propagation) -> &'static str {
-    match p {
-        Propagation::Independent => "independent",
-        Propagation::Joint => "joint",
-    }
 }
 
 fn f3(v: Option<f64>) -> String {
