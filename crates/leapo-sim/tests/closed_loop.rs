@@ -1,7 +1,7 @@
-use leapo_core::{planner::ScpStatus, runtime::RuntimeError};
+use leapo_core::{planner::ScpStatus, predictor::Calibration, runtime::RuntimeError};
 use leapo_sim::{
     PredictorKind, SimError,
-    closed_loop::{LoopConfig, PlannerPreset, RunMetrics, run_closed_loop},
+    closed_loop::{LoopConfig, PlannerPreset, RunMetrics, RunRecord, run_closed_loop},
     scenario::Scenario,
 };
 
@@ -45,9 +45,7 @@ fn a_run_is_reproducible_apart_from_timings() {
     let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 3);
     let a = run_closed_loop(&scenario, &config).unwrap();
     let b = run_closed_loop(&scenario, &config).unwrap();
-    let states = |r: &leapo_sim::closed_loop::RunRecord| -> Vec<_> {
-        r.steps.iter().map(|s| (s.state, s.input)).collect()
-    };
+    let states = |r: &RunRecord| -> Vec<_> { r.steps.iter().map(|s| (s.state, s.input)).collect() };
     assert_eq!(states(&a), states(&b));
     assert_eq!(a.metrics.statuses, b.metrics.statuses);
 }
@@ -180,9 +178,71 @@ fn simulations_have_no_real_time_budget_so_runs_repeat() {
     let scenario = Scenario::builtin("two").unwrap();
     let a = run_closed_loop(&scenario, &config).unwrap();
     let b = run_closed_loop(&scenario, &config).unwrap();
-    let states = |r: &leapo_sim::closed_loop::RunRecord| -> Vec<_> {
-        r.steps.iter().map(|s| s.state).collect()
-    };
+    let states = |r: &RunRecord| -> Vec<_> { r.steps.iter().map(|s| s.state).collect() };
     assert_eq!(states(&a), states(&b));
     assert_eq!(a.metrics.statuses, b.metrics.statuses);
+}
+
+/// The step-H half widths of obstacle 0's boxes, summed over the run's periods.
+fn summed_last_half_widths(run: &RunRecord) -> f64 {
+    run.steps
+        .iter()
+        .filter_map(|s| s.obstacles[0].prediction.as_ref())
+        .filter_map(|p| p.half_widths().last())
+        .map(|d| d.x + d.y)
+        .sum()
+}
+
+#[test]
+fn the_calibration_option_reaches_the_predictors() {
+    let dir = std::env::temp_dir().join(format!("leapo-calibration-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let record = dir.join("record.json");
+    crate::run_cli([
+        "run".as_ref(),
+        "circle".as_ref(),
+        "--calibration".as_ref(),
+        "miss_ratio".as_ref(),
+        "--no-mcap".as_ref(),
+        "--no-plot".as_ref(),
+        "--json".as_ref(),
+        "--record".as_ref(),
+        record.as_os_str(),
+    ]);
+    let from_cli: RunRecord = serde_json::from_slice(&std::fs::read(&record).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let scenario = Scenario::builtin("circle").unwrap();
+    let ratio = LoopConfig {
+        calibration: Calibration::MissRatio {
+            window: 25,
+            manoeuvre_significance: 1e-3,
+        },
+        ..LoopConfig::default()
+    };
+    let by_ratio = run_closed_loop(&scenario, &ratio).unwrap();
+    let by_default = run_closed_loop(&scenario, &LoopConfig::default()).unwrap();
+    let (cli, ratio, default) = (
+        summed_last_half_widths(&from_cli),
+        summed_last_half_widths(&by_ratio),
+        summed_last_half_widths(&by_default),
+    );
+    // The record went through JSON, so equal up to rounding; the floor's boxes are wider.
+    assert!((cli - ratio).abs() <= 1e-9 * ratio, "{cli} vs {ratio}");
+    assert!(default > 1.05 * ratio, "{default} vs {ratio}");
+}
+
+#[test]
+fn an_unknown_calibration_is_an_error_naming_the_accepted_ones() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["batch", "--calibration", "miss_rate", "--seeds", "1"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("--calibration")
+            && stderr.contains("miss_rate")
+            && stderr.contains("miss_ratio"),
+        "{stderr}"
+    );
 }

@@ -6,7 +6,7 @@ use clap::{
     builder::{BoolishValueParser, PossibleValue, TypedValueParser},
     error::ErrorKind,
 };
-use leapo_core::planner::PlannerConfig;
+use leapo_core::{planner::PlannerConfig, predictor::Calibration};
 use leapo_sim::{
     PredictorKind, SimError,
     closed_loop::{LoopConfig, PlannerPreset},
@@ -27,6 +27,10 @@ pub struct LoopArgs {
     /// instead of the preset.
     #[arg(long, value_name = "FILE")]
     planner_config: Option<String>,
+    /// How the predictors size their boxes: `miss_floor` (the default), `miss_ratio` or `model`
+    /// (GP-based predictors and the coordinated-turn filter).
+    #[arg(long, value_parser = ByName::<Calibration>::new())]
+    calibration: Option<Calibration>,
     /// Horizon H in steps.
     #[arg(long, default_value_t = 8)]
     horizon: usize,
@@ -48,6 +52,9 @@ impl LoopArgs {
             // Missing fields default (the preset's real-time budget too, as the file says).
             config.planner = settings_file(&PlannerConfig::default(), Path::new(path))?;
             config.planner_name = path.clone();
+        }
+        if let Some(calibration) = self.calibration {
+            config.calibration = calibration;
         }
         config.recovery &= self.recovery;
         if let Some(ms) = self.time_budget_ms {

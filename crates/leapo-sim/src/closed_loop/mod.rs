@@ -75,6 +75,8 @@ pub struct LoopConfig {
     pub seed: u64,
     /// γ of the boxes (default 0.95).
     pub confidence: f64,
+    /// How the predictors size their boxes (default [`Calibration::default`]).
+    pub calibration: Calibration,
     /// RK4 sub-steps per control period for the world's motion (default 10).
     pub rk4_substeps: usize,
     /// Whether the navigator's recovery mode may replace the plan's input when the plan is not
@@ -104,6 +106,7 @@ impl LoopConfig {
             horizon,
             seed,
             confidence: 0.95,
+            calibration: Calibration::default(),
             rk4_substeps: 10,
             recovery: true,
         }
@@ -124,7 +127,7 @@ impl LoopConfig {
             dt,
             propagation: Propagation::Joint,
             confidence: ConfidenceSchedule::Constant(self.confidence),
-            calibration: Calibration::default(),
+            calibration: self.calibration,
             seed: self.seed,
         }
     }
