@@ -71,7 +71,9 @@ impl Default for Calibration {
     /// `MissFloor { window: 25 }`: the model variance alone under-covers, most of all soon after
     /// a detection and when the GRU takes over; the miss ratio is calibrated and narrower, but
     /// in the closed loop its boxes collided in 12 of 3,500 runs where the floor's collided in
-    /// none (README, coverage table).
+    /// none (README, coverage table), before the recovery mode also checked the plans that keep
+    /// the margin beyond their horizon (`RecoverySettings::check_ok_plans`); with that check,
+    /// neither collides in those runs.
     fn default() -> Self {
         Self::MissFloor {
             window: default_miss_window(),

@@ -10,9 +10,9 @@ pub enum InputSource {
     /// The planner's plan, first input: the optimiser's plan (see its status for whether it
     /// meets the margins).
     Plan,
-    /// The recovery mode's manoeuvre: the plan was not safe by the method's guarantee and a
-    /// manoeuvre over a longer look-ahead keeps more clearance. The planner's warm start has been
-    /// reset.
+    /// The recovery mode's manoeuvre: a manoeuvre over a longer look-ahead keeps more clearance
+    /// than the plan (not safe by the method's guarantee, or safe only within its horizon). The
+    /// planner's warm start has been reset.
     Recovery,
     /// The planner's fallback plan (the previous plan shifted, or braking): the optimiser
     /// produced nothing usable.

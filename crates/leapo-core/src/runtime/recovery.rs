@@ -1,4 +1,5 @@
-//! The recovery mode: what to apply when the plan is not safe by the method's guarantee.
+//! The recovery mode: what to apply when the plan is not safe by the method's guarantee, or
+//! safe only within its horizon.
 //!
 //! The planner looks H steps (0.8 s at the defaults) ahead. When it cannot keep the margin
 //! within that horizon (status `Infeasible`, or a fallback), it returns the least violating plan
@@ -8,6 +9,13 @@
 //! look-ahead (the predictions extrapolated beyond H at their last velocity, their boxes held at
 //! their size at H) and applies the first input of the one that keeps the most clearance, when
 //! it keeps more than the plan itself continued over the same look-ahead.
+//!
+//! A plan that keeps the margin is safe only for its H steps: an obstacle closing faster than
+//! that shows (crossing or chasing at speed) can let the planner brake or swerve into a trap
+//! that becomes infeasible only once no escape is left. So a plan that is [`Plan::ok`] is
+//! scored over the look-ahead too, with its best continuation (its last input held, or any
+//! manoeuvre after H), and a manoeuvre that beats that is applied instead
+//! ([`RecoverySettings::check_ok_plans`]).
 //!
 //! [`Navigator`](super::Navigator) runs it every period (unless
 //! [`NavigatorSettings::recovery`](super::NavigatorSettings::recovery) is off) and resets the
@@ -34,6 +42,13 @@ pub struct RecoverySettings {
     /// Clearance beyond which a manoeuvre counts as safe and is judged on tracking only \[m\]
     /// (default 1: above the default planner's required margin of 0.5 m).
     pub clearance_cap: f64,
+    /// Whether a plan that keeps the margin is also scored over the look-ahead, with its best
+    /// continuation after H, and replaced by a manoeuvre that beats it (default true). Measured
+    /// on 7 scenarios x 500 seeds: collision runs with the miss-ratio boxes 12 without the check
+    /// and 0 with it, with the miss-floor boxes 0 either way; with either, less tracking error
+    /// on 6 of the 7 scenarios (more on head_on) and a third of the infeasible plans, but about
+    /// 4 times the fallback plans.
+    pub check_ok_plans: bool,
 }
 
 impl Default for RecoverySettings {
@@ -41,6 +56,7 @@ impl Default for RecoverySettings {
         Self {
             lookahead: 20,
             clearance_cap: 1.0,
+            check_ok_plans: true,
         }
     }
 }
@@ -195,9 +211,12 @@ impl Recovery {
     /// The input recovery applies instead of the plan's first one, or `None` to keep the plan's.
     ///
     /// `plan` is this period's plan from `state` around `obstacles` with planner settings `cfg`;
-    /// `reference(i)` is r_i for i = 1..max(lookahead, H). Recovery acts only when the plan is not
-    /// [`Plan::ok`] and there is an obstacle. After it returns an input, the planner's warm start
-    /// no longer matches the trajectory: call [`Planner::reset`](crate::planner::Planner::reset).
+    /// `reference(i)` is r_i for i = 1..max(lookahead, H). Recovery acts only when there is an
+    /// obstacle and the plan is not [`Plan::ok`], or (with
+    /// [`check_ok_plans`](RecoverySettings::check_ok_plans)) it is but a manoeuvre beats its
+    /// best continuation over the look-ahead. After it returns an input, the planner's warm
+    /// start no longer matches the trajectory: call
+    /// [`Planner::reset`](crate::planner::Planner::reset).
     pub fn choose(
         &mut self,
         cfg: &PlannerConfig,
@@ -209,32 +228,50 @@ impl Recovery {
         let RecoverySettings {
             lookahead,
             clearance_cap,
+            check_ok_plans,
         } = self.settings;
-        if plan.ok() || obstacles.is_empty() || lookahead == 0 || plan.inputs.is_empty() {
+        if (plan.ok() && !check_ok_plans)
+            || obstacles.is_empty()
+            || lookahead == 0
+            || plan.inputs.is_empty()
+        {
             self.committed = None;
             return None;
         }
         let n = lookahead.max(plan.inputs.len());
         let reference: Vec<Vector2<f64>> = (1..=n).map(reference).collect();
+        let score_of =
+            |inputs: &[RobotInput]| score(cfg, state, inputs, &reference, obstacles, clearance_cap);
         let last = |v: &[RobotInput]| v.last().copied().unwrap_or_default();
         // The plan continued with its last input is what recovery has to beat.
         let mut own = plan.inputs.clone();
         own.resize(n, last(&plan.inputs));
-        let mut best = score(cfg, state, &own, &reference, obstacles, clearance_cap);
+        let mut best = score_of(&own);
         let mut choice: Option<Vec<RobotInput>> = None;
-        // The manoeuvre under way, shifted one step, is kept unless another one beats it.
-        if let Some(mut previous) = self.committed.take() {
+        if plan.ok() {
+            // The plan keeps the margin within H, and the planner would find the same
+            // manoeuvres after H: it is judged by its best continuation.
+            for tail in manoeuvres(cfg, n - plan.inputs.len()) {
+                let mut continued = plan.inputs.clone();
+                continued.extend(tail);
+                let s = score_of(&continued);
+                if s.beats(&best) {
+                    best = s;
+                }
+            }
+        } else if let Some(mut previous) = self.committed.take() {
+            // The manoeuvre under way, shifted one step, is kept unless another one beats it.
             let tail = last(&previous);
             previous.remove(0);
             previous.resize(n, tail);
-            let s = score(cfg, state, &previous, &reference, obstacles, clearance_cap);
+            let s = score_of(&previous);
             if !best.beats(&s) {
                 best = s;
                 choice = Some(previous);
             }
         }
         for inputs in manoeuvres(cfg, n) {
-            let s = score(cfg, state, &inputs, &reference, obstacles, clearance_cap);
+            let s = score_of(&inputs);
             if s.beats(&best) {
                 best = s;
                 choice = Some(inputs);

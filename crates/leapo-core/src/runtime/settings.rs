@@ -19,7 +19,7 @@ pub struct NavigatorSettings {
     /// seen again later starts a fresh track.
     pub forget_after: f64,
     /// Whether the recovery mode may replace the plan's input when the plan is not safe by the
-    /// method's guarantee (default on).
+    /// method's guarantee, or safe only within its horizon (default on).
     pub recovery: bool,
     /// The recovery mode's search.
     pub recovery_settings: RecoverySettings,

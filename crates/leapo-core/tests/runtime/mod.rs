@@ -3,6 +3,7 @@
 mod bad_input;
 mod messages;
 mod navigator;
+mod recovery;
 mod settings;
 
 use leapo_core::{

@@ -34,8 +34,8 @@ pub struct LoopArgs {
     /// Horizon H in steps.
     #[arg(long, default_value_t = 8)]
     horizon: usize,
-    /// Recovery mode when the plan is not safe by the method's guarantee: `on`, or `off` to
-    /// apply the planner's first input whatever its status.
+    /// Recovery mode when the plan is not safe by the method's guarantee, or safe only within
+    /// its horizon: `on`, or `off` to apply the planner's first input whatever its status.
     #[arg(long, value_name = "on|off", action = clap::ArgAction::Set, hide_possible_values = true, value_parser = BoolishValueParser::new(), default_value = "on")]
     recovery: bool,
     /// The planner's real-time budget per period, ms. Default: none, so that the outcome of a

@@ -80,7 +80,7 @@ pub struct LoopConfig {
     /// RK4 sub-steps per control period for the world's motion (default 10).
     pub rk4_substeps: usize,
     /// Whether the navigator's recovery mode may replace the plan's input when the plan is not
-    /// safe by the method's own guarantee (default on).
+    /// safe by the method's own guarantee, or safe only within its horizon (default on).
     pub recovery: bool,
 }
 
