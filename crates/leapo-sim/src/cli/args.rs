@@ -6,7 +6,7 @@ use clap::{
     builder::{BoolishValueParser, PossibleValue, TypedValueParser},
     error::ErrorKind,
 };
-use leapo_core::planner::PlannerConfig;
+use leapo_core::{planner::PlannerConfig, predictor::Calibration};
 use leapo_sim::{
     PredictorKind, SimError,
     closed_loop::{LoopConfig, PlannerPreset},
@@ -27,11 +27,15 @@ pub struct LoopArgs {
     /// instead of the preset.
     #[arg(long, value_name = "FILE")]
     planner_config: Option<String>,
+    /// How the predictors size their boxes: `miss_floor` (the default), `miss_ratio` or `model`
+    /// (GP-based predictors and the coordinated-turn filter).
+    #[arg(long, value_parser = ByName::<Calibration>::new())]
+    calibration: Option<Calibration>,
     /// Horizon H in steps.
     #[arg(long, default_value_t = 8)]
     horizon: usize,
-    /// Recovery mode when the plan is not safe by the method's guarantee: `on`, or `off` to
-    /// apply the planner's first input whatever its status.
+    /// Recovery mode when the plan is not safe by the method's guarantee, or safe only within
+    /// its horizon: `on`, or `off` to apply the planner's first input whatever its status.
     #[arg(long, value_name = "on|off", action = clap::ArgAction::Set, hide_possible_values = true, value_parser = BoolishValueParser::new(), default_value = "on")]
     recovery: bool,
     /// The planner's real-time budget per period, ms. Default: none, so that the outcome of a
@@ -48,6 +52,9 @@ impl LoopArgs {
             // Missing fields default (the preset's real-time budget too, as the file says).
             config.planner = settings_file(&PlannerConfig::default(), Path::new(path))?;
             config.planner_name = path.clone();
+        }
+        if let Some(calibration) = self.calibration {
+            config.calibration = calibration;
         }
         config.recovery &= self.recovery;
         if let Some(ms) = self.time_budget_ms {

@@ -72,10 +72,12 @@ pub struct LoopConfig {
     pub seed: u64,
     /// γ of the boxes (default 0.95).
     pub confidence: f64,
+    /// How the predictors size their boxes (default [`Calibration::default`]).
+    pub calibration: Calibration,
     /// RK4 sub-steps per control period for the world's motion (default 10).
     pub rk4_substeps: usize,
     /// Whether the navigator's recovery mode may replace the plan's input when the plan is not
-    /// safe by the method's own guarantee (default on).
+    /// safe by the method's own guarantee, or safe only within its horizon (default on).
     pub recovery: bool,
 }
 
@@ -101,6 +103,7 @@ impl LoopConfig {
             horizon,
             seed,
             confidence: 0.95,
+            calibration: Calibration::default(),
             rk4_substeps: 10,
             recovery: true,
         }
@@ -121,7 +124,7 @@ impl LoopConfig {
             dt,
             propagation: Propagation::Joint,
             confidence: ConfidenceSchedule::Constant(self.confidence),
-            calibration: Calibration::default(),
+            calibration: self.calibration,
             seed: self.seed,
         }
     }
