@@ -97,7 +97,7 @@ pub struct ObstaclePredictorPy {
 #[pymethods]
 impl ObstaclePredictorPy {
     #[new]
-    #[pyo3(signature = (horizon=8, dt=0.1, mean="linear_dynamics", propagation="joint", confidence=0.95, window=60, gru_min_points=9, seed=0, calibration="miss_floor"))]
+    #[pyo3(signature = (horizon=8, dt=0.1, mean="linear_dynamics", propagation="joint", confidence=0.95, window=60, gru_min_points=9, seed=0, calibration="miss_ratio"))]
     fn new(
         py: Python<'_>,
         horizon: i64,

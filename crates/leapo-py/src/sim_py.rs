@@ -174,7 +174,7 @@ pub fn simulate(
 /// Prediction accuracy and calibration with the robot on its reference (no planner), over seeds
 /// 0..seeds: the command line's `predict-eval --json` object as a dict. The GIL is released.
 #[pyfunction]
-#[pyo3(signature = (scenario, predictor="lds", seeds=10, propagation="joint", confidence=0.95, horizon=8, calibration="miss_floor"))]
+#[pyo3(signature = (scenario, predictor="lds", seeds=10, propagation="joint", confidence=0.95, horizon=8, calibration="miss_ratio"))]
 pub fn predict_eval<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,

@@ -98,22 +98,22 @@ fn recovery_avoids_a_collision(name: &str, seed: u64) -> (RunMetrics, RunMetrics
     (without, with)
 }
 
-/// Issue 3: the recovery mode is what gets sine seed 19 through. Without it the planner's
-/// least-violating plans turn the robot into the obstacle's upward drift for 30 periods and it
-/// collides; with it the robot passes below the obstacle.
+/// Issue 3: the recovery mode is what gets sine seed 10 through. Without it the planner's
+/// plans follow the obstacle's upward drift and the robot collides (10 periods in contact,
+/// 18.6 m tracking error); with it the robot passes (1.8 m clearance, 0.6 m). With the miss
+/// floor's boxes, before the miss ratio became the default, seed 19 was the case.
 #[test]
 fn issue_3_recovery_avoids_the_sine_collision() {
-    let (without, with) = recovery_avoids_a_collision("sine", 19);
+    let (without, with) = recovery_avoids_a_collision("sine", 10);
     assert!(with.tracking_error_mean < without.tracking_error_mean);
 }
 
 /// Issue 3: two obstacles closing in at H = 8, where the planner alone collides and the recovery
-/// mode keeps a clearance. With the GP hyperprior (issue 12) scenario 3 (`two`) has no such seed
-/// left among 100 (seed 89 was one); `converging` seed 6 is (seeds 52 and 97 too), and with the
-/// recovery mode it keeps 0.54 m.
+/// mode keeps a clearance: scenario 3 (`two`) seed 17 (with the miss floor's boxes it was
+/// `converging` seed 6); with the recovery mode it keeps 1.29 m.
 #[test]
 fn issue_3_recovery_avoids_the_two_obstacle_collision() {
-    let (_, with) = recovery_avoids_a_collision("converging", 6);
+    let (_, with) = recovery_avoids_a_collision("two", 17);
     assert!(with.min_clearance > 0.5, "{with:?}");
 }
 
@@ -202,7 +202,7 @@ fn the_calibration_option_reaches_the_predictors() {
         "run".as_ref(),
         "circle".as_ref(),
         "--calibration".as_ref(),
-        "miss_ratio".as_ref(),
+        "miss_floor".as_ref(),
         "--no-mcap".as_ref(),
         "--no-plot".as_ref(),
         "--json".as_ref(),
@@ -212,23 +212,21 @@ fn the_calibration_option_reaches_the_predictors() {
     let from_cli: RunRecord = serde_json::from_slice(&std::fs::read(&record).unwrap()).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
     let scenario = Scenario::builtin("circle").unwrap();
-    let ratio = LoopConfig {
-        calibration: Calibration::MissRatio {
-            window: 25,
-            manoeuvre_significance: 1e-3,
-        },
+    let floor = LoopConfig {
+        calibration: Calibration::MISS_FLOOR,
         ..LoopConfig::default()
     };
-    let by_ratio = run_closed_loop(&scenario, &ratio).unwrap();
+    let by_floor = run_closed_loop(&scenario, &floor).unwrap();
     let by_default = run_closed_loop(&scenario, &LoopConfig::default()).unwrap();
-    let (cli, ratio, default) = (
+    let (cli, floor, default) = (
         summed_last_half_widths(&from_cli),
-        summed_last_half_widths(&by_ratio),
+        summed_last_half_widths(&by_floor),
         summed_last_half_widths(&by_default),
     );
-    // The record went through JSON, so equal up to rounding; the floor's boxes are wider.
-    assert!((cli - ratio).abs() <= 1e-9 * ratio, "{cli} vs {ratio}");
-    assert!(default > 1.05 * ratio, "{default} vs {ratio}");
+    // The record went through JSON, so equal up to rounding; the floor's boxes are wider than
+    // the default ratio's.
+    assert!((cli - floor).abs() <= 1e-9 * floor, "{cli} vs {floor}");
+    assert!(floor > 1.05 * default, "{floor} vs {default}");
 }
 
 #[test]

@@ -109,8 +109,8 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
         settings_loader::{enum_from_name, settings_from_toml, variant_names},
         tracks::{SceneCalibration, SceneCombination, SceneDamping},
     };
-    assert_eq!(enum_from_name("miss_floor"), Ok(Calibration::default()));
-    assert_eq!(enum_from_name("miss-floor"), Ok(Calibration::default()));
+    assert_eq!(enum_from_name("miss_floor"), Ok(Calibration::MISS_FLOOR));
+    assert_eq!(enum_from_name("miss-floor"), Ok(Calibration::MISS_FLOOR));
     assert_eq!(enum_from_name("model"), Ok(Calibration::Model));
     assert_eq!(enum_from_name("with-cv"), Ok(SceneCombination::WITH_CV));
     assert_eq!(enum_from_name("none"), Ok(SceneCombination::None));
@@ -144,7 +144,7 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
         "F",
     )
     .unwrap();
-    assert_eq!(from_file.predictor.calibration, Calibration::default());
+    assert_eq!(from_file.predictor.calibration, Calibration::MISS_FLOOR);
 }
 
 /// A value's name is its variant's serde name, with or without fields, and reads back as it.
@@ -157,7 +157,8 @@ fn a_name_is_the_serde_name_of_the_variant() {
         settings_loader::{enum_from_name, variant_name},
         tracks::{SceneCombination, SceneDamping},
     };
-    assert_eq!(variant_name(&Calibration::default()), "miss_floor");
+    assert_eq!(variant_name(&Calibration::default()), "miss_ratio");
+    assert_eq!(variant_name(&Calibration::MISS_FLOOR), "miss_floor");
     assert_eq!(variant_name(&SceneCombination::WITH_CV), "with_cv");
     assert_eq!(variant_name(&SceneDamping::None), "none");
     assert_eq!(CollisionKind::AtRest.name(), "at_rest");

@@ -59,26 +59,35 @@ impl Calibration {
     }
 }
 
-fn default_miss_window() -> usize {
+const fn default_miss_window() -> usize {
     25
 }
 
-fn default_manoeuvre_significance() -> f64 {
+const fn default_manoeuvre_significance() -> f64 {
     1e-3
 }
 
 impl Default for Calibration {
-    /// `MissFloor { window: 25 }`: the model variance alone under-covers, most of all soon after
-    /// a detection and when the GRU takes over; the miss ratio is calibrated and narrower, but
-    /// in the closed loop its boxes collided in 12 of 3,500 runs where the floor's collided in
-    /// none (README, coverage table), before the recovery mode also checked the plans that keep
-    /// the margin beyond their horizon (`RecoverySettings::check_ok_plans`); with that check,
-    /// neither collides in those runs.
+    /// `MissRatio { window: 25, manoeuvre_significance: 0.001 }`: the model variance alone
+    /// under-covers soon after a detection and after a manoeuvre, and the miss floor
+    /// over-covers (0.98-0.99 at γ = 0.95); the ratio covers 0.97 with narrower boxes. In the
+    /// closed loop its boxes collided in 12 of 3,500 runs until the recovery mode also checked
+    /// the plans that keep the margin beyond their horizon (`RecoverySettings::check_ok_plans`);
+    /// with that check it collides in none and tracks better than the floor (README,
+    /// calibration section).
     fn default() -> Self {
-        Self::MissFloor {
+        Self::MissRatio {
             window: default_miss_window(),
+            manoeuvre_significance: default_manoeuvre_significance(),
         }
     }
+}
+
+impl Calibration {
+    /// `MissFloor { window: 25 }`, what the bare name `miss_floor` means.
+    pub const MISS_FLOOR: Self = Self::MissFloor {
+        window: default_miss_window(),
+    };
 }
 
 /// Misses needed before a step's statistics are used.

@@ -100,7 +100,7 @@ struct TurnState {
 /// are observed exactly, so the prediction is the latest position plus the rolled-out
 /// velocities. It knows that vehicles turn at a steady rate: a baseline for LEAP-O, not a
 /// model-free predictor. The variance is the EKF's, propagated with the position over the
-/// horizon, floored by the predictor's own misses as [`Calibration::MissFloor`] says.
+/// horizon, calibrated by the predictor's own misses as its [`Calibration`] says.
 #[derive(Debug, Clone)]
 pub struct CoordinatedTurnPredictor {
     settings: CoordinatedTurnSettings,

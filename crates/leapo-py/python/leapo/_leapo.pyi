@@ -58,7 +58,7 @@ class ObstaclePredictor:
         window: int = 60,
         gru_min_points: int = 9,
         seed: int = 0,
-        calibration: Literal["miss_floor", "miss_ratio", "model"] = "miss_floor",
+        calibration: Literal["miss_ratio", "miss_floor", "model"] = "miss_ratio",
     ) -> Self: ...
     def observe(self, time: float, position: _Position) -> None: ...
     def predict(self) -> Prediction: ...
@@ -292,7 +292,7 @@ def predict_eval(
     propagation: Literal["joint", "independent"] = "joint",
     confidence: float = 0.95,
     horizon: int = 8,
-    calibration: Literal["miss_floor", "miss_ratio", "model"] = "miss_floor",
+    calibration: Literal["miss_ratio", "miss_floor", "model"] = "miss_ratio",
 ) -> dict[str, Any]:
     """Prediction accuracy and calibration over seeds 0..seeds with the robot on its
     reference: the object ``leapo-sim predict-eval --json`` prints, as a dict (GIL released)."""

@@ -27,7 +27,7 @@ pub struct LoopArgs {
     /// instead of the preset.
     #[arg(long, value_name = "FILE")]
     planner_config: Option<String>,
-    /// How the predictors size their boxes: `miss_floor` (the default), `miss_ratio` or `model`
+    /// How the predictors size their boxes: `miss_ratio` (the default), `miss_floor` or `model`
     /// (GP-based predictors and the coordinated-turn filter).
     #[arg(long, value_parser = ByName::<Calibration>::new())]
     calibration: Option<Calibration>,

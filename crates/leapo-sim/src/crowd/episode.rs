@@ -235,6 +235,11 @@ pub fn run_episode(
     loop_config.planner.scp.time_budget_ms = config.planner.scp.time_budget_ms;
     let mut settings = loop_config.navigator_settings(tau);
     settings.recovery_settings.lookahead = (RECOVERY_LOOKAHEAD / tau).round() as usize;
+    // Among dozens of people some manoeuvre nearly always beats a plan's continuation, so the
+    // check of plans that keep the margin replaces most of them: measured on the three scenes
+    // (50 episodes each), hotel 45 -> 43 successes and 3 -> 7 collisions, zara1 46 -> 49 and
+    // 3 -> 1, univ 21 -> 7 and 20 -> 13 at three times the run time (README, Crowds).
+    settings.recovery_settings.check_ok_plans = false;
     let (shape, model) = (settings.planner.shape, settings.planner.model);
     let clock = scenario.recording.time_offset + task.start_time;
     let factory: PredictorFactory<dyn SimPredictor> = if config.predictor == PredictorKind::Oracle {

@@ -17,7 +17,8 @@ use leapo_core::{
     gp::{GpBounds, GpHyperparameters, GpSettings},
     gru::GruSettings,
     predictor::{
-        ConstantMean, ConstantVelocitySettings, CoordinatedTurnSettings, PredictorSettings,
+        Calibration, ConstantMean, ConstantVelocitySettings, CoordinatedTurnSettings,
+        PredictorSettings,
     },
 };
 
@@ -33,6 +34,9 @@ pub fn pedestrian_settings(
         dt,
         confidence,
         gru_min_points: 5,
+        // The pedestrian rows were chosen with the miss floor (the core default before it
+        // moved to the miss ratio); eval-tracks' scene calibration corrects the boxes after.
+        calibration: Calibration::MISS_FLOOR,
         // The pedestrian rows were chosen with the fitted constant; the core default moved to
         // zero with its near-fixed vehicle prior, which this preset does not use.
         constant_mean: ConstantMean::Fitted,
@@ -95,6 +99,8 @@ pub fn pedestrian_ct_settings(
         confidence,
         velocity_noise: 0.05,
         velocity_diffusion: 0.05,
+        // As the LEAP-O preset's: the pedestrian rows were chosen with the miss floor.
+        calibration: Calibration::MISS_FLOOR,
         ..CoordinatedTurnSettings::default()
     }
 }

@@ -28,10 +28,10 @@ pub struct PredictEvalArgs {
     /// Number of seeds (0..N).
     #[arg(long, default_value_t = 50)]
     seeds: u64,
-    /// Box calibration of the GP-based predictors: `miss_floor` (the variance floored by the
-    /// predictor's own recent misses; the default), `miss_ratio` (scaled by them) or `model`
-    /// (Prop. 5.1 alone).
-    #[arg(long, value_parser = ByName::<Calibration>::new(), default_value = "miss_floor")]
+    /// Box calibration of the GP-based predictors and the coordinated-turn filter: `miss_ratio`
+    /// (the model variance scaled by the predictor's own recent misses where they exceed it;
+    /// the default), `miss_floor` (floored by them) or `model` (Prop. 5.1 alone).
+    #[arg(long, value_parser = ByName::<Calibration>::new(), default_value = "miss_ratio")]
     calibration: Calibration,
     /// Confidence γ of the boxes, in (0, 1).
     #[arg(long, default_value_t = 0.95)]
