@@ -160,12 +160,23 @@ fn score(
     let mut worst = f64::INFINITY;
     let mut tracking = 0.0;
     let mut safe_steps = inputs.len() + 1;
+    let half_diagonal = cfg.shape.half_length.hypot(cfg.shape.half_width);
+    // A clearance known to be at least this counts as it: capped, and not an overlap.
+    let enough = cap.max(0.0);
     for (i, (u, r)) in inputs.iter().zip(reference).enumerate() {
         s = cfg.model.step_euler(&s, u, cfg.dt);
         s.v = s.v.clamp(cfg.model.v_min, cfg.model.v_max);
         for o in obstacles.iter().filter(|o| !o.centers.is_empty()) {
             let (c, d) = extrapolate(o, i + 1);
-            let clearance = box_clearance(&cfg.shape, &s, &c, &d, o.radius);
+            // The centres' distance less both shapes' circumradii bounds the clearance from
+            // below; where that is enough the exact separation changes nothing, and it is most
+            // of the cost (most pairs are far apart).
+            let bound = (s.position() - c).norm() - half_diagonal - d.norm() - o.radius;
+            let clearance = if bound >= enough {
+                enough
+            } else {
+                box_clearance(&cfg.shape, &s, &c, &d, o.radius)
+            };
             if clearance < 0.0 && safe_steps > inputs.len() {
                 safe_steps = i;
             }
