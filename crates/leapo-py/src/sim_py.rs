@@ -126,8 +126,8 @@ pub fn scenarios() -> Vec<&'static str> {
 /// every period), with the GIL released.
 #[pyfunction]
 #[pyo3(
-    signature = (scenario, seed=0, predictor="lds", planner=PlannerArg::Name("default".into()), horizon=8, recovery=true, confidence=0.95, rk4_substeps=10, mcap=None),
-    text_signature = "(scenario, seed=0, predictor='lds', planner='default', horizon=8, recovery=True, confidence=0.95, rk4_substeps=10, mcap=None)"
+    signature = (scenario, seed=0, predictor="lds", planner=PlannerArg::Name("default".into()), horizon=8, recovery=true, confidence=0.95, rk4_substeps=10, mcap=None, calibration="miss_ratio"),
+    text_signature = "(scenario, seed=0, predictor='lds', planner='default', horizon=8, recovery=True, confidence=0.95, rk4_substeps=10, mcap=None, calibration='miss_ratio')"
 )]
 pub fn simulate(
     py: Python<'_>,
@@ -140,6 +140,7 @@ pub fn simulate(
     confidence: f64,
     rk4_substeps: i64,
     mcap: Option<std::path::PathBuf>,
+    calibration: &str,
 ) -> PyResult<SimulationResultPy> {
     let scenario = scenario_from(py, scenario)?;
     let seed = u64::try_from(seed)
@@ -152,6 +153,7 @@ pub fn simulate(
         seed,
     )?;
     config.confidence = confidence_of(py, confidence)?;
+    config.calibration = by_name(py, "calibration", calibration)?;
     config.rk4_substeps = count(py, "rk4_substeps", rk4_substeps, 1)?;
     if !recovery {
         config.recovery = false;

@@ -160,6 +160,24 @@ def test_planner_matches_the_rust_plans(runs):
     assert with_obstacles > 20
 
 
+def test_calibration_choice_matches_the_cli(leapo_sim, tmp_path):
+    """`calibration=` reaches the loop's predictors as `--calibration` does, and a wrong name is
+    refused with the accepted ones."""
+    planner = tmp_path / "planner.toml"
+    planner.write_text(NO_BUDGET_TOML)
+    rust = leapo_sim("run", "circle", "--seed", "3", "--planner-config", str(planner),
+                     "--calibration", "miss_floor", "--json")
+    floor = leapo.simulate("circle", seed=3, planner=NO_BUDGET, calibration="miss_floor").metrics
+    default = leapo.simulate("circle", seed=3, planner=NO_BUDGET).metrics
+    for m in (rust, floor, default):
+        m.pop("plan_ms")
+    assert_same(floor, rust)
+    # The floor's wider boxes make another run than the default miss ratio's.
+    assert floor["tracking_error_mean"] != default["tracking_error_mean"]
+    with pytest.raises(leapo.InvalidInputError, match="miss_ratio"):
+        leapo.simulate("circle", calibration="miss_rate")
+
+
 def test_predict_eval_matches_cli_json(leapo_sim):
     rust = leapo_sim("predict-eval", "--scenario", "sine", "--predictor", "gru", "--seeds", "2",
                      "--horizon", "6", "--json")

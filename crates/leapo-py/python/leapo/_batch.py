@@ -59,7 +59,7 @@ def batch(
 
     `scenarios` are built-in names, TOML paths or dicts (read here, then sent to the workers as
     dicts); `simulate_options` are further `simulate` arguments (`recovery`, `confidence`,
-    `rk4_substeps`). The planner's real-time budget is lifted unless `planner` is a dict that
+    `rk4_substeps`, `calibration`). The planner's real-time budget is lifted unless `planner` is a dict that
     sets `scp.time_budget_ms`, so a run's result depends only on its inputs and seed, wherever
     it runs.
 

@@ -269,6 +269,7 @@ def simulate(
     confidence: float = 0.95,
     rk4_substeps: int = 10,
     mcap: Optional[Union[str, "os.PathLike[str]"]] = None,
+    calibration: Literal["miss_ratio", "miss_floor", "model"] = "miss_ratio",
 ) -> SimulationResult:
     """Runs ``scenario`` in closed loop, with the GIL released.
 
@@ -276,13 +277,14 @@ def simulate(
     ending in ``.toml``, or any ``os.PathLike``), or a dict with the TOML file's fields.
     ``planner`` is a preset or a dict of the Rust ``PlannerConfig`` fields (missing ones
     default; ``horizon`` and ``dt`` are the run's). ``recovery=False`` applies the planner's
-    first input whatever its status.
+    first input whatever its status. ``calibration`` sizes the predictors' boxes, as
+    ``leapo-sim run --calibration`` does.
 
     ``mcap``: a path to write the run's MCAP log to (Foxglove schemas, as ``leapo-sim run``
     writes); a file that cannot be written raises ``LeapoError``.
 
-    Raises ``InvalidInputError`` for an unknown scenario or predictor name, a bad dict key or
-    value, a horizon < 1, a negative seed, or a scenario that starts in a collision.
+    Raises ``InvalidInputError`` for an unknown scenario, predictor or calibration name, a bad
+    dict key or value, a horizon < 1, a negative seed, or a scenario that starts in a collision.
     """
 
 def predict_eval(
