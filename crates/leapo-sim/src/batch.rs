@@ -54,6 +54,8 @@ pub struct BatchReport {
     pub planner: String,
     /// Horizon H.
     pub horizon: usize,
+    /// The predictors' box calibration (`miss_ratio`, `miss_floor` or `model`).
+    pub calibration: String,
     /// Seeds per scenario (0..seeds).
     pub seeds: u64,
     /// Worker threads used (timings depend on it).
@@ -251,6 +253,7 @@ pub fn run_batch_observed(
         predictor: config.predictor.name().to_string(),
         planner: config.planner_name.clone(),
         horizon: config.horizon,
+        calibration: crate::settings_loader::variant_name(&config.calibration).to_string(),
         seeds,
         threads,
         scenarios: scenarios

@@ -48,9 +48,12 @@ fn batch_json_from_the_command_line_has_the_fields() {
         "2",
         "--predictor",
         "cv",
+        "--calibration",
+        "miss_floor",
         "--json",
     ]);
     let v: Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(v["calibration"], "miss_floor");
     let scenarios = v["scenarios"].as_object().unwrap();
     assert_eq!(scenarios.len(), 2);
     for (name, s) in scenarios {
