@@ -25,7 +25,7 @@ pub fn circle_observations(seed: u64, n: usize) -> Vec<(f64, Vector2<f64>)> {
 
 use leapo_core::{
     chance::InflatedObstacle,
-    predictor::{ObstaclePredictor, Predictor, PredictorSettings},
+    predictor::{Calibration, ObstaclePredictor, Predictor, PredictorSettings},
     robot::RobotState,
 };
 
@@ -41,8 +41,11 @@ pub fn planning_period(
     let scenario = Scenario::builtin("circle").expect("built-in scenario");
     let dt = scenario.dt;
     let track = &obstacle_trajectories(&scenario, 0, scenario.steps + horizon)[0];
+    // The miss floor's boxes, the calibration default when the benches' figures were taken:
+    // a change of the default does not move the benches' problems.
     let settings = PredictorSettings {
         horizon,
+        calibration: Calibration::MISS_FLOOR,
         ..PredictorSettings::default()
     };
     let mut predictor = ObstaclePredictor::new(settings).expect("valid settings");

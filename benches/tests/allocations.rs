@@ -7,7 +7,7 @@ use std::alloc::System;
 use leapo_benches::{circle_observations, planning_period};
 use leapo_core::{
     planner::{Planner, PlannerConfig},
-    predictor::{ObstaclePredictor, Predictor, PredictorSettings},
+    predictor::{Calibration, ObstaclePredictor, Predictor, PredictorSettings},
     runtime::{Navigator, NavigatorSettings, TrackedObject},
 };
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
@@ -19,7 +19,13 @@ static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 fn allocations_per_period() -> (usize, usize, usize) {
     let obs = circle_observations(0, 30);
     let (state, reference, _) = planning_period(20, 8, 1);
-    let mut predictor = ObstaclePredictor::new(PredictorSettings::default()).expect("valid");
+    // The problem the bounds were measured on: the boxes of the miss floor, the calibration
+    // default when they were written (with the miss ratio's the same period plans otherwise).
+    let settings = PredictorSettings {
+        calibration: Calibration::MISS_FLOOR,
+        ..PredictorSettings::default()
+    };
+    let mut predictor = ObstaclePredictor::new(settings).expect("valid");
     let mut planner = Planner::new(PlannerConfig::default()).expect("valid");
     for &(t, x) in &obs[..25] {
         predictor.observe(t, x).expect("finite");
