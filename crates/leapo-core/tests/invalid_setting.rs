@@ -92,10 +92,16 @@ fn planner_names_the_full_path_into_scp_model_and_shape() {
     b.model.steer_max = f64::NAN;
     let mut c = PlannerConfig::default();
     c.shape.half_width = 0.0;
+    // A step of 1e300 s passed validation and overflowed the plan's states; at most MAX_DT now.
+    let d = PlannerConfig {
+        dt: 20.0,
+        ..PlannerConfig::default()
+    };
     for (config, field, value) in [
         (a, "scp.trust_min", "-1"),
         (b, "model.steer_max", "NaN"),
         (c, "shape.half_width", "0"),
+        (d, "dt", "20"),
     ] {
         match config.validate() {
             Err(PlannerError::InvalidSetting(e)) => expect(&e, field, value),

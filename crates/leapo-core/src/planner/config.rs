@@ -238,7 +238,7 @@ impl ScpSettings {
 pub struct PlannerConfig {
     /// Horizon H, steps (default 8).
     pub horizon: usize,
-    /// Step τ \[s\] (default 0.1).
+    /// Step τ \[s\] (default 0.1), at most [`MAX_DT`].
     pub dt: f64,
     /// Robot dynamics and bounds (default: the paper's robot).
     pub model: BicycleModel,
@@ -359,6 +359,9 @@ impl PlannerConfig {
             return Err(bad("horizon", 0.0, "must be >= 1"));
         }
         finite_pos("dt", self.dt)?;
+        if self.dt > MAX_DT {
+            return Err(bad("dt", self.dt, &format!("must be at most {MAX_DT} s")));
+        }
         self.model
             .validate()
             .map_err(|RobotError::InvalidSetting(s)| s.within("model"))?;
@@ -387,6 +390,10 @@ impl PlannerConfig {
 fn bad(field: &str, value: f64, reason: &str) -> PlannerError {
     InvalidSetting::new(field, value, reason).into()
 }
+
+/// The longest step accepted \[s\]: far beyond any control period, and short enough that a
+/// horizon's states at the model's speed bounds stay finite (a step of 1e300 s overflowed them).
+pub const MAX_DT: f64 = 10.0;
 
 fn finite_pos(field: &'static str, x: f64) -> Result<(), PlannerError> {
     if x.is_finite() && x > 0.0 {

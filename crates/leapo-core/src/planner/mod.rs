@@ -29,7 +29,7 @@ mod sparse;
 mod status;
 mod subproblem;
 
-pub use config::{PlannerConfig, RiskCost, ScpSettings};
+pub use config::{MAX_DT, PlannerConfig, RiskCost, ScpSettings};
 pub use error::PlannerError;
 pub use geometry::box_clearance;
 pub use plan::Plan;
