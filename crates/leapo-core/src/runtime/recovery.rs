@@ -262,8 +262,9 @@ impl Recovery {
         if plan.ok() {
             // The plan keeps the margin within H, and the planner would find the same
             // manoeuvres after H: it is judged by its best continuation.
+            let mut continued = plan.inputs.clone();
             for tail in manoeuvres(cfg, n - plan.inputs.len()) {
-                let mut continued = plan.inputs.clone();
+                continued.truncate(plan.inputs.len());
                 continued.extend(tail);
                 let s = score_of(&continued);
                 if s.beats(&best) {

@@ -19,7 +19,7 @@ use super::{
     TracksError, WindowRecord,
     evaluate::box_holds,
     leader::{StepLeader, grid},
-    order::SceneOrder,
+    order::{SceneOrder, check_steps},
 };
 
 /// How a scene's predictions are combined with constant velocity's before scoring.
@@ -104,7 +104,7 @@ pub fn combine_scene(
 }
 
 /// Whether `records` and `cv` hold the same windows (same tracks, same ends) with as many steps;
-/// each set's own consistency is [`SceneOrder::new`]'s check.
+/// each set's own consistency is [`check_steps`]'.
 fn check_same_windows(
     records: &[Vec<WindowRecord>],
     cv: &[Vec<WindowRecord>],
@@ -137,5 +137,5 @@ fn check_same_windows(
             }
         }
     }
-    SceneOrder::new(cv, 1.0).map(|_| ())
+    check_steps(cv).map(|_| ())
 }

@@ -20,25 +20,7 @@ impl SceneOrder {
     /// [`TracksError::MismatchedWindows`] unless every window has the same number of steps in
     /// each of its fields: the learners index them all by step.
     pub(super) fn new(tracks: &[Vec<WindowRecord>], frame_step: f64) -> Result<Self, TracksError> {
-        let horizon = tracks.iter().flatten().next().map_or(0, |r| r.errors.len());
-        for (t, windows) in tracks.iter().enumerate() {
-            for (k, r) in windows.iter().enumerate() {
-                let steps = [
-                    r.errors.len(),
-                    r.displacement.len(),
-                    r.variance.len(),
-                    r.inside.len(),
-                ];
-                if steps.iter().any(|&n| n != horizon) {
-                    return Err(TracksError::MismatchedWindows {
-                        reason: format!(
-                            "track {t}, window {k}: {steps:?} steps (errors, displacement, \
-                             variance, inside) where the scene's first window has {horizon}"
-                        ),
-                    });
-                }
-            }
-        }
+        let horizon = check_steps(tracks)?;
         let mut predictions: Vec<(f64, usize, usize)> = tracks
             .iter()
             .enumerate()
@@ -103,4 +85,31 @@ pub(super) enum SceneEvent {
     },
     /// Window `window` of track `track` is predicted.
     Predicted { track: usize, window: usize },
+}
+
+/// The scene's steps per window, checking that every window has that many in each of its fields.
+///
+/// # Errors
+/// [`TracksError::MismatchedWindows`] naming the first window that differs.
+pub(super) fn check_steps(tracks: &[Vec<WindowRecord>]) -> Result<usize, TracksError> {
+    let horizon = tracks.iter().flatten().next().map_or(0, |r| r.errors.len());
+    for (t, windows) in tracks.iter().enumerate() {
+        for (k, r) in windows.iter().enumerate() {
+            let steps = [
+                r.errors.len(),
+                r.displacement.len(),
+                r.variance.len(),
+                r.inside.len(),
+            ];
+            if steps.iter().any(|&n| n != horizon) {
+                return Err(TracksError::MismatchedWindows {
+                    reason: format!(
+                        "track {t}, window {k}: {steps:?} steps (errors, displacement, \
+                         variance, inside) where the scene's first window has {horizon}"
+                    ),
+                });
+            }
+        }
+    }
+    Ok(horizon)
 }
