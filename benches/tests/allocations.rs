@@ -65,11 +65,15 @@ fn navigator_and_hand_loop_allocations() -> (usize, usize) {
         recovery: false,
         ..NavigatorSettings::default()
     };
-    let full = settings.predictor.window + 5;
+    let full = settings.predictor.leapo.window + 5;
     let obs = circle_observations(0, full + 1);
     let (state, reference, _) = planning_period(20, 8, 1);
     let mut nav = Navigator::new(settings.clone()).expect("valid");
-    let mut predictor = ObstaclePredictor::new(settings.predictor.clone()).expect("valid");
+    let leapo = settings
+        .track_predictor()
+        .gp_settings()
+        .expect("lds is GP-based");
+    let mut predictor = ObstaclePredictor::new(leapo).expect("valid");
     let mut planner = Planner::new(settings.planner).expect("valid");
     let object = |k: usize| TrackedObject {
         id: 3,

@@ -11,6 +11,7 @@
 pub mod chance;
 mod dot_product;
 mod error;
+mod explicit_none;
 pub mod gp;
 pub mod gru;
 mod invalid_setting;

@@ -114,11 +114,11 @@ fn planner_names_the_full_path_into_scp_model_and_shape() {
 #[test]
 fn the_navigator_names_the_full_path_from_its_settings() {
     let mut a = NavigatorSettings::default();
-    a.predictor.gp.max_iterations = 0;
+    a.predictor.leapo.gp.max_iterations = 0;
     let mut c = NavigatorSettings::default();
     c.recovery_settings.clearance_cap = f64::NAN;
     for (settings, field, value) in [
-        (a, "predictor.gp.max_iterations", "0"),
+        (a, "predictor.leapo.gp.max_iterations", "0"),
         (c, "recovery_settings.clearance_cap", "NaN"),
     ] {
         match Navigator::new(settings) {

@@ -7,19 +7,17 @@ use std::{
 
 use leapo_core::{
     Error,
-    predictor::Predictor,
-    runtime::{
-        Decision, InputSource, Navigator, NavigatorSettings, PredictorFactory, TrackedObject,
-    },
+    chance::ConfidenceSchedule,
+    predictor::PredictorKind,
+    runtime::{Decision, InputSource, Navigator, NavigatorSettings, TrackedObject},
 };
-use leapo_sim::{PredictorConfig, PredictorKind};
 use numpy::{PyArray1, PyReadonlyArray2};
-use pyo3::prelude::*;
+use pyo3::{prelude::*, types::PyMapping};
 
 use crate::{
-    convert::robot_state,
+    convert::{by_name, robot_state},
     errors::{invalid_input, predictor_error},
-    planner_py::{ObstaclePy, PlanPy, points},
+    planner_py::{ObstaclePy, PlanPy, points, settings_over},
 };
 
 /// A core error as the right exception class: the predictor's own classes, otherwise
@@ -152,27 +150,6 @@ impl DecisionPy {
     }
 }
 
-/// The predictor of every new track for predictor `kind`: the simulator's builder, with no
-/// truth to read (the oracle is refused).
-fn predictor_factory(
-    kind: PredictorKind,
-    settings: &NavigatorSettings,
-) -> Result<PredictorFactory<dyn Predictor>, String> {
-    let p = &settings.predictor;
-    let config = PredictorConfig {
-        kind,
-        horizon: p.horizon,
-        dt: p.dt,
-        propagation: p.propagation,
-        confidence: p.confidence,
-        calibration: p.calibration,
-        seed: p.gru.seed,
-    };
-    // Built once here, so that a bad setting fails the constructor, not the first step.
-    config.build(None).map_err(|e| e.to_string())?;
-    Ok(Box::new(move |_| config.build(None)))
-}
-
 /// LEAP-O for a robot: call `step` once per control period with the time, the robot state,
 /// the reference and the objects the perception reports; it keeps one predictor per object id,
 /// re-times predictions to now + i dt, falls back to a constant-velocity box for a track whose
@@ -193,30 +170,64 @@ impl NavigatorPy {
 #[pymethods]
 impl NavigatorPy {
     #[new]
-    #[pyo3(signature = (horizon=8, dt=0.1, predictor="lds", recovery=true, forget_after=1.0))]
+    #[pyo3(signature = (settings=None, *, preset="car", predictor=None, confidence=None, horizon=None, dt=None, recovery=None, forget_after=None))]
     fn new(
         py: Python<'_>,
-        horizon: i64,
-        dt: f64,
-        predictor: &str,
-        recovery: bool,
-        forget_after: f64,
+        settings: Option<&Bound<'_, PyMapping>>,
+        preset: &str,
+        predictor: Option<&str>,
+        confidence: Option<f64>,
+        horizon: Option<i64>,
+        dt: Option<f64>,
+        recovery: Option<bool>,
+        forget_after: Option<f64>,
     ) -> PyResult<Self> {
-        let horizon = usize::try_from(horizon)
-            .map_err(|_| invalid_input(py, format!("horizon must be >= 1, got {horizon}")))?;
-        let kind = crate::sim_py::predictor_kind(py, predictor)?;
-        let settings = NavigatorSettings {
-            recovery,
-            forget_after,
-            ..NavigatorSettings::default()
+        let kind: PredictorKind = match predictor {
+            Some(name) => by_name(py, "predictor", name)?,
+            None => PredictorKind::default(),
+        };
+        let mut resolved = match preset {
+            "car" => NavigatorSettings::car(kind),
+            "pedestrian" => NavigatorSettings::pedestrian(kind),
+            other => {
+                return Err(invalid_input(
+                    py,
+                    format!("preset {other:?} is not valid: expected \"car\" or \"pedestrian\""),
+                ));
+            }
+        };
+        if let Some(over) = settings {
+            resolved = settings_over(py, resolved, over, "settings")?;
         }
-        .with_timing(horizon, dt);
-        settings.validate().map_err(|e| core_error(py, e.into()))?;
-        let factory = predictor_factory(kind, &settings).map_err(|e| invalid_input(py, e))?;
-        let inner = Navigator::with_predictors(settings, factory).map_err(|e| core_error(py, e))?;
+        // Keyword arguments win over the settings mapping.
+        if predictor.is_some() {
+            resolved.predictor.kind = kind;
+        }
+        if let Some(h) = horizon {
+            resolved.planner.horizon = usize::try_from(h)
+                .map_err(|_| invalid_input(py, format!("horizon must be >= 1, got {h}")))?;
+        }
+        if let Some(dt) = dt {
+            resolved.planner.dt = dt;
+        }
+        if let Some(gamma) = confidence {
+            resolved.predictor = resolved
+                .predictor
+                .with_confidence(ConfidenceSchedule::Constant(gamma));
+        }
+        resolved.recovery = recovery.unwrap_or(resolved.recovery);
+        resolved.forget_after = forget_after.unwrap_or(resolved.forget_after);
+        let inner = Navigator::new(resolved).map_err(|e| core_error(py, e))?;
         Ok(Self {
             inner: Mutex::new(inner),
         })
+    }
+
+    /// The resolved settings, as a dict of the `NavigatorSettings` fields (what `settings=`
+    /// takes).
+    #[getter]
+    fn settings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        crate::convert::to_python(py, self.navigator().settings())
     }
 
     /// One control period at time `now` (s): `state` is (x, y, theta, v), `reference` the

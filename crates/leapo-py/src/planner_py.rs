@@ -14,18 +14,18 @@ use crate::{
     errors::{invalid_input, raise_class},
 };
 
-/// `base` with the fields of `over` (a mapping of `PlannerConfig` fields, nested like its TOML)
+/// `base` with the fields of `over` (a mapping of settings fields, nested like their TOML)
 /// replaced, through the settings loader of the command line; `path` names `over` in errors.
 ///
 /// # Errors
 /// `InvalidInputError` naming the full path of an unknown key or a bad value (`scp.max_iter`),
 /// or a non-finite number.
-pub(crate) fn settings_over(
+pub(crate) fn settings_over<T: serde::Serialize + serde::de::DeserializeOwned>(
     py: Python<'_>,
-    base: PlannerConfig,
+    base: T,
     over: &Bound<'_, PyMapping>,
     path: &str,
-) -> PyResult<PlannerConfig> {
+) -> PyResult<T> {
     let given = to_json(over.as_any(), path)?;
     settings_from_value(&base, &given, path).map_err(|e| invalid_input(py, e.to_string()))
 }

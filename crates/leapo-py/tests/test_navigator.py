@@ -102,3 +102,41 @@ def test_bad_settings_raise():
         leapo.Navigator(horizon=0)
     with pytest.raises(leapo.InvalidInputError):
         leapo.TrackedObject(-1, 0.0, [0.0, 0.0])
+
+
+def test_the_pedestrian_preset_with_a_chosen_confidence():
+    walker = leapo.Navigator(preset="pedestrian", predictor="cv", confidence=0.99)
+    car = leapo.Navigator()
+    s = walker.settings
+    assert s["predictor"]["kind"] == "cv"
+    assert s["predictor"]["cv"]["confidence"] == {"constant": 0.99}
+    assert s["planner"]["model"]["v_max"] < car.settings["planner"]["model"]["v_max"]
+    # The walkers' constant-velocity prior, not the vehicles'.
+    assert s["predictor"]["cv"]["prior_speed_std"] < car.settings["predictor"]["cv"]["prior_speed_std"]
+    # A person 3 m ahead, walking across: the boxes are the 99 % ones, wider than 95 %.
+    state = [0.0, 0.0, 0.0, 0.5]
+    ref = np.array([[0.1 * (i + 1), 0.0] for i in range(walker.horizon)])
+    widths = {}
+    for gamma in (0.95, 0.99):
+        nav = leapo.Navigator(preset="pedestrian", predictor="cv", confidence=gamma)
+        for k in range(6):
+            t = k * walker.dt
+            d = nav.step(t, state, ref, [leapo.TrackedObject(1, t, [3.0, -1.0 + 1.2 * t], radius=0.3)])
+        widths[gamma] = d.obstacles[1].half_widths[-1]
+    assert np.all(widths[0.99] > widths[0.95])
+
+
+def test_settings_then_keywords_and_a_round_trip():
+    nav = leapo.Navigator(
+        settings={"planner": {"horizon": 6}, "predictor": {"kind": "ct"}, "forget_after": 2.0},
+        forget_after=0.5,
+    )
+    assert (nav.horizon, nav.settings["predictor"]["kind"], nav.settings["forget_after"]) == (6, "ct", 0.5)
+    again = leapo.Navigator(settings=nav.settings)
+    assert again.settings == nav.settings
+    with pytest.raises(leapo.InvalidInputError, match="preset"):
+        leapo.Navigator(preset="bicycle")
+    with pytest.raises(leapo.InvalidInputError, match="predictor.leapo.windw"):
+        leapo.Navigator(settings={"predictor": {"leapo": {"windw": 3}}})
+    with pytest.raises(leapo.InvalidInputError, match="confidence"):
+        leapo.Navigator(confidence=1.5)

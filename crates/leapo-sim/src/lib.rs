@@ -3,7 +3,6 @@
 //! Scenarios, the simulated world, metrics and the `leapo-sim` command line for the LEAP-O
 //! method of [`leapo_core`].
 
-mod any_predictor_settings;
 pub mod batch;
 pub mod closed_loop;
 pub mod collision;
@@ -18,10 +17,11 @@ pub mod predict_eval;
 mod predictor_kind;
 pub mod scenario;
 pub mod settings_loader;
+mod sim_predictor_choice;
 pub mod tracks;
 
-pub use any_predictor_settings::AnyPredictorSettings;
 pub use error::SimError;
 pub use oracle::OraclePredictor;
 pub use percentiles::Percentiles;
-pub use predictor_kind::{PredictorConfig, PredictorKind, SimPredictor};
+pub use predictor_kind::{PredictorConfig, PredictorKind};
+pub use sim_predictor_choice::SimPredictorChoice;

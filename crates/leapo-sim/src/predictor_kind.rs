@@ -1,30 +1,27 @@
-//! Choosing a predictor by name.
+//! Choosing a simulated obstacle's predictor by name.
 
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{
-        Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
-        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorError,
-        PredictorSettings, PredictorStats, Propagation,
-    },
+    predictor::{self, Calibration, Predictor, PredictorError, PredictorPreset, Propagation},
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{AnyPredictorSettings, OraclePredictor, scenario::ObstacleSpec};
+use crate::{SimPredictorChoice, scenario::ObstacleSpec};
 
-/// The predictors the simulator can run.
+/// The predictors the simulator can run: core's catalogue
+/// ([`leapo_core::predictor::PredictorKind`]) and the oracle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PredictorKind {
-    /// LEAP-O with the learned linear dynamics of the velocity, averaged with the GP.
+    /// [`predictor::PredictorKind::Lds`].
     Lds,
-    /// LEAP-O: GP whose mean is the online GRU.
+    /// [`predictor::PredictorKind::Gru`].
     Gru,
-    /// The paper's baseline: GP with a constant mean ([`leapo_core::predictor::ConstantMean`]).
+    /// [`predictor::PredictorKind::Gp`].
     Gp,
-    /// Constant velocity, variance from its own past misses.
+    /// [`predictor::PredictorKind::Cv`].
     Cv,
-    /// Coordinated-turn extended Kalman filter (knows that vehicles turn at a steady rate).
+    /// [`predictor::PredictorKind::Ct`].
     Ct,
     /// Knows the noise-free motion (simulation only).
     Oracle,
@@ -45,9 +42,28 @@ impl PredictorKind {
     pub fn name(&self) -> &'static str {
         crate::settings_loader::variant_name(self)
     }
+
+    /// The catalogue's predictor of this name (`None` for the oracle).
+    pub fn model(self) -> Option<predictor::PredictorKind> {
+        predictor::PredictorKind::ALL
+            .into_iter()
+            .find(|&kind| Self::from(kind) == self)
+    }
 }
 
-/// What every predictor of a run shares.
+impl From<predictor::PredictorKind> for PredictorKind {
+    fn from(kind: predictor::PredictorKind) -> Self {
+        match kind {
+            predictor::PredictorKind::Lds => Self::Lds,
+            predictor::PredictorKind::Gru => Self::Gru,
+            predictor::PredictorKind::Gp => Self::Gp,
+            predictor::PredictorKind::Cv => Self::Cv,
+            predictor::PredictorKind::Ct => Self::Ct,
+        }
+    }
+}
+
+/// What every predictor of a simulated run shares.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PredictorConfig {
     /// Which predictor.
@@ -67,45 +83,19 @@ pub struct PredictorConfig {
 }
 
 impl PredictorConfig {
-    /// The complete settings of the configured predictor: the core defaults with the shared
+    /// The complete settings of the configured predictor: the core preset with the shared
     /// values set.
-    pub fn settings(&self) -> AnyPredictorSettings {
-        let leapo = |mean| {
-            let mut s = PredictorSettings {
-                horizon: self.horizon,
-                dt: self.dt,
-                mean,
-                propagation: self.propagation,
-                confidence: self.confidence,
-                calibration: self.calibration,
-                ..PredictorSettings::default()
-            };
-            s.gru.seed = self.seed;
-            AnyPredictorSettings::Gp(Box::new(s))
-        };
-        match self.kind {
-            PredictorKind::Lds => leapo(MeanFunction::LinearDynamics),
-            PredictorKind::Gru => leapo(MeanFunction::Gru),
-            PredictorKind::Gp => leapo(MeanFunction::Constant),
-            PredictorKind::Cv => AnyPredictorSettings::Cv(ConstantVelocitySettings {
-                horizon: self.horizon,
-                dt: self.dt,
-                confidence: self.confidence,
-                ..ConstantVelocitySettings::default()
-            }),
-            PredictorKind::Ct => AnyPredictorSettings::Ct(CoordinatedTurnSettings {
-                horizon: self.horizon,
-                dt: self.dt,
-                confidence: self.confidence,
-                calibration: self.calibration,
-                ..CoordinatedTurnSettings::default()
-            }),
-            PredictorKind::Oracle => AnyPredictorSettings::Oracle {
-                horizon: self.horizon,
-                dt: self.dt,
-                confidence: self.confidence,
-            },
-        }
+    pub fn settings(&self) -> SimPredictorChoice {
+        SimPredictorChoice::preset(
+            self.kind,
+            PredictorPreset::Core,
+            self.horizon,
+            self.dt,
+            self.confidence,
+        )
+        .with_propagation(self.propagation)
+        .with_calibration(self.calibration)
+        .with_seed(self.seed)
     }
 
     /// A fresh predictor for obstacle `spec`: its true motion, which only the oracle reads
@@ -116,35 +106,4 @@ impl PredictorConfig {
     pub fn build(&self, spec: Option<&ObstacleSpec>) -> Result<Box<dyn Predictor>, PredictorError> {
         self.settings().build(spec)
     }
-
-    /// As [`Self::build`], as a [`SimPredictor`] that also reports the model's statistics.
-    ///
-    /// # Errors
-    /// [`PredictorError`] naming an invalid setting.
-    pub fn build_sim(
-        &self,
-        spec: Option<&ObstacleSpec>,
-    ) -> Result<Box<dyn SimPredictor>, PredictorError> {
-        self.settings().build_sim(spec)
-    }
 }
-
-/// A [`Predictor`] that can also say what its last update did (for run records).
-pub trait SimPredictor: Predictor {
-    /// The model's statistics after the last update, where the predictor has any.
-    fn model_stats(&self) -> Option<PredictorStats> {
-        None
-    }
-}
-
-impl SimPredictor for ObstaclePredictor {
-    fn model_stats(&self) -> Option<PredictorStats> {
-        self.stats().copied()
-    }
-}
-
-impl SimPredictor for ConstantVelocityPredictor {}
-
-impl SimPredictor for CoordinatedTurnPredictor {}
-
-impl SimPredictor for OraclePredictor {}

@@ -1,6 +1,5 @@
 //! Behaviour tests of leapo-sim; the modules mirror `src/`.
 
-mod any_predictor_settings;
 mod batch;
 mod closed_loop;
 mod collision;
@@ -12,6 +11,7 @@ mod plot;
 mod predict_eval;
 mod scenario;
 mod settings_loader;
+mod sim_predictor_choice;
 mod tracks;
 
 /// Runs the `leapo-sim` binary with `args`, asserts that it succeeded (showing its stderr if not)

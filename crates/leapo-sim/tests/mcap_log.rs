@@ -271,7 +271,8 @@ fn a_foxglove_sink_logs_every_navigator_period_on_the_callers_context() {
     let settings = NavigatorSettings::default();
     let (h, dt) = (settings.planner.horizon, settings.planner.dt);
     let shape = settings.planner.shape;
-    let predictor = ObstaclePredictor::new(settings.predictor.clone()).unwrap();
+    let predictor =
+        ObstaclePredictor::new(settings.track_predictor().gp_settings().unwrap()).unwrap();
     let mut nav: Navigator<ObstaclePredictor> =
         Navigator::with_predictors(settings, Box::new(move |_| Ok(Box::new(predictor.clone()))))
             .unwrap();

@@ -15,9 +15,15 @@ fn a_misspelt_key_or_bad_value_names_its_path() {
     let e = settings_from_toml(&base, "[risk]\nkind = \"hinge\"\nweigth = 1.0\n", "F").unwrap_err();
     assert!(e.path.starts_with("risk"), "{e}");
     let nav = NavigatorSettings::default();
-    let e = settings_from_toml(&nav, "[predictor.calibration.miss_floor]\nwindw = 9\n", "F")
-        .unwrap_err();
-    assert!(e.path.starts_with("predictor.calibration"), "{e}");
+    let e = settings_from_toml(
+        &nav,
+        "[predictor.leapo.calibration.miss_floor]\nwindw = 9\n",
+        "F",
+    )
+    .unwrap_err();
+    assert!(e.path.starts_with("predictor.leapo.calibration"), "{e}");
+    let e = settings_from_toml(&nav, "[predictor]\nkind = \"lstm\"\n", "F").unwrap_err();
+    assert_eq!(e.path, "predictor.kind", "{e}");
 }
 
 /// Keys given replace the base's; the others keep the base's values (not the defaults).
@@ -134,17 +140,15 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
     let nav = NavigatorSettings::default();
     let from_file: NavigatorSettings = settings_from_toml(
         &NavigatorSettings {
-            predictor: leapo_core::predictor::PredictorSettings {
-                calibration: Calibration::Model,
-                ..nav.predictor.clone()
-            },
+            predictor: nav.predictor.clone().with_calibration(Calibration::Model),
             ..nav.clone()
         },
-        "[predictor.calibration.miss_floor]\n",
+        "[predictor.leapo.calibration.miss_floor]\n",
         "F",
     )
     .unwrap();
-    assert_eq!(from_file.predictor.calibration, Calibration::MISS_FLOOR);
+    let loaded = from_file.predictor.gp_settings().unwrap();
+    assert_eq!(loaded.calibration, Calibration::MISS_FLOOR);
 }
 
 /// A value's name is its variant's serde name, with or without fields, and reads back as it.

@@ -14,8 +14,9 @@ pub struct GpSettings {
     pub initial: GpHyperparameters,
     /// Bounds of the fit. Default: [`GpBounds::default`].
     pub bounds: GpBounds,
-    /// Prior on the hyperparameters: `Some` fits the MAP point, `None` maximum likelihood.
-    /// Default `Some(`[`GpHyperprior::default`]`)`.
+    /// Prior on the hyperparameters: `Some` fits the MAP point, `None` maximum likelihood
+    /// (`prior = "none"` in a settings file). Default `Some(`[`GpHyperprior::default`]`)`.
+    #[serde(with = "crate::explicit_none")]
     pub prior: Option<GpHyperprior>,
     /// Largest number of quasi-Newton iterations per fit. Default 30.
     pub max_iterations: usize,
@@ -23,7 +24,7 @@ pub struct GpSettings {
     /// (∞-norm). Default 1e-2.
     pub gradient_tolerance: f64,
     /// Below this many points the marginal likelihood is degenerate: the start is kept
-    /// instead of fitted. Default 3.
+    /// instead of fitted. Default 8.
     pub min_points_to_fit: usize,
 }
 

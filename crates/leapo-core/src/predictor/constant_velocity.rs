@@ -13,9 +13,12 @@ use crate::{InvalidSetting, chance::ConfidenceSchedule};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ConstantVelocitySettings {
-    /// Horizon H. Default 8.
+    /// Horizon H. Default 8. Not a settings-file field: whoever builds the
+    /// predictor sets it (a navigator from its planner's H).
+    #[serde(skip)]
     pub horizon: usize,
-    /// Step τ, seconds. Default 0.1.
+    /// Step τ, seconds. Default 0.1. Not a settings-file field, as `horizon`.
+    #[serde(skip)]
     pub dt: f64,
     /// The velocity is the mean of this many latest displacements. Default 1 (the literature's
     /// constant-velocity model).

@@ -14,9 +14,12 @@ use crate::{InvalidSetting, chance::ConfidenceSchedule};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct CoordinatedTurnSettings {
-    /// Horizon H. Default 8.
+    /// Horizon H. Default 8. Not a settings-file field: whoever builds the
+    /// predictor sets it (a navigator from its planner's H).
+    #[serde(skip)]
     pub horizon: usize,
-    /// Step τ between predicted positions, seconds. Default 0.1.
+    /// Step τ between predicted positions, seconds. Default 0.1. Not a settings-file field, as `horizon`.
+    #[serde(skip)]
     pub dt: f64,
     /// Variance of the observed velocity (displacement over the elapsed time) about the
     /// filter's, per axis, (m/s)². Default 1 (the scenarios' velocity noise).

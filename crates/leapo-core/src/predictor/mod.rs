@@ -16,6 +16,8 @@ mod observation_window;
 mod obstacle_predictor;
 mod pending_predictions;
 mod prediction;
+mod predictor_choice;
+mod predictor_preset;
 mod predictor_trait;
 mod propagation;
 mod rotation_normal_equations;
@@ -29,6 +31,10 @@ pub use linear_dynamics::{LinearDynamics, LinearDynamicsSettings, Symmetry};
 pub use observation_window::{MAX_ABS_POSITION, ObservationWindow};
 pub use obstacle_predictor::{MeanSource, ObstaclePredictor, PredictorStats};
 pub use prediction::Prediction;
+pub use predictor_choice::{PredictorChoice, PredictorKind};
+pub use predictor_preset::{
+    PredictorPreset, pedestrian_ct_settings, pedestrian_cv_settings, pedestrian_settings,
+};
 pub use predictor_trait::Predictor;
 pub use propagation::Propagation;
 pub use settings::{ConstantMean, MeanFunction, PredictorSettings, rotation_and_general_dynamics};

@@ -471,4 +471,8 @@ impl Predictor for ObstaclePredictor {
     fn horizon(&self) -> usize {
         self.settings.horizon
     }
+
+    fn model_stats(&self) -> Option<PredictorStats> {
+        self.stats().copied()
+    }
 }

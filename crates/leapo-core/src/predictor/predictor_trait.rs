@@ -2,7 +2,7 @@
 
 use nalgebra::Vector2;
 
-use super::{Prediction, PredictorError};
+use super::{Prediction, PredictorError, PredictorStats};
 
 /// An online predictor of one obstacle's centre: fed one observation per period, asked for the
 /// distribution of the next H positions.
@@ -33,4 +33,9 @@ pub trait Predictor: Send {
 
     /// The horizon H.
     fn horizon(&self) -> usize;
+
+    /// What the model's last update did, for a predictor that fits one (`None` by default).
+    fn model_stats(&self) -> Option<PredictorStats> {
+        None
+    }
 }

@@ -41,16 +41,21 @@ pub enum ConstantMean {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PredictorSettings {
-    /// Horizon H, in steps. Default 8.
+    /// Horizon H, in steps. Default 8. Not a settings-file field: whoever builds the
+    /// predictor sets it (a navigator from its planner's H).
+    #[serde(skip)]
     pub horizon: usize,
-    /// Step τ between predicted positions, in seconds. Default 0.1.
+    /// Step τ between predicted positions, in seconds. Default 0.1. Not a settings-file field, as `horizon`.
+    #[serde(skip)]
     pub dt: f64,
     /// Most displacements kept; older ones are dropped. Default 60.
     pub window: usize,
     /// n0: displacements needed before the learned mean (GRU or linear dynamics) replaces the
     /// constant mean. Default 9.
     pub gru_min_points: usize,
-    /// The GP's prior mean. Default [`MeanFunction::LinearDynamics`].
+    /// The GP's prior mean. Default [`MeanFunction::LinearDynamics`]. Not read from settings
+    /// files: there the predictor's kind decides it ([`super::PredictorChoice`]).
+    #[serde(skip)]
     pub mean: MeanFunction,
     /// The constant-mean GP's constant. Default [`ConstantMean::Zero`].
     pub constant_mean: ConstantMean,

@@ -13,7 +13,7 @@ use crate::{
     chance::InflatedObstacle,
     nested,
     planner::{Planner, PlannerError},
-    predictor::{ObstaclePredictor, Prediction, Predictor, PredictorError},
+    predictor::{Prediction, Predictor, PredictorError},
     robot::RobotState,
 };
 
@@ -92,31 +92,25 @@ impl<P: ?Sized + Predictor> fmt::Debug for Navigator<P> {
 }
 
 impl Navigator {
-    /// A navigator whose tracks use LEAP-O's predictor with `settings.predictor`.
+    /// A navigator whose tracks use the predictor `settings.predictor`, at the planner's H and
+    /// τ ([`NavigatorSettings::track_predictor`]).
     ///
     /// # Errors
     /// [`Error`] naming the first invalid setting (runtime, predictor or planner); an invalid
     /// setting is a [`RuntimeError::InvalidSetting`] with its full path (`predictor.gp.max_iterations`).
     pub fn new(settings: NavigatorSettings) -> Result<Self, Error> {
-        settings
-            .predictor
-            .validate()
-            .map_err(nested("predictor", |s| {
-                Error::from(RuntimeError::InvalidSetting(s))
-            }))?;
-        let prototype = ObstaclePredictor::new(settings.predictor.clone())?;
-        Self::with_predictors(
-            settings,
-            Box::new(move |_| Ok(Box::new(prototype.clone()) as Box<dyn Predictor>)),
-        )
+        let choice = settings.track_predictor();
+        choice.validate().map_err(nested("predictor", |s| {
+            Error::from(RuntimeError::InvalidSetting(s))
+        }))?;
+        Self::with_predictors(settings, Box::new(move |_| choice.build()))
     }
 }
 
 impl<P: ?Sized + Predictor> Navigator<P> {
     /// A navigator whose tracks' predictors come from `make_predictor` (called with the id of
-    /// each new track; each predictor must hold no data and have the planner's horizon).
-    /// `settings.predictor` is not used then, except that its H and τ must still agree with
-    /// the planner's.
+    /// each new track; each predictor must hold no data and have the planner's horizon), for
+    /// predictors outside the catalogue: `settings.predictor` is not used then.
     ///
     /// # Errors
     /// [`Error`] naming the first invalid setting (runtime or planner), as

@@ -3,17 +3,33 @@
 use serde::{Deserialize, Serialize};
 
 use super::{RecoverySettings, RuntimeError};
-use crate::{InvalidSetting, nested, planner::PlannerConfig, predictor::PredictorSettings};
+use crate::{
+    InvalidSetting,
+    chance::ConfidenceSchedule,
+    nested,
+    planner::PlannerConfig,
+    predictor::{PredictorChoice, PredictorKind, PredictorPreset},
+};
 
-/// Settings of [`Navigator`](super::Navigator): the predictor of every track, the planner, and
-/// the runtime's own policies. The defaults are LEAP-O's (H = 8, τ = 0.1 s, GP with GRU mean),
-/// the default planner and recovery on.
+/// Settings of [`Navigator`](super::Navigator), the one settings value of a robot's LEAP-O: the
+/// predictor of every track, the planner, and the runtime's own policies. The defaults are the
+/// car's ([`Self::car`]): H = 8, τ = 0.1 s, the `lds` predictor, the default planner, recovery
+/// on.
+///
+/// ```
+/// use leapo_core::{predictor::PredictorKind, runtime::NavigatorSettings};
+/// let walker = NavigatorSettings::pedestrian(PredictorKind::Cv);
+/// assert_eq!(walker.predictor.kind, PredictorKind::Cv);
+/// assert!(walker.planner.model.v_max < NavigatorSettings::default().planner.model.v_max);
+/// assert!(walker.validate().is_ok());
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct NavigatorSettings {
-    /// The predictor of every track. Its `horizon` and `dt` must equal the planner's.
-    pub predictor: PredictorSettings,
-    /// The planner. Its `horizon` and `dt` are the navigator's H and τ.
+    /// The predictor of every track (a table with its `kind`). Its horizon and step are the
+    /// planner's.
+    pub predictor: PredictorChoice,
+    /// The planner. Its `horizon` and `dt` are the navigator's H and τ, for the predictors too.
     pub planner: PlannerConfig,
     /// Seconds since a track's last observation after which it is dropped (default 1.0); an id
     /// seen again later starts a fresh track.
@@ -32,7 +48,7 @@ pub struct NavigatorSettings {
 impl Default for NavigatorSettings {
     fn default() -> Self {
         Self {
-            predictor: PredictorSettings::default(),
+            predictor: PredictorChoice::default(),
             planner: PlannerConfig::default(),
             forget_after: 1.0,
             recovery: true,
@@ -43,29 +59,50 @@ impl Default for NavigatorSettings {
 }
 
 impl NavigatorSettings {
-    /// Checks the runtime's own fields and that predictor and planner agree on H and τ (the
-    /// predictor's and planner's own fields are checked when they are built).
+    /// The paper's car among vehicles: [`PlannerConfig::default`] and predictor `kind` with
+    /// the core settings ([`PredictorPreset::Core`]).
+    pub fn car(kind: PredictorKind) -> Self {
+        Self::with_robot(PlannerConfig::default(), kind, PredictorPreset::Core)
+    }
+
+    /// A pedestrian-sized robot among walkers: [`PlannerConfig::pedestrian`] and predictor
+    /// `kind` with the walkers' settings ([`PredictorPreset::Pedestrian`]).
+    pub fn pedestrian(kind: PredictorKind) -> Self {
+        Self::with_robot(
+            PlannerConfig::pedestrian(),
+            kind,
+            PredictorPreset::Pedestrian,
+        )
+    }
+
+    fn with_robot(planner: PlannerConfig, kind: PredictorKind, preset: PredictorPreset) -> Self {
+        let confidence = ConfidenceSchedule::default();
+        Self {
+            predictor: PredictorChoice::preset(
+                kind,
+                preset,
+                planner.horizon,
+                planner.dt,
+                confidence,
+            ),
+            planner,
+            ..Self::default()
+        }
+    }
+
+    /// The predictor of every track: [`Self::predictor`] at the planner's H and τ.
+    pub fn track_predictor(&self) -> PredictorChoice {
+        self.predictor
+            .clone()
+            .with_timing(self.planner.horizon, self.planner.dt)
+    }
+
+    /// Checks the runtime's own fields (the predictor's and planner's own fields are checked
+    /// when they are built).
     ///
     /// # Errors
     /// [`RuntimeError::InvalidSetting`] naming the first bad field.
     pub fn validate(&self) -> Result<(), RuntimeError> {
-        if self.predictor.horizon != self.planner.horizon {
-            return Err(InvalidSetting::new(
-                "predictor.horizon",
-                self.predictor.horizon,
-                format!("differs from planner.horizon = {}", self.planner.horizon),
-            )
-            .into());
-        }
-        // τ must be the same number: predictions are made for the planner's step times.
-        if self.predictor.dt != self.planner.dt {
-            return Err(InvalidSetting::new(
-                "predictor.dt",
-                self.predictor.dt,
-                format!("differs from planner.dt = {}", self.planner.dt),
-            )
-            .into());
-        }
         if !(self.forget_after.is_finite() && self.forget_after > 0.0) {
             return Err(InvalidSetting::new(
                 "forget_after",
@@ -87,10 +124,8 @@ impl NavigatorSettings {
             .map_err(nested("recovery_settings", RuntimeError::InvalidSetting))
     }
 
-    /// The settings with horizon `horizon` and step `dt` for both predictor and planner.
+    /// The settings with horizon H = `horizon` and step τ = `dt`.
     pub fn with_timing(mut self, horizon: usize, dt: f64) -> Self {
-        self.predictor.horizon = horizon;
-        self.predictor.dt = dt;
         self.planner.horizon = horizon;
         self.planner.dt = dt;
         self

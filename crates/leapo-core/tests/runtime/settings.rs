@@ -20,13 +20,13 @@ fn the_defaults_are_leapo_s() {
 }
 
 #[test]
-fn horizon_and_step_must_agree_and_forget_after_be_positive() {
+fn the_planner_s_horizon_and_step_are_the_predictors_and_forget_after_is_positive() {
     let mut s = NavigatorSettings::default();
     s.planner.horizon = 10;
-    assert_eq!(rejected(s), "predictor.horizon");
-    let mut s = NavigatorSettings::default();
-    s.predictor.dt = 0.05;
-    assert_eq!(rejected(s), "predictor.dt");
+    s.planner.dt = 0.05;
+    let choice = s.track_predictor();
+    assert_eq!((choice.horizon(), choice.dt()), (10, 0.05));
+    assert_eq!(choice.build().unwrap().horizon(), 10);
     for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let s = NavigatorSettings {
             forget_after: bad,
@@ -39,7 +39,6 @@ fn horizon_and_step_must_agree_and_forget_after_be_positive() {
         ..NavigatorSettings::default()
     };
     assert_eq!(rejected(s), "fallback_spread");
-    // Both agree, at other values: fine.
     let nav = Navigator::new(NavigatorSettings::default().with_timing(12, 0.05)).unwrap();
     assert_eq!((nav.horizon(), nav.dt()), (12, 0.05));
 }
@@ -47,8 +46,8 @@ fn horizon_and_step_must_agree_and_forget_after_be_positive() {
 #[test]
 fn an_invalid_predictor_or_planner_setting_is_named_by_its_full_path() {
     let mut s = NavigatorSettings::default();
-    s.predictor.window = 1;
-    assert_eq!(rejected(s), "predictor.window");
+    s.predictor.leapo.window = 1;
+    assert_eq!(rejected(s), "predictor.leapo.window");
     let mut s = NavigatorSettings::default();
     s.planner.scp.trust_min = -1.0;
     assert_eq!(rejected(s), "planner.scp.trust_min");

@@ -177,12 +177,22 @@ class Navigator:
 
     def __new__(
         cls,
-        horizon: int = 8,
-        dt: float = 0.1,
-        predictor: Literal["lds", "gru", "gp", "cv", "ct"] = "lds",
-        recovery: bool = True,
-        forget_after: float = 1.0,
-    ) -> Self: ...
+        settings: Optional[Mapping[str, Any]] = None,
+        *,
+        preset: Literal["car", "pedestrian"] = "car",
+        predictor: Optional[Literal["lds", "gru", "gp", "cv", "ct"]] = None,
+        confidence: Optional[float] = None,
+        horizon: Optional[int] = None,
+        dt: Optional[float] = None,
+        recovery: Optional[bool] = None,
+        forget_after: Optional[float] = None,
+    ) -> Self:
+        """The preset's settings (``car``: the paper's car among vehicles; ``pedestrian``: a
+        pedestrian-sized robot among walkers), then ``settings`` (``NavigatorSettings``
+        fields, nested like its TOML), then the keyword arguments."""
+    @property
+    def settings(self) -> dict[str, Any]:
+        """The resolved ``NavigatorSettings``, in the shape ``settings=`` takes."""
     def step(
         self,
         now: float,

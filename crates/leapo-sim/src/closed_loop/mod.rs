@@ -15,7 +15,7 @@ use leapo_core::{
     InvalidSetting,
     chance::ConfidenceSchedule,
     planner::PlannerConfig,
-    predictor::{Calibration, Prediction, PredictorError, PredictorStats, Propagation},
+    predictor::{Calibration, Prediction, Predictor, PredictorError, PredictorStats, Propagation},
     runtime::{InputSource, Navigator, NavigatorMessages, NavigatorSettings},
 };
 use nalgebra::Vector2;
@@ -25,7 +25,7 @@ pub use metrics::RunMetrics;
 pub use record::{ObstacleStep, RunRecord, StepRecord};
 
 use crate::{
-    PredictorConfig, PredictorKind, SimError, SimPredictor,
+    PredictorConfig, PredictorKind, SimError,
     collision::robot_disc_clearance,
     detection::detect,
     scenario::{Scenario, obstacle_trajectories},
@@ -176,7 +176,7 @@ pub fn run_closed_loop_observed(
     let model = settings.planner.model;
     let predictors = config.predictor_config(dt);
     let specs = scenario.obstacles.clone();
-    let mut navigator: Navigator<dyn SimPredictor> = Navigator::with_predictors(
+    let mut navigator: Navigator<dyn Predictor> = Navigator::with_predictors(
         settings,
         Box::new(move |id| {
             let spec = usize::try_from(id).ok().and_then(|j| specs.get(j));
@@ -187,7 +187,7 @@ pub fn run_closed_loop_observed(
                     "the scenario has no obstacle of this index",
                 ))
             })?;
-            predictors.build_sim(Some(spec))
+            predictors.build(Some(spec))
         }),
     )?;
     let truth = obstacle_trajectories(scenario, config.seed, scenario.steps);
@@ -237,7 +237,7 @@ pub fn run_closed_loop_observed(
             let reference: Vec<Vector2<f64>> = (1..=h)
                 .map(|i| scenario.reference.at(t + i as f64 * dt))
                 .collect();
-            let mut sink = |m: &NavigatorMessages<'_, dyn SimPredictor>| {
+            let mut sink = |m: &NavigatorMessages<'_, dyn Predictor>| {
                 published = m
                     .tracks
                     .iter()

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::{CrowdError, RobotSpec, Task, recording::Bounds};
-use crate::tracks::Preset;
+use leapo_core::predictor::PredictorPreset;
 
 /// Where the people come from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -55,10 +55,10 @@ pub struct CrowdScenario {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub plan_step: Option<f64>,
     /// The settings every person's predictor starts from (default `pedestrian`: the walker
-    /// preset of `eval-tracks`, [`crate::tracks::pedestrian_settings`]; `core`: the simulation
+    /// preset, [`leapo_core::predictor::pedestrian_settings`]; `core`: the simulation
     /// defaults).
     #[serde(default = "default_predictor_preset")]
-    pub predictor_preset: Preset,
+    pub predictor_preset: PredictorPreset,
     /// The people.
     pub recording: RecordingSpec,
     /// A person is observed while their centre is this close to the robot's \[m\] (default 8).
@@ -85,8 +85,8 @@ pub struct CrowdScenario {
 fn default_dt() -> f64 {
     0.1
 }
-fn default_predictor_preset() -> Preset {
-    Preset::Pedestrian
+fn default_predictor_preset() -> PredictorPreset {
+    PredictorPreset::Pedestrian
 }
 fn default_detection_range() -> f64 {
     8.0

@@ -12,8 +12,9 @@
 use std::{collections::BTreeMap, sync::Arc};
 
 use leapo_core::{
-    chance::InflatedObstacle,
+    chance::{ConfidenceSchedule, InflatedObstacle},
     planner::Plan,
+    predictor::Predictor,
     robot::{RobotInput, RobotState},
     runtime::{Decision, InputSource, Navigator, PredictorFactory, TrackedObject},
 };
@@ -22,10 +23,8 @@ use serde::{Deserialize, Serialize};
 
 use super::{CollisionKind, CrowdScenario, RecordedOracle, Recording, Task};
 use crate::{
-    Percentiles, PredictorKind, SimError, SimPredictor,
-    closed_loop::LoopConfig,
+    Percentiles, PredictorKind, SimError, SimPredictorChoice, closed_loop::LoopConfig,
     collision::robot_disc_clearance,
-    tracks::{Preset, TracksConfig},
 };
 
 /// The recovery mode's look-ahead \[s\]: the navigator's default (20 steps of 0.1 s), kept in
@@ -150,7 +149,7 @@ impl EpisodeMetrics {
 /// person no longer reported is forgotten at once (as the closed loop forgets an obstacle that
 /// leaves the range), so that a track that ended does not linger as a growing box.
 fn perceive(
-    navigator: &mut Navigator<dyn SimPredictor>,
+    navigator: &mut Navigator<dyn Predictor>,
     people: &[(usize, Vector2<f64>)],
     state: &RobotState,
     scenario: &CrowdScenario,
@@ -242,27 +241,24 @@ pub fn run_episode(
     settings.recovery_settings.check_ok_plans = false;
     let (shape, model) = (settings.planner.shape, settings.planner.model);
     let clock = scenario.recording.time_offset + task.start_time;
-    let factory: PredictorFactory<dyn SimPredictor> = if config.predictor == PredictorKind::Oracle {
+    let factory: PredictorFactory<dyn Predictor> = if config.predictor == PredictorKind::Oracle {
         let (tracks, step) = (Arc::new(recording.tracks.clone()), recording.step);
         Box::new(move |id| {
             let track = tracks[id as usize].clone();
-            Ok(Box::new(RecordedOracle::new(track, step, clock, h, tau)) as Box<dyn SimPredictor>)
+            Ok(Box::new(RecordedOracle::new(track, step, clock, h, tau)) as Box<dyn Predictor>)
         })
     } else {
-        let predictors = match scenario.predictor_preset {
-            Preset::Core => loop_config.predictor_config(tau).settings(),
-            Preset::Pedestrian => TracksConfig {
-                dt: tau,
-                pred: h,
-                confidence: config.confidence,
-                seed: config.seed,
-                ..TracksConfig::new(config.predictor)
-            }
-            .settings(config.predictor)?,
-        };
-        Box::new(move |_| predictors.build_sim(None))
+        let predictors = SimPredictorChoice::preset(
+            config.predictor,
+            scenario.predictor_preset,
+            h,
+            tau,
+            ConfidenceSchedule::Constant(config.confidence),
+        )
+        .with_seed(config.seed);
+        Box::new(move |_| predictors.build(None))
     };
-    let mut navigator: Navigator<dyn SimPredictor> = Navigator::with_predictors(settings, factory)?;
+    let mut navigator: Navigator<dyn Predictor> = Navigator::with_predictors(settings, factory)?;
     let radius = scenario.recording.radius;
     // Since when each observed person has been observed without a break.
     let mut observed_since: BTreeMap<usize, f64> = BTreeMap::new();

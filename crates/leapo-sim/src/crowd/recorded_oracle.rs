@@ -9,7 +9,6 @@ use leapo_core::{
 use nalgebra::Vector2;
 
 use super::RecordedTrack;
-use crate::SimPredictor;
 
 /// Predicts a recorded person's positions p̄_i = p(t + iτ) from their track, with zero
 /// variance (the boxes are the person's disc); past the track's end, the last recorded position.
@@ -72,5 +71,3 @@ impl Predictor for RecordedOracle {
         self.horizon
     }
 }
-
-impl SimPredictor for RecordedOracle {}

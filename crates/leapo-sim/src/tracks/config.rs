@@ -2,19 +2,13 @@
 
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{
-        Calibration, ConstantVelocitySettings, CoordinatedTurnSettings, MeanFunction,
-        PredictorSettings, Propagation,
-    },
+    predictor::{Calibration, PredictorPreset, Propagation},
 };
 use serde::{Deserialize, Serialize};
 
-use super::{
-    SceneCalibration, SceneCombination, SceneDamping, TracksError, pedestrian_ct_settings,
-    pedestrian_cv_settings, pedestrian_settings,
-};
+use super::{SceneCalibration, SceneCombination, SceneDamping, TracksError};
 use crate::{
-    AnyPredictorSettings, PredictorKind,
+    PredictorKind, SimPredictorChoice,
     settings_loader::{SettingsError, settings_over},
 };
 
@@ -30,24 +24,6 @@ pub enum Protocol {
 }
 
 impl Protocol {
-    /// Its name on the command line and in reports.
-    pub fn name(&self) -> &'static str {
-        crate::settings_loader::variant_name(self)
-    }
-}
-
-/// Which settings the predictors start from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Preset {
-    /// [`pedestrian_settings`] and [`pedestrian_cv_settings`].
-    Pedestrian,
-    /// The core defaults ([`PredictorSettings::default`], [`ConstantVelocitySettings::default`])
-    /// with only horizon, step and confidence set.
-    Core,
-}
-
-impl Preset {
     /// Its name on the command line and in reports.
     pub fn name(&self) -> &'static str {
         crate::settings_loader::variant_name(self)
@@ -70,7 +46,7 @@ pub struct TracksConfig {
     /// γ of the boxes.
     pub confidence: f64,
     /// The settings the predictors start from.
-    pub preset: Preset,
+    pub preset: PredictorPreset,
     /// Overrides the preset's box calibration (GP-based kinds).
     pub calibration: Option<Calibration>,
     /// Overrides the preset's variance propagation (GP-based kinds).
@@ -93,7 +69,7 @@ pub struct TracksConfig {
 
 /// Settings overrides, read from a TOML file with optional tables `[predictor]` (fields of
 /// [`PredictorSettings`], nested tables such as `[predictor.gp.initial]` allowed) and `[cv]`
-/// (fields of [`ConstantVelocitySettings`]). Each table is merged key by key over the preset's
+/// (fields of [`leapo_core::predictor::ConstantVelocitySettings`]). Each table is merged key by key over the preset's
 /// settings; `horizon`, `dt`, `confidence`, `mean` and the GRU seed always come from the command
 /// line.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -163,7 +139,7 @@ impl TracksConfig {
             kind,
             protocol: Protocol::Strict,
             confidence: 0.95,
-            preset: Preset::Pedestrian,
+            preset: PredictorPreset::Pedestrian,
             calibration: None,
             propagation: None,
             seed: 0,
@@ -236,94 +212,30 @@ impl TracksConfig {
         Ok(())
     }
 
-    /// The settings of the GP-based predictors: the preset, the overrides, then the command line.
+    /// The complete settings of the run's predictor of `kind` (the evaluated one or the
+    /// constant-velocity baseline): the preset, the overrides, then the command line.
     ///
     /// # Errors
-    /// [`TracksError::InvalidOption`] for an override that does not fit the settings.
-    pub fn predictor_settings(&self, mean: MeanFunction) -> Result<PredictorSettings, TracksError> {
+    /// [`TracksError::Settings`] for an override that does not fit the settings.
+    pub fn settings(&self, kind: PredictorKind) -> Result<SimPredictorChoice, TracksError> {
         let confidence = ConfidenceSchedule::Constant(self.confidence);
-        let s = match self.preset {
-            Preset::Pedestrian => pedestrian_settings(self.dt, self.pred, confidence),
-            Preset::Core => PredictorSettings {
-                horizon: self.pred,
-                dt: self.dt,
-                confidence,
-                ..PredictorSettings::default()
-            },
+        let choice = SimPredictorChoice::preset(kind, self.preset, self.pred, self.dt, confidence);
+        let SimPredictorChoice::Model(mut model) = choice else {
+            return Ok(choice);
         };
-        let mut s = apply(s, self.overrides.predictor.as_ref(), "predictor")?;
-        (s.horizon, s.dt, s.confidence, s.mean) = (self.pred, self.dt, confidence, mean);
-        s.gru.seed = self.seed;
+        model.leapo = apply(model.leapo, self.overrides.predictor.as_ref(), "predictor")?;
+        model.cv = apply(model.cv, self.overrides.cv.as_ref(), "cv")?;
+        // The overrides cannot set H or τ (not file fields); γ is the command line's.
+        let mut model = (*model)
+            .with_timing(self.pred, self.dt)
+            .with_confidence(confidence)
+            .with_seed(self.seed);
         if let Some(c) = self.calibration {
-            s.calibration = c;
+            model = model.with_calibration(c);
         }
         if let Some(p) = self.propagation {
-            s.propagation = p;
+            model = model.with_propagation(p);
         }
-        Ok(s)
-    }
-
-    /// The settings of the constant-velocity baseline: the preset, the overrides, then the
-    /// command line.
-    ///
-    /// # Errors
-    /// [`TracksError::InvalidOption`] for an override that does not fit the settings.
-    pub fn cv_settings(&self) -> Result<ConstantVelocitySettings, TracksError> {
-        let confidence = ConfidenceSchedule::Constant(self.confidence);
-        let s = match self.preset {
-            Preset::Pedestrian => pedestrian_cv_settings(self.dt, self.pred, confidence),
-            Preset::Core => ConstantVelocitySettings {
-                horizon: self.pred,
-                dt: self.dt,
-                confidence,
-                ..ConstantVelocitySettings::default()
-            },
-        };
-        let mut s = apply(s, self.overrides.cv.as_ref(), "cv")?;
-        (s.horizon, s.dt, s.confidence) = (self.pred, self.dt, confidence);
-        Ok(s)
-    }
-
-    /// The settings of the coordinated-turn baseline: the preset, then the command line.
-    pub fn ct_settings(&self) -> CoordinatedTurnSettings {
-        let confidence = ConfidenceSchedule::Constant(self.confidence);
-        let s = match self.preset {
-            Preset::Pedestrian => pedestrian_ct_settings(self.dt, self.pred, confidence),
-            Preset::Core => CoordinatedTurnSettings {
-                horizon: self.pred,
-                dt: self.dt,
-                confidence,
-                ..CoordinatedTurnSettings::default()
-            },
-        };
-        match self.calibration {
-            Some(calibration) => CoordinatedTurnSettings { calibration, ..s },
-            None => s,
-        }
-    }
-
-    /// The complete settings of the run's predictor of `kind` (the evaluated one or the
-    /// constant-velocity baseline).
-    ///
-    /// # Errors
-    /// As [`Self::predictor_settings`] and [`Self::cv_settings`].
-    pub fn settings(&self, kind: PredictorKind) -> Result<AnyPredictorSettings, TracksError> {
-        let gp = |mean| -> Result<_, TracksError> {
-            Ok(AnyPredictorSettings::Gp(Box::new(
-                self.predictor_settings(mean)?,
-            )))
-        };
-        Ok(match kind {
-            PredictorKind::Lds => gp(MeanFunction::LinearDynamics)?,
-            PredictorKind::Gru => gp(MeanFunction::Gru)?,
-            PredictorKind::Gp => gp(MeanFunction::Constant)?,
-            PredictorKind::Cv => AnyPredictorSettings::Cv(self.cv_settings()?),
-            PredictorKind::Ct => AnyPredictorSettings::Ct(self.ct_settings()),
-            PredictorKind::Oracle => AnyPredictorSettings::Oracle {
-                horizon: self.pred,
-                dt: self.dt,
-                confidence: ConfidenceSchedule::Constant(self.confidence),
-            },
-        })
+        Ok(SimPredictorChoice::Model(Box::new(model)))
     }
 }

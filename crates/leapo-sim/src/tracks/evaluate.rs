@@ -9,7 +9,7 @@ use leapo_core::predictor::{Prediction, PredictorError};
 use nalgebra::Vector2;
 
 use super::{Protocol, Track, TracksConfig, window_ends};
-use crate::AnyPredictorSettings;
+use crate::SimPredictorChoice;
 
 /// One scored prediction: made after observing point `end` of a track, for the next `pred`.
 #[derive(Debug, Clone, PartialEq)]
@@ -71,7 +71,7 @@ fn record(track: &Track, end: usize, prediction: &Prediction, predict_us: f64) -
 pub fn evaluate_track(
     track: &Track,
     config: &TracksConfig,
-    settings: &AnyPredictorSettings,
+    settings: &SimPredictorChoice,
 ) -> Result<Vec<WindowRecord>, PredictorError> {
     let ends = window_ends(track.len(), config.obs, config.pred);
     let mut records = Vec::with_capacity(ends.len());

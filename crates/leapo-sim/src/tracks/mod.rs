@@ -16,7 +16,6 @@ mod error;
 mod evaluate;
 mod leader;
 mod order;
-mod pedestrian;
 mod read;
 mod report;
 mod score;
@@ -26,18 +25,16 @@ use std::path::PathBuf;
 
 pub use calibrate::{SceneCalibration, calibrate_scene};
 pub use combine::{SceneCombination, combine_scene};
-pub use config::{Preset, Protocol, SettingsOverrides, TracksConfig};
+pub use config::{Protocol, SettingsOverrides, TracksConfig};
 pub use damp::{SceneDamping, damp_scene};
 pub use error::TracksError;
 pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
-pub use pedestrian::{pedestrian_ct_settings, pedestrian_cv_settings, pedestrian_settings};
 pub use read::{Row, parse_rows, read_rows};
 pub use report::{FileScores, PredictorScores, TracksReport};
 pub use score::{NLL_MIN_VARIANCE, TrackScores};
 pub use split::{SceneTracks, Track, split_tracks, window_ends};
 
-use crate::{PredictorKind, settings_loader::variant_name};
-use leapo_core::predictor::MeanFunction;
+use crate::{PredictorKind, SimPredictorChoice, settings_loader::variant_name};
 
 /// The predictions of one file's windows, per track, for the evaluated predictor and for
 /// constant velocity.
@@ -189,7 +186,12 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
         }
     };
     let main = scores(|f| &f.records, true);
-    let settings = config.predictor_settings(MeanFunction::Gru)?;
+    // The report names the GP-based predictors' calibration and propagation (whatever the kind).
+    let settings = match config.settings(PredictorKind::Gp)? {
+        SimPredictorChoice::Model(choice) => choice.gp_settings(),
+        SimPredictorChoice::Oracle { .. } => None,
+    }
+    .unwrap_or_default();
     Ok(TracksReport {
         predictor: config.kind.name().into(),
         protocol: config.protocol.name().into(),
@@ -197,7 +199,7 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
         dt: config.dt,
         obs: config.obs,
         pred: config.pred,
-        preset: config.preset.name().into(),
+        preset: variant_name(&config.preset).into(),
         calibration: variant_name(&settings.calibration).into(),
         propagation: variant_name(&settings.propagation).into(),
         scene_combination: config.scene_combination.name().into(),

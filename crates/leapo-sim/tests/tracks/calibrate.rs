@@ -1,5 +1,5 @@
 use leapo_sim::{
-    AnyPredictorSettings, PredictorKind,
+    PredictorKind, SimPredictorChoice,
     tracks::{SceneCalibration, SettingsOverrides, TracksConfig, eval_tracks},
 };
 
@@ -63,7 +63,7 @@ fn settings_overrides_merge_over_the_preset() {
         ..TracksConfig::new(PredictorKind::Gru)
     };
     let gru = |cfg: &TracksConfig| match cfg.settings(PredictorKind::Gru).unwrap() {
-        AnyPredictorSettings::Gp(s) => s,
+        SimPredictorChoice::Model(c) => c.gp_settings().expect("gru is GP-based"),
         other => panic!("gru builds an ObstaclePredictor, got {other:?}"),
     };
     let s = gru(&cfg);
@@ -75,9 +75,10 @@ fn settings_overrides_merge_over_the_preset() {
         gru(&TracksConfig::new(PredictorKind::Gru)).gp.bounds
     );
     assert_eq!((s.horizon, s.dt), (12, 0.4));
-    let AnyPredictorSettings::Cv(cv) = cfg.settings(PredictorKind::Cv).unwrap() else {
+    let SimPredictorChoice::Model(choice) = cfg.settings(PredictorKind::Cv).unwrap() else {
         panic!("cv builds a ConstantVelocityPredictor");
     };
+    let cv = choice.cv;
     assert_eq!(cv.velocity_window, 2);
     assert!(SettingsOverrides::parse("s.toml", "[planner]\nx = 1\n").is_err());
     let typo = TracksConfig {

@@ -2,11 +2,11 @@
 
 use std::path::PathBuf;
 
-use leapo_core::predictor::{Calibration, Propagation};
+use leapo_core::predictor::{Calibration, PredictorPreset, Propagation};
 use leapo_sim::{
     PredictorKind, SimError,
     tracks::{
-        Preset, Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
+        Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
         TracksConfig, TracksError, eval_tracks,
     },
 };
@@ -39,8 +39,8 @@ pub struct EvalTracksArgs {
     #[arg(long, default_value_t = 0.95)]
     confidence: f64,
     /// Settings the predictors start from.
-    #[arg(long, value_parser = ByName::<Preset>::new(), default_value = "pedestrian")]
-    preset: Preset,
+    #[arg(long, value_parser = ByName::<PredictorPreset>::new(), default_value = "pedestrian")]
+    preset: PredictorPreset,
     /// Overrides the preset's box calibration (GP-based predictors): `model`, `miss_floor` or
     /// `miss_ratio`.
     #[arg(long, value_parser = ByName::<Calibration>::new())]

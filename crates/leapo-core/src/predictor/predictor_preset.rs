@@ -1,26 +1,40 @@
-//! Predictor settings for pedestrians observed every 0.4 s (ETH/UCY-like data).
+//! The predictor presets: which obstacles the settings are tuned for.
 //!
-//! The core defaults are tuned for the paper's simulated obstacles: 0.1 s steps, speeds of a few
+//! The core defaults are tuned for the paper's simulated vehicles: 0.1 s steps, speeds of a few
 //! m/s, detected well before they matter. Pedestrians walk at about 1.3 m/s, stand still for long
-//! stretches, and in the literature's protocol are seen for only 8 points (7 displacements).
-//!
-//! Measured on ETH/UCY hotel, zara1, univ (students001), strict 8 + 12, `leapo-sim eval-tracks`:
-//! - the core GP prior (σ_f² = 25 (m/s)², σ² = 1) is kept until 8 points, so a strict window is
-//!   never fitted: `min_points_to_fit` 4 and a walker's prior (σ_f² = 0.5, ℓ = 2 s, σ² = 0.02);
-//! - the GRU's core learning rate (0.002) fitted on 4-7 displacements predicts far worse than
-//!   not training it (zara1 ADE 0.81 m against 0.46 m frozen); 1e-4 keeps it near its residual
-//!   skip, which continues the GP-smoothed last displacement (zara1 0.47 m);
-//! - n0 = 5 so that the GRU mean is used inside an 8-point window (7 displacements).
+//! stretches, and in the literature's protocol are seen for only 8 points (7 displacements), so
+//! they get a walker's priors (chosen on ETH/UCY by `leapo-sim eval-tracks`, figures in
+//! `docs/results/`):
+//! - a walker's GP prior (σ_f² = 0.5 (m/s)², ℓ = 2 s, σ² = 0.02), fitted from 4 points, because
+//!   the vehicle prior (σ_f² = 25 (m/s)², σ² = 1) is kept until 8 points and a strict window
+//!   would never be fitted;
+//! - a GRU learning rate of 1e-4, which keeps the GRU near its residual skip on 4-7
+//!   displacements (the vehicle rate 0.002 overfits them);
+//! - n0 = 5, so that the learned mean is used inside an 8-point window.
 
-use leapo_core::{
+use serde::{Deserialize, Serialize};
+
+use super::{
+    Calibration, ConstantMean, ConstantVelocitySettings, CoordinatedTurnSettings, PredictorSettings,
+};
+use crate::{
     chance::ConfidenceSchedule,
     gp::{GpBounds, GpHyperparameters, GpSettings},
     gru::GruSettings,
-    predictor::{
-        Calibration, ConstantMean, ConstantVelocitySettings, CoordinatedTurnSettings,
-        PredictorSettings,
-    },
 };
+
+/// Which obstacles a predictor's settings are tuned for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PredictorPreset {
+    /// The core defaults ([`PredictorSettings::default`] and its siblings): the paper's
+    /// vehicles.
+    #[default]
+    Core,
+    /// Walkers: [`pedestrian_settings`], [`pedestrian_cv_settings`],
+    /// [`pedestrian_ct_settings`].
+    Pedestrian,
+}
 
 /// LEAP-O settings for pedestrians at step `dt` and horizon `horizon` (both kinds of mean).
 pub fn pedestrian_settings(

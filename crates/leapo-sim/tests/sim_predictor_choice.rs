@@ -1,11 +1,8 @@
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{PredictorError, Propagation},
+    predictor::{self, PredictorError, PredictorPreset, Propagation},
 };
-use leapo_sim::{
-    AnyPredictorSettings, PredictorConfig, PredictorKind,
-    tracks::{Preset, TracksConfig},
-};
+use leapo_sim::{PredictorConfig, PredictorKind, SimPredictorChoice, tracks::TracksConfig};
 
 /// The simulator's and `eval-tracks`' predictors come from the one builder: with the core
 /// preset and no overrides, `eval-tracks` resolves exactly the settings `PredictorConfig` does.
@@ -13,7 +10,7 @@ use leapo_sim::{
 fn eval_tracks_with_the_core_preset_resolves_the_simulators_settings() {
     for kind in PredictorKind::ALL {
         let tracks = TracksConfig {
-            preset: Preset::Core,
+            preset: PredictorPreset::Core,
             ..TracksConfig::new(kind)
         };
         let sim = PredictorConfig {
@@ -31,7 +28,7 @@ fn eval_tracks_with_the_core_preset_resolves_the_simulators_settings() {
 
 #[test]
 fn the_oracle_without_the_true_motion_is_an_error_naming_the_predictor() {
-    let settings = AnyPredictorSettings::Oracle {
+    let settings = SimPredictorChoice::Oracle {
         horizon: 8,
         dt: 0.1,
         confidence: ConfidenceSchedule::Constant(0.9),
@@ -64,4 +61,14 @@ fn a_bad_setting_is_an_error_from_every_kind() {
             assert!(config.settings().build(None).is_ok(), "{kind:?}");
         }
     }
+}
+
+#[test]
+fn every_catalogue_name_is_a_simulator_name_and_back() {
+    for kind in predictor::PredictorKind::ALL {
+        let sim = PredictorKind::from(kind);
+        assert_eq!(sim.model(), Some(kind));
+        assert_eq!(sim.name(), leapo_sim::settings_loader::variant_name(&kind));
+    }
+    assert_eq!(PredictorKind::Oracle.model(), None);
 }
