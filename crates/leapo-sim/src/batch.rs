@@ -250,10 +250,10 @@ pub fn run_batch_observed(
         }
     }
     Ok(BatchReport {
-        predictor: config.predictor.name().to_string(),
+        predictor: config.predictor().name().to_string(),
         planner: config.planner_name.clone(),
-        horizon: config.horizon,
-        calibration: crate::settings_loader::variant_name(&config.calibration).to_string(),
+        horizon: config.horizon(),
+        calibration: crate::settings_loader::variant_name(&config.calibration()).to_string(),
         seeds,
         threads,
         scenarios: scenarios

@@ -64,7 +64,7 @@ fn issue_3_converging_obstacles_do_not_collide() {
     let mut flagged = 0;
     for seed in 0..3 {
         let config = untimed(seed);
-        assert!(config.recovery);
+        assert!(config.settings.recovery);
         let run = run_closed_loop(&scenario, &config).unwrap();
         assert_eq!(
             run.metrics.collision_steps, 0,
@@ -88,7 +88,7 @@ fn issue_3_converging_obstacles_do_not_collide() {
 fn recovery_avoids_a_collision(name: &str, seed: u64) -> (RunMetrics, RunMetrics) {
     let scenario = Scenario::builtin(name).unwrap();
     let mut off = untimed(seed);
-    off.recovery = false;
+    off.settings.recovery = false;
     let without = run_closed_loop(&scenario, &off).unwrap().metrics;
     assert!(without.collision_steps > 0, "{name} {seed}: {without:?}");
     assert_eq!(without.recoveries, 0);
@@ -132,16 +132,14 @@ fn an_obstacle_overlapping_the_start_is_a_typed_error() {
 #[test]
 fn bad_loop_settings_are_typed_errors() {
     let scenario = Scenario::builtin("circle").unwrap();
-    let config = LoopConfig {
-        horizon: 0,
-        ..LoopConfig::default()
-    };
+    let mut config = LoopConfig::default();
+    config.settings.planner.horizon = 0;
     assert!(matches!(
         run_closed_loop(&scenario, &config),
         Err(SimError::InvalidOption { .. })
     ));
     let mut config = LoopConfig::default();
-    config.planner.tracking_weight = [f64::NAN, 1.0];
+    config.settings.planner.tracking_weight = [f64::NAN, 1.0];
     // The loop's navigator names the field from its settings' root.
     let err = run_closed_loop(&scenario, &config).unwrap_err();
     assert!(
@@ -174,7 +172,7 @@ fn without_an_obstacle_in_range_the_plan_tracks() {
 #[test]
 fn simulations_have_no_real_time_budget_so_runs_repeat() {
     let config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, 4);
-    assert!(config.planner.scp.time_budget_ms.is_infinite());
+    assert!(config.settings.planner.scp.time_budget_ms.is_infinite());
     let scenario = Scenario::builtin("two").unwrap();
     let a = run_closed_loop(&scenario, &config).unwrap();
     let b = run_closed_loop(&scenario, &config).unwrap();
@@ -212,10 +210,11 @@ fn the_calibration_option_reaches_the_predictors() {
     let from_cli: RunRecord = serde_json::from_slice(&std::fs::read(&record).unwrap()).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
     let scenario = Scenario::builtin("circle").unwrap();
-    let floor = LoopConfig {
-        calibration: Calibration::MISS_FLOOR,
-        ..LoopConfig::default()
-    };
+    let mut floor = LoopConfig::default();
+    floor.settings.predictor = floor
+        .settings
+        .predictor
+        .with_calibration(Calibration::MISS_FLOOR);
     let by_floor = run_closed_loop(&scenario, &floor).unwrap();
     let by_default = run_closed_loop(&scenario, &LoopConfig::default()).unwrap();
     let (cli, floor, default) = (

@@ -21,7 +21,7 @@ pub(crate) fn short_run() -> (RunRecord, LoopConfig) {
     let mut scenario = Scenario::builtin("circle").unwrap();
     scenario.steps = 25;
     let mut config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, 0);
-    config.planner.scp.time_budget_ms = 1e6;
+    config.settings.planner.scp.time_budget_ms = 1e6;
     let record = run_closed_loop(&scenario, &config).unwrap();
     assert!(record.steps.iter().any(|s| s.obstacles[0].tracked));
     (record, config)
@@ -54,7 +54,7 @@ fn decodes_to(payload: &Payload, data: &[u8]) -> bool {
 #[test]
 fn a_run_round_trips_through_the_mcap_crate() {
     let (record, config) = short_run();
-    let shape = config.planner.shape;
+    let shape = config.settings.planner.shape;
     let expected = run_messages(&record, &shape);
     let (cursor, count) = write_run(Cursor::new(Vec::new()), &record, &shape).unwrap();
     let bytes = cursor.into_inner();
@@ -142,7 +142,7 @@ fn a_run_round_trips_through_the_mcap_crate() {
 #[test]
 fn the_scene_holds_what_the_run_did() {
     let (record, config) = short_run();
-    let messages = run_messages(&record, &config.planner.shape);
+    let messages = run_messages(&record, &config.settings.planner.shape);
     let k = record
         .steps
         .iter()
@@ -198,12 +198,16 @@ fn an_unwritable_log_path_is_a_typed_error() {
     // A regular file where the log's folder should be.
     let blocker = dir.join("not-a-dir");
     std::fs::write(&blocker, b"x").unwrap();
-    let err =
-        write_run_file(&blocker.join("run.mcap"), &record, &config.planner.shape).unwrap_err();
+    let err = write_run_file(
+        &blocker.join("run.mcap"),
+        &record,
+        &config.settings.planner.shape,
+    )
+    .unwrap_err();
     assert!(matches!(err, LogError::Io { .. }), "{err:?}");
     // And a writable one works, creating its folder.
     let path = dir.join("sub").join("run.mcap");
-    let summary = write_run_file(&path, &record, &config.planner.shape).unwrap();
+    let summary = write_run_file(&path, &record, &config.settings.planner.shape).unwrap();
     assert_eq!(summary.bytes, std::fs::metadata(&path).unwrap().len());
     std::fs::remove_dir_all(&dir).unwrap();
 }

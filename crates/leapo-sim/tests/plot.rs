@@ -18,7 +18,7 @@ fn the_scenario_picture_is_svg_with_paths_footprints_and_boxes() {
         .position(|s| s.obstacles[0].tracked && s.plan.is_some())
         .unwrap();
     let options = ScenarioPlotOptions {
-        shape: config.planner.shape,
+        shape: config.settings.planner.shape,
         footprint_every: 5,
         highlight_steps: Some(vec![k]),
         ..ScenarioPlotOptions::default()
@@ -48,7 +48,7 @@ fn chosen_steps_are_planned_steps() {
     let svg = scenario_svg(
         &record,
         &ScenarioPlotOptions {
-            shape: config.planner.shape,
+            shape: config.settings.planner.shape,
             ..ScenarioPlotOptions::default()
         },
     )

@@ -196,3 +196,74 @@ fn the_command_line_lists_the_rust_types_names() {
         assert!(help.contains(names), "{names} not in\n{help}");
     }
 }
+
+/// `settings show` prints settings that load back to the same settings, for both presets.
+#[test]
+fn settings_show_round_trips() {
+    use leapo_core::{predictor::PredictorKind, runtime::NavigatorPreset};
+    for (preset, kind) in [
+        ("car", PredictorKind::Lds),
+        ("pedestrian", PredictorKind::Ct),
+    ] {
+        let name = leapo_sim::settings_loader::variant_name(&kind);
+        let text = String::from_utf8(super::run_cli([
+            "settings",
+            "show",
+            "--preset",
+            preset,
+            "--predictor",
+            name,
+        ]))
+        .unwrap();
+        let expected = match preset {
+            "car" => NavigatorPreset::Car.settings(kind),
+            _ => NavigatorPreset::Pedestrian.settings(kind),
+        };
+        // Loaded over the other preset, so that every value must come from the text.
+        let other = NavigatorSettings::pedestrian(PredictorKind::Gp);
+        let loaded: NavigatorSettings = settings_from_toml(&other, &text, "shown").unwrap();
+        assert_eq!(loaded, expected, "{preset}");
+    }
+}
+
+/// `run --settings FILE` applies the file; a flag given beside it wins.
+#[test]
+fn a_settings_file_reaches_the_run_and_flags_override_it() {
+    let dir = std::env::temp_dir().join(format!("leapo-settings-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("nav.toml");
+    std::fs::write(
+        &file,
+        "[predictor]\nkind = \"cv\"\n[planner]\nhorizon = 6\n",
+    )
+    .unwrap();
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec![
+            "run",
+            "circle",
+            "--no-mcap",
+            "--no-plot",
+            "--json",
+            "--settings",
+        ];
+        args.push(file.to_str().unwrap());
+        args.extend_from_slice(extra);
+        serde_json::from_slice(&super::run_cli(args)).unwrap()
+    };
+    let from_file = run(&[]);
+    let with_flags = run(&["--predictor", "ct", "--horizon", "8"]);
+    let by_flags: serde_json::Value = serde_json::from_slice(&super::run_cli([
+        "run",
+        "circle",
+        "--no-mcap",
+        "--no-plot",
+        "--json",
+        "--predictor",
+        "ct",
+    ]))
+    .unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let cut = |v: &serde_json::Value| v["tracking_error_mean"].clone();
+    assert_eq!(cut(&with_flags), cut(&by_flags));
+    assert_ne!(cut(&from_file), cut(&by_flags));
+}

@@ -28,5 +28,5 @@ pub use error::RuntimeError;
 pub use messages::{NavigatorMessages, NavigatorSink, TrackMessage};
 pub use navigator::{MAX_COORDINATE, Navigator, PredictorFactory};
 pub use recovery::{Recovery, RecoverySettings};
-pub use settings::NavigatorSettings;
+pub use settings::{NavigatorPreset, NavigatorSettings};
 pub use tracked_object::TrackedObject;

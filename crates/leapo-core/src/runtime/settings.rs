@@ -58,6 +58,27 @@ impl Default for NavigatorSettings {
     }
 }
 
+/// A robot and the obstacles it meets, by name: where [`NavigatorSettings`] start from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NavigatorPreset {
+    /// [`NavigatorSettings::car`].
+    #[default]
+    Car,
+    /// [`NavigatorSettings::pedestrian`].
+    Pedestrian,
+}
+
+impl NavigatorPreset {
+    /// The preset's settings with predictor `kind`.
+    pub fn settings(self, kind: PredictorKind) -> NavigatorSettings {
+        match self {
+            Self::Car => NavigatorSettings::car(kind),
+            Self::Pedestrian => NavigatorSettings::pedestrian(kind),
+        }
+    }
+}
+
 impl NavigatorSettings {
     /// The paper's car among vehicles: [`PlannerConfig::default`] and predictor `kind` with
     /// the core settings ([`PredictorPreset::Core`]).

@@ -1,43 +1,53 @@
 //! Arguments shared by several subcommands, and reading a value by its Rust type's serde name.
 
-use std::{ffi::OsStr, marker::PhantomData, path::Path};
+use std::{ffi::OsStr, marker::PhantomData, path::PathBuf};
 
 use clap::{
     builder::{BoolishValueParser, PossibleValue, TypedValueParser},
     error::ErrorKind,
 };
-use leapo_core::{planner::PlannerConfig, predictor::Calibration};
+use leapo_core::predictor::Calibration;
 use leapo_sim::{
     PredictorKind, SimError,
-    closed_loop::{LoopConfig, PlannerPreset},
-    settings_loader::{enum_from_name, settings_file, variant_names},
+    closed_loop::{LoopConfig, LoopOptions, PlannerPreset, PlannerSource, SettingsSource},
+    settings_loader::{enum_from_name, variant_names},
 };
 use serde::de::DeserializeOwned;
 
-/// Options shared by `run` and `batch`.
+/// Options shared by `run` and `batch`: each one given overrides `--settings`, which overrides
+/// the planner preset or file (see [`LoopOptions`]).
 #[derive(clap::Args)]
 pub struct LoopArgs {
-    /// The predictor of every obstacle.
-    #[arg(long, value_parser = ByName::<PredictorKind>::new(), default_value = "lds")]
-    predictor: PredictorKind,
+    /// A TOML file of navigator settings (fields of `NavigatorSettings`: `[predictor]`,
+    /// `[planner]`, `recovery`, ...; `leapo-sim settings show` prints them all), merged over the
+    /// planner preset's.
+    #[arg(long, value_name = "FILE")]
+    settings: Option<PathBuf>,
+    /// The predictor of every obstacle [default: lds].
+    #[arg(long, value_parser = ByName::<PredictorKind>::new())]
+    predictor: Option<PredictorKind>,
     /// Planner preset: `default` (measured best) or `reference` (the paper code's NLP).
     #[arg(long, value_parser = ByName::<PlannerPreset>::new(), default_value = "default")]
     planner: PlannerPreset,
     /// A TOML file of planner settings (fields of `PlannerConfig`; missing ones default), used
     /// instead of the preset.
     #[arg(long, value_name = "FILE")]
-    planner_config: Option<String>,
+    planner_config: Option<PathBuf>,
     /// How the predictors size their boxes: `miss_ratio` (the default), `miss_floor` or `model`
     /// (GP-based predictors and the coordinated-turn filter).
     #[arg(long, value_parser = ByName::<Calibration>::new())]
     calibration: Option<Calibration>,
-    /// Horizon H in steps.
-    #[arg(long, default_value_t = 8)]
-    horizon: usize,
+    /// Confidence γ of every obstacle's boxes, in (0, 1) [default: 0.95].
+    #[arg(long)]
+    confidence: Option<f64>,
+    /// Horizon H in steps [default: 8].
+    #[arg(long)]
+    horizon: Option<usize>,
     /// Recovery mode when the plan is not safe by the method's guarantee, or safe only within
-    /// its horizon: `on`, or `off` to apply the planner's first input whatever its status.
-    #[arg(long, value_name = "on|off", action = clap::ArgAction::Set, hide_possible_values = true, value_parser = BoolishValueParser::new(), default_value = "on")]
-    recovery: bool,
+    /// its horizon: `on` (the default), or `off` to apply the planner's first input whatever
+    /// its status.
+    #[arg(long, value_name = "on|off", action = clap::ArgAction::Set, hide_possible_values = true, value_parser = BoolishValueParser::new())]
+    recovery: Option<bool>,
     /// The planner's real-time budget per period, ms. Default: none, so that the outcome of a
     /// run does not depend on the machine's load (a robot would use the planner's 50 ms).
     #[arg(long, value_name = "MS")]
@@ -45,22 +55,26 @@ pub struct LoopArgs {
 }
 
 impl LoopArgs {
+    /// What the flags say of the loop.
+    pub fn options(&self) -> LoopOptions {
+        LoopOptions {
+            planner: match &self.planner_config {
+                Some(path) => PlannerSource::File(path.clone()),
+                None => PlannerSource::Preset(self.planner),
+            },
+            settings: self.settings.clone().map(SettingsSource::File),
+            predictor: self.predictor,
+            horizon: self.horizon,
+            confidence: self.confidence,
+            calibration: self.calibration,
+            recovery: self.recovery,
+            time_budget_ms: self.time_budget_ms,
+        }
+    }
+
     /// The loop's configuration for `seed`.
     pub fn config(&self, seed: u64) -> Result<LoopConfig, SimError> {
-        let mut config = LoopConfig::new(self.predictor, self.planner, self.horizon, seed);
-        if let Some(path) = &self.planner_config {
-            // Missing fields default (the preset's real-time budget too, as the file says).
-            config.planner = settings_file(&PlannerConfig::default(), Path::new(path))?;
-            config.planner_name = path.clone();
-        }
-        if let Some(calibration) = self.calibration {
-            config.calibration = calibration;
-        }
-        config.recovery &= self.recovery;
-        if let Some(ms) = self.time_budget_ms {
-            config.planner.scp.time_budget_ms = ms;
-        }
-        Ok(config)
+        Ok(self.options().config(seed)?)
     }
 }
 

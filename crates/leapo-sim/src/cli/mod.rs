@@ -11,7 +11,7 @@ use leapo_sim::SimError;
 
 use commands::{
     batch::BatchArgs, crowd::CrowdArgs, eval_tracks::EvalTracksArgs, predict_eval::PredictEvalArgs,
-    run::RunArgs, scenario::ScenarioCommand,
+    run::RunArgs, scenario::ScenarioCommand, settings::SettingsCommand,
 };
 
 #[derive(Parser)]
@@ -39,6 +39,11 @@ enum Command {
         #[command(subcommand)]
         command: ScenarioCommand,
     },
+    /// The navigator's settings.
+    Settings {
+        #[command(subcommand)]
+        command: SettingsCommand,
+    },
     /// Prediction accuracy and calibration with the robot on its reference (no planner).
     PredictEval(PredictEvalArgs),
     /// Prediction accuracy and calibration on recorded tracks (`frame ped_id x y` files, e.g.
@@ -56,6 +61,7 @@ pub fn execute(cli: Cli) -> Result<(), SimError> {
         Command::Batch(args) => commands::batch::execute(args),
         Command::Crowd(args) => commands::crowd::execute(args),
         Command::Scenario { command } => commands::scenario::execute(command),
+        Command::Settings { command } => commands::settings::execute(command),
         Command::PredictEval(args) => commands::predict_eval::execute(args),
         Command::EvalTracks(args) => commands::eval_tracks::execute(args),
     }

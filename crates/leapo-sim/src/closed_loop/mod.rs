@@ -8,6 +8,7 @@
 //! the continuous model (20). The exact clearance of the robot rectangle to every true disc is
 //! measured at every step. This is the loop a robot runs: only the world around it is simulated.
 
+mod loop_options;
 mod metrics;
 mod record;
 
@@ -15,17 +16,18 @@ use leapo_core::{
     InvalidSetting,
     chance::ConfidenceSchedule,
     planner::PlannerConfig,
-    predictor::{Calibration, Prediction, Predictor, PredictorError, PredictorStats, Propagation},
+    predictor::{Calibration, Prediction, Predictor, PredictorError, PredictorStats},
     runtime::{InputSource, Navigator, NavigatorMessages, NavigatorSettings},
 };
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
+pub use loop_options::{LoopOptions, PlannerSource, SettingsSource};
 pub use metrics::RunMetrics;
 pub use record::{ObstacleStep, RunRecord, StepRecord};
 
 use crate::{
-    PredictorConfig, PredictorKind, SimError,
+    PredictorKind, SimError, SimPredictorChoice,
     collision::robot_disc_clearance,
     detection::detect,
     scenario::{Scenario, obstacle_trajectories},
@@ -59,26 +61,18 @@ impl PlannerPreset {
 /// Everything a closed-loop run needs besides the scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LoopConfig {
-    /// The predictor of every obstacle.
-    pub predictor: PredictorKind,
-    /// The planner's settings; `horizon` and `dt` are overwritten by this config's horizon and
-    /// the scenario's τ.
-    pub planner: PlannerConfig,
-    /// A name for `planner` in reports.
+    /// The robot's settings: every obstacle's predictor, the planner (its `horizon` is the
+    /// loop's H; its `dt` is overwritten by the scenario's τ), recovery.
+    pub settings: NavigatorSettings,
+    /// Whether every obstacle's predictor is the oracle, which reads the true motion, instead
+    /// of `settings.predictor`.
+    pub oracle: bool,
+    /// A name for the planner settings in reports.
     pub planner_name: String,
-    /// Horizon H of the predictors and the planner (default 8).
-    pub horizon: usize,
     /// Seed of the obstacle noise and of the GRU's initial weights.
     pub seed: u64,
-    /// γ of the boxes (default 0.95).
-    pub confidence: f64,
-    /// How the predictors size their boxes (default [`Calibration::default`]).
-    pub calibration: Calibration,
     /// RK4 sub-steps per control period for the world's motion (default 10).
     pub rk4_substeps: usize,
-    /// Whether the navigator's recovery mode may replace the plan's input when the plan is not
-    /// safe by the method's own guarantee, or safe only within its horizon (default on).
-    pub recovery: bool,
 }
 
 impl Default for LoopConfig {
@@ -94,19 +88,21 @@ impl LoopConfig {
     /// outcome must not depend on how loaded the machine is, and the same seed must give the same
     /// run. Planner times are still measured and reported; set a budget to study its effect.
     pub fn new(predictor: PredictorKind, preset: PlannerPreset, horizon: usize, seed: u64) -> Self {
-        let mut planner = preset.config();
-        planner.scp.time_budget_ms = f64::INFINITY;
-        Self {
-            predictor,
-            planner,
+        let mut settings = NavigatorSettings {
+            planner: preset.config(),
+            ..NavigatorSettings::default()
+        };
+        settings.planner.horizon = horizon;
+        settings.planner.scp.time_budget_ms = f64::INFINITY;
+        let mut config = Self {
+            settings,
+            oracle: false,
             planner_name: preset.name().to_string(),
-            horizon,
             seed,
-            confidence: 0.95,
-            calibration: Calibration::default(),
             rk4_substeps: 10,
-            recovery: true,
-        }
+        };
+        config.set_predictor(predictor);
+        config
     }
 
     /// The same loop with another seed.
@@ -117,26 +113,56 @@ impl LoopConfig {
         }
     }
 
-    pub(crate) fn predictor_config(&self, dt: f64) -> PredictorConfig {
-        PredictorConfig {
-            kind: self.predictor,
-            horizon: self.horizon,
-            dt,
-            propagation: Propagation::Joint,
-            confidence: ConfidenceSchedule::Constant(self.confidence),
-            calibration: self.calibration,
-            seed: self.seed,
+    /// Every obstacle's predictor: the oracle, or `kind` of the catalogue (its settings kept).
+    pub fn set_predictor(&mut self, kind: PredictorKind) {
+        self.oracle = kind == PredictorKind::Oracle;
+        if let Some(model) = kind.model() {
+            self.settings.predictor.kind = model;
+        }
+    }
+
+    /// Every obstacle's predictor, by name.
+    pub fn predictor(&self) -> PredictorKind {
+        if self.oracle {
+            PredictorKind::Oracle
+        } else {
+            PredictorKind::from(self.settings.predictor.kind)
+        }
+    }
+
+    /// Horizon H of the predictors and the planner.
+    pub fn horizon(&self) -> usize {
+        self.settings.planner.horizon
+    }
+
+    /// γ of the boxes.
+    pub fn confidence(&self) -> ConfidenceSchedule {
+        self.settings.predictor.confidence()
+    }
+
+    /// The box calibration of the GP-based predictors.
+    pub fn calibration(&self) -> Calibration {
+        self.settings.predictor.leapo.calibration
+    }
+
+    /// The predictor of every obstacle for control period `dt`.
+    pub(crate) fn predictor_choice(&self, dt: f64) -> SimPredictorChoice {
+        let h = self.horizon();
+        if self.oracle {
+            SimPredictorChoice::Oracle {
+                horizon: h,
+                dt,
+                confidence: self.confidence(),
+            }
+        } else {
+            let choice = self.settings.predictor.clone().with_timing(h, dt);
+            SimPredictorChoice::Model(Box::new(choice.with_seed(self.seed)))
         }
     }
 
     /// The navigator's settings for control period `dt`.
     pub(crate) fn navigator_settings(&self, dt: f64) -> NavigatorSettings {
-        NavigatorSettings {
-            planner: self.planner,
-            recovery: self.recovery,
-            ..NavigatorSettings::default()
-        }
-        .with_timing(self.horizon, dt)
+        self.settings.clone().with_timing(self.horizon(), dt)
     }
 }
 
@@ -163,18 +189,22 @@ pub fn run_closed_loop_observed(
     on_step: &mut dyn FnMut(&StepRecord),
 ) -> Result<RunRecord, SimError> {
     scenario.validate()?;
-    if config.horizon == 0 {
+    if config.horizon() == 0 {
         return Err(SimError::InvalidOption {
             option: "horizon",
             reason: "must be at least 1".into(),
         });
     }
     let dt = scenario.dt;
-    let h = config.horizon;
+    let h = config.horizon();
     let settings = config.navigator_settings(dt);
     let shape = settings.planner.shape;
     let model = settings.planner.model;
-    let predictors = config.predictor_config(dt);
+    let predictors = config.predictor_choice(dt);
+    // Checked here, once, so that a bad setting fails before the first obstacle is seen.
+    if let SimPredictorChoice::Model(choice) = &predictors {
+        choice.validate()?;
+    }
     let specs = scenario.obstacles.clone();
     let mut navigator: Navigator<dyn Predictor> = Navigator::with_predictors(
         settings,
@@ -290,7 +320,7 @@ pub fn run_closed_loop_observed(
     Ok(RunRecord {
         scenario: scenario.name.clone(),
         seed: config.seed,
-        predictor: config.predictor.name().to_string(),
+        predictor: config.predictor().name().to_string(),
         planner: config.planner_name.clone(),
         horizon: h,
         dt,

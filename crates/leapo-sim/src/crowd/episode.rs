@@ -12,9 +12,9 @@
 use std::{collections::BTreeMap, sync::Arc};
 
 use leapo_core::{
-    chance::{ConfidenceSchedule, InflatedObstacle},
-    planner::Plan,
-    predictor::Predictor,
+    chance::InflatedObstacle,
+    planner::{Plan, PlannerConfig},
+    predictor::{Predictor, PredictorChoice},
     robot::{RobotInput, RobotState},
     runtime::{Decision, InputSource, Navigator, PredictorFactory, TrackedObject},
 };
@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{CollisionKind, CrowdScenario, RecordedOracle, Recording, Task};
 use crate::{
-    Percentiles, PredictorKind, SimError, SimPredictorChoice, closed_loop::LoopConfig,
+    Percentiles, SimError, SimPredictorChoice, closed_loop::LoopConfig,
     collision::robot_disc_clearance,
 };
 
@@ -228,10 +228,13 @@ pub fn run_episode(
     })?;
     let dt = scenario.dt;
     let tau = scenario.plan_step();
-    let h = config.horizon;
+    let h = config.horizon();
     let mut loop_config = config.clone();
-    loop_config.planner = scenario.robot.planner_config();
-    loop_config.planner.scp.time_budget_ms = config.planner.scp.time_budget_ms;
+    loop_config.settings.planner = PlannerConfig {
+        horizon: h,
+        ..scenario.robot.planner_config()
+    };
+    loop_config.settings.planner.scp.time_budget_ms = config.settings.planner.scp.time_budget_ms;
     let mut settings = loop_config.navigator_settings(tau);
     settings.recovery_settings.lookahead = (RECOVERY_LOOKAHEAD / tau).round() as usize;
     // Among dozens of people some manoeuvre nearly always beats a plan's continuation, so the
@@ -241,21 +244,23 @@ pub fn run_episode(
     settings.recovery_settings.check_ok_plans = false;
     let (shape, model) = (settings.planner.shape, settings.planner.model);
     let clock = scenario.recording.time_offset + task.start_time;
-    let factory: PredictorFactory<dyn Predictor> = if config.predictor == PredictorKind::Oracle {
+    let factory: PredictorFactory<dyn Predictor> = if config.oracle {
         let (tracks, step) = (Arc::new(recording.tracks.clone()), recording.step);
         Box::new(move |id| {
             let track = tracks[id as usize].clone();
             Ok(Box::new(RecordedOracle::new(track, step, clock, h, tau)) as Box<dyn Predictor>)
         })
     } else {
-        let predictors = SimPredictorChoice::preset(
-            config.predictor,
-            scenario.predictor_preset,
-            h,
-            tau,
-            ConfidenceSchedule::Constant(config.confidence),
-        )
-        .with_seed(config.seed);
+        let predictors = SimPredictorChoice::Model(Box::new(
+            PredictorChoice::preset(
+                config.settings.predictor.kind,
+                scenario.predictor_preset,
+                h,
+                tau,
+                config.confidence(),
+            )
+            .with_seed(config.seed),
+        ));
         Box::new(move |_| predictors.build(None))
     };
     let mut navigator: Navigator<dyn Predictor> = Navigator::with_predictors(settings, factory)?;

@@ -68,9 +68,10 @@ pub struct TracksConfig {
 }
 
 /// Settings overrides, read from a TOML file with optional tables `[predictor]` (fields of
-/// [`PredictorSettings`], nested tables such as `[predictor.gp.initial]` allowed) and `[cv]`
-/// (fields of [`leapo_core::predictor::ConstantVelocitySettings`]). Each table is merged key by key over the preset's
-/// settings; `horizon`, `dt`, `confidence`, `mean` and the GRU seed always come from the command
+/// [`leapo_core::predictor::PredictorSettings`], nested tables such as `[predictor.gp.initial]`
+/// allowed) and `[cv]` (fields of [`leapo_core::predictor::ConstantVelocitySettings`]). Each
+/// table is merged key by key over the preset's settings; `horizon`, `dt`, `confidence`, `mean`
+/// and the GRU seed always come from the command
 /// line.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SettingsOverrides {

@@ -154,7 +154,7 @@ pub fn predict_files(
 /// Scores the predictions of [`predict_files`] into the report.
 ///
 /// # Errors
-/// As [`TracksConfig::predictor_settings`].
+/// As [`TracksConfig::settings`].
 pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksReport, TracksError> {
     let scores = |pick: fn(&FileRecords) -> &Vec<Vec<WindowRecord>>, combined: bool| {
         let per_file: Vec<FileScores> = files

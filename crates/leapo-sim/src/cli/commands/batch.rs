@@ -53,8 +53,8 @@ pub fn execute(args: BatchArgs) -> Result<(), SimError> {
     );
     let loop_config = args.options.config(0)?;
     let plot_data = Mutex::new(BatchPlotData::new(
-        loop_config.predictor.name(),
-        loop_config.confidence,
+        loop_config.predictor().name(),
+        loop_config.confidence().at(1, loop_config.horizon()),
     ));
     let collect = |record: &RunRecord| {
         if args.plots.is_some() {

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use leapo_sim::{
     PredictorKind, SimError,
-    closed_loop::{LoopConfig, PlannerPreset},
+    closed_loop::LoopOptions,
     crowd::{
         CrowdError, CrowdReport, CrowdScenario, Recording, place_episodes, run_episode,
         run_episodes,
@@ -36,6 +36,9 @@ pub struct CrowdArgs {
     /// Horizon H in steps.
     #[arg(long, default_value_t = 8)]
     pub horizon: usize,
+    /// Confidence γ of every person's boxes, in (0, 1) [default: 0.95].
+    #[arg(long)]
+    pub confidence: Option<f64>,
     /// Worker threads.
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
@@ -86,7 +89,13 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
     );
     let mut reports = Vec::new();
     for &kind in &args.predictor {
-        let config = LoopConfig::new(kind, PlannerPreset::Default, args.horizon, args.seed);
+        let config = LoopOptions {
+            predictor: Some(kind),
+            horizon: Some(args.horizon),
+            confidence: args.confidence,
+            ..LoopOptions::default()
+        }
+        .config(args.seed)?;
         let episodes = run_episodes(
             &scenario,
             &recording,

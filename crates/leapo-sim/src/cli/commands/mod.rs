@@ -6,3 +6,4 @@ pub mod eval_tracks;
 pub mod predict_eval;
 pub mod run;
 pub mod scenario;
+pub mod settings;

@@ -67,7 +67,7 @@ pub struct RunArgs {
 pub fn execute(args: RunArgs) -> Result<(), SimError> {
     let scenario = Scenario::load(args.config.as_deref().unwrap_or(&args.scenario))?;
     let loop_config = args.options.config(args.seed)?;
-    let shape = loop_config.planner.shape;
+    let shape = loop_config.settings.planner.shape;
     // With --json, stdout is the JSON alone; what the live view says goes to stderr.
     let say = |line: String| {
         if args.json {
@@ -93,7 +93,7 @@ pub fn execute(args: RunArgs) -> Result<(), SimError> {
             messages.clear();
             step_messages(
                 step,
-                loop_config.predictor.name(),
+                loop_config.predictor().name(),
                 &reference_path,
                 &shape,
                 &mut messages,
