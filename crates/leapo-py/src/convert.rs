@@ -8,7 +8,7 @@ use pyo3::{
 use serde::Serialize;
 use serde_json::{Map, Number, Value};
 
-use crate::errors::{invalid_input, raise_class};
+use crate::errors::{SolverError, invalid_input};
 
 /// The name of `obj`'s type, for messages.
 pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
@@ -98,7 +98,7 @@ pub fn to_json(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<Value> {
 /// `SolverError` if the value cannot be serialised (never for leapo's reports).
 pub fn to_python<'py>(py: Python<'py>, value: &impl Serialize) -> PyResult<Bound<'py, PyAny>> {
     let text = serde_json::to_string(value)
-        .map_err(|e| raise_class(py, "SolverError", format!("cannot serialise: {e}")))?;
+        .map_err(|e| SolverError::new_err(format!("cannot serialise: {e}")))?;
     py.import("json")?.call_method1("loads", (text,))
 }
 

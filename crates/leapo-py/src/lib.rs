@@ -1,5 +1,5 @@
 //! Python bindings of leapo: thin wrappers that convert arguments, release the GIL around the
-//! work, and turn every Rust error into a Python exception of `leapo._errors`.
+//! work, and turn every Rust error into one of leapo's exception classes (`errors`).
 
 mod batch_py;
 mod convert;
@@ -15,6 +15,7 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _leapo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    errors::add_classes(m)?;
     m.add_class::<predictor_py::ObstaclePredictorPy>()?;
     m.add_class::<predictor_py::PredictionPy>()?;
     m.add_class::<planner_py::PlannerPy>()?;

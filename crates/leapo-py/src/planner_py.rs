@@ -11,7 +11,7 @@ use pyo3::{prelude::*, types::PyMapping};
 
 use crate::{
     convert::{robot_state, to_json},
-    errors::{invalid_input, raise_class},
+    errors::{SolverError, invalid_input},
 };
 
 /// `base` with the fields of `over` (a mapping of settings fields, nested like their TOML)
@@ -296,10 +296,8 @@ impl PlannerPy {
             .detach(|| inner.plan(&state, &reference, &obstacles))
             .map_err(|e| planner_error(py, e))?;
         if !plan.states.iter().all(|s| s.is_finite()) {
-            return Err(raise_class(
-                py,
-                "SolverError",
-                "the planner returned non-finite states".into(),
+            return Err(SolverError::new_err(
+                "the planner returned non-finite states",
             ));
         }
         Ok(PlanPy { inner: plan })

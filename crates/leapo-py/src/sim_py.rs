@@ -6,7 +6,7 @@ use std::{sync::OnceLock, time::Instant};
 use leapo_core::{chance::ConfidenceSchedule, planner::PlannerConfig};
 use leapo_sim::{
     PredictorConfig, PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
+    closed_loop::{LoopOptions, PlannerSource, RunRecord, SettingsSource, run_closed_loop},
     predict_eval::predict_eval as rust_predict_eval,
     scenario::{Scenario, builtin_names},
 };
@@ -19,7 +19,7 @@ use pyo3::{
 
 use crate::{
     convert::{by_name, to_json, to_python, type_name},
-    errors::{invalid_input, raise_class, sim_error},
+    errors::{LeapoError, SolverError, invalid_input, sim_error},
     planner_py::PlanPy,
     predictor_py::PredictionPy,
 };
@@ -64,29 +64,41 @@ pub enum PlannerArg<'py> {
     Settings(Bound<'py, PyMapping>),
 }
 
-/// The loop for `planner`: a preset as `LoopConfig::new` makes it (the real-time budget lifted, so
-/// that a seed gives the same run on any machine, as `leapo-sim run` does), or settings over the
-/// default planner (their own budget, as `leapo-sim run --planner-config` reads a file).
-fn loop_config(
-    py: Python<'_>,
-    planner: &PlannerArg<'_>,
-    predictor: PredictorKind,
-    horizon: usize,
-    seed: u64,
-) -> PyResult<LoopConfig> {
+/// Where the planner comes from for `planner`: a preset as `LoopConfig::new` makes it (the
+/// real-time budget lifted, so that a seed gives the same run on any machine, as `leapo-sim run`
+/// does), or settings over the default planner (their own budget, as `leapo-sim run
+/// --planner-config` reads a file).
+fn planner_source(py: Python<'_>, planner: &PlannerArg<'_>) -> PyResult<PlannerSource> {
     match planner {
-        PlannerArg::Name(name) => {
-            let preset: PlannerPreset = by_name(py, "planner (a preset name, or a dict)", name)?;
-            Ok(LoopConfig::new(predictor, preset, horizon, seed))
-        }
-        PlannerArg::Settings(mapping) => {
-            let mut config = LoopConfig::new(predictor, PlannerPreset::Default, horizon, seed);
-            config.planner =
-                crate::planner_py::settings_over(py, PlannerConfig::default(), mapping, "planner")?;
-            config.planner_name = "custom".to_string();
-            Ok(config)
-        }
+        PlannerArg::Name(name) => Ok(PlannerSource::Preset(by_name(
+            py,
+            "planner (a preset name, or a dict)",
+            name,
+        )?)),
+        PlannerArg::Settings(mapping) => Ok(PlannerSource::Given(
+            Box::new(crate::planner_py::settings_over(
+                py,
+                PlannerConfig::default(),
+                mapping,
+                "planner",
+            )?),
+            "custom".to_string(),
+        )),
     }
+}
+
+/// `settings=` as the table the settings loader merges (`NavigatorSettings` fields).
+fn settings_source(
+    py: Python<'_>,
+    settings: Option<&Bound<'_, PyMapping>>,
+) -> PyResult<Option<SettingsSource>> {
+    let Some(mapping) = settings else {
+        return Ok(None);
+    };
+    let value = to_json(mapping.as_any(), "settings")?;
+    let table = toml::Table::try_from(value)
+        .map_err(|e| invalid_input(py, format!("settings: not a map of settings: {e}")))?;
+    Ok(Some(SettingsSource::Table(table, "settings".to_string())))
 }
 
 fn count(py: Python<'_>, name: &str, value: i64, min: i64) -> PyResult<usize> {
@@ -126,38 +138,42 @@ pub fn scenarios() -> Vec<&'static str> {
 /// every period), with the GIL released.
 #[pyfunction]
 #[pyo3(
-    signature = (scenario, seed=0, predictor="lds", planner=PlannerArg::Name("default".into()), horizon=8, recovery=true, confidence=0.95, rk4_substeps=10, mcap=None, calibration="miss_ratio"),
-    text_signature = "(scenario, seed=0, predictor='lds', planner='default', horizon=8, recovery=True, confidence=0.95, rk4_substeps=10, mcap=None, calibration='miss_ratio')"
+    signature = (scenario, seed=0, predictor=None, planner=PlannerArg::Name("default".into()), horizon=None, recovery=None, confidence=None, rk4_substeps=10, mcap=None, calibration=None, settings=None),
+    text_signature = "(scenario, seed=0, predictor=None, planner='default', horizon=None, recovery=None, confidence=None, rk4_substeps=10, mcap=None, calibration=None, settings=None)"
 )]
 pub fn simulate(
     py: Python<'_>,
     scenario: &Bound<'_, PyAny>,
     seed: i64,
-    predictor: &str,
+    predictor: Option<&str>,
     planner: PlannerArg<'_>,
-    horizon: i64,
-    recovery: bool,
-    confidence: f64,
+    horizon: Option<i64>,
+    recovery: Option<bool>,
+    confidence: Option<f64>,
     rk4_substeps: i64,
     mcap: Option<std::path::PathBuf>,
-    calibration: &str,
+    calibration: Option<&str>,
+    settings: Option<&Bound<'_, PyMapping>>,
 ) -> PyResult<SimulationResultPy> {
     let scenario = scenario_from(py, scenario)?;
     let seed = u64::try_from(seed)
         .map_err(|_| invalid_input(py, format!("seed must be >= 0, got {seed}")))?;
-    let mut config = loop_config(
-        py,
-        &planner,
-        predictor_kind(py, predictor)?,
-        count(py, "horizon", horizon, 1)?,
-        seed,
-    )?;
-    config.confidence = confidence_of(py, confidence)?;
-    config.calibration = by_name(py, "calibration", calibration)?;
+    let options = LoopOptions {
+        planner: planner_source(py, &planner)?,
+        settings: settings_source(py, settings)?,
+        predictor: predictor.map(|name| predictor_kind(py, name)).transpose()?,
+        horizon: horizon.map(|h| count(py, "horizon", h, 1)).transpose()?,
+        confidence,
+        calibration: calibration
+            .map(|name| by_name(py, "calibration", name))
+            .transpose()?,
+        recovery,
+        time_budget_ms: None,
+    };
+    let mut config = options
+        .config(seed)
+        .map_err(|e| invalid_input(py, e.to_string()))?;
     config.rk4_substeps = count(py, "rk4_substeps", rk4_substeps, 1)?;
-    if !recovery {
-        config.recovery = false;
-    }
     let (record, interval) = py
         .detach(|| {
             let start = monotonic_seconds();
@@ -166,9 +182,9 @@ pub fn simulate(
         })
         .map_err(|e| sim_error(py, e))?;
     if let Some(path) = mcap {
-        let shape = config.planner.shape;
+        let shape = config.settings.planner.shape;
         py.detach(|| leapo_sim::mcap_log::write_run_file(&path, &record, &shape))
-            .map_err(|e| raise_class(py, "LeapoError", e.to_string()))?;
+            .map_err(|e| LeapoError::new_err(e.to_string()))?;
     }
     Ok(SimulationResultPy { record, interval })
 }
@@ -356,9 +372,8 @@ impl SimulationResultPy {
     }
 
     /// The whole run record (every step) as JSON: what `leapo-sim run --record FILE` writes.
-    fn to_json(&self, py: Python<'_>) -> PyResult<String> {
-        serde_json::to_string(&self.record)
-            .map_err(|e| raise_class(py, "SolverError", e.to_string()))
+    fn to_json(&self) -> PyResult<String> {
+        serde_json::to_string(&self.record).map_err(|e| SolverError::new_err(e.to_string()))
     }
 
     /// Scenario name.

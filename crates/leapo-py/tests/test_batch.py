@@ -213,7 +213,7 @@ def test_bad_arguments_fail_the_call(call, error, message):
 def test_a_bad_setting_value_is_every_runs_error():
     result = leapo.batch(["circle"], seeds=2, confidence=1.5)
     assert result["scenarios"] == {}
-    assert all("confidence must be in (0, 1)" in r["error"] for r in result["runs"])
+    assert all("must lie in (0, 1)" in r["error"] for r in result["runs"])
     assert len(result["runs"]) == 2
 
 

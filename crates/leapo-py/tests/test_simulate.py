@@ -144,7 +144,7 @@ def test_numpy_values_in_the_dict():
         ({"horizon": 0}, "horizon must be >= 1"),
         ({"horizon": -3}, "horizon must be >= 1, got -3"),
         ({"seed": -1}, "seed must be >= 0"),
-        ({"confidence": 1.5}, r"confidence must be in \(0, 1\)"),
+        ({"confidence": 1.5}, r"confidence.* must lie in \(0, 1\)"),
         ({"confidence": float("nan")}, "confidence"),
         ({"rk4_substeps": 0}, "rk4_substeps"),
     ],
@@ -271,3 +271,16 @@ def test_simulate_writes_an_mcap_log(tmp_path):
     assert poses == len(r)
     with pytest.raises(leapo.LeapoError):
         leapo.simulate("circle", seed=0, mcap="/proc/forbidden/x.mcap")
+
+
+def test_a_settings_file_gives_the_same_run_from_the_cli_and_from_python(tmp_path, leapo_sim):
+    settings = {"predictor": {"kind": "ct", "ct": {"velocity_noise": 0.5}}, "planner": {"horizon": 6}}
+    path = tmp_path / "nav.toml"
+    path.write_text('[predictor]\nkind = "ct"\n[predictor.ct]\nvelocity_noise = 0.5\n[planner]\nhorizon = 6\n')
+    cli = leapo_sim("run", "sine", "--seed", "3", "--settings", str(path), "--json", "--no-mcap", "--no-plot")
+    py = leapo.simulate("sine", seed=3, settings=settings).metrics
+    for key in ("tracking_error_mean", "min_clearance", "path_length", "recoveries"):
+        assert py[key] == cli[key], key
+    assert py["tracking_error_mean"] != leapo.simulate("sine", seed=3).metrics["tracking_error_mean"]
+    with pytest.raises(leapo.InvalidInputError, match="predictor.ct.velocity_nois"):
+        leapo.simulate("sine", settings={"predictor": {"ct": {"velocity_nois": 1.0}}})

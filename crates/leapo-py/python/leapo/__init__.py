@@ -4,9 +4,10 @@ The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with nu
 """
 
 from ._batch import batch
-from ._errors import InvalidInputError, LeapoError, SolverError
 from ._leapo import (
     Decision,
+    InvalidInputError,
+    LeapoError,
     Navigator,
     Obstacle,
     ObstaclePredictor,
@@ -14,6 +15,7 @@ from ._leapo import (
     Planner,
     Prediction,
     SimulationResult,
+    SolverError,
     TrackedObject,
     __version__,
     predict_eval,

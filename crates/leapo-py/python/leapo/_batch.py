@@ -16,7 +16,7 @@ from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import Any, Mapping, Optional, Sequence, Union
 
 from . import _leapo
-from ._errors import InvalidInputError
+from ._leapo import InvalidInputError
 
 # The planner's real-time budget stops a plan at a wall time, which makes a run depend on the
 # machine's load; sweeps lift it, as `leapo-sim batch` does, unless the caller sets one.

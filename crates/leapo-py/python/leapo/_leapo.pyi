@@ -7,6 +7,9 @@ from typing_extensions import Self, final
 
 __all__ = [
     "__version__",
+    "LeapoError",
+    "InvalidInputError",
+    "SolverError",
     "ObstaclePredictor",
     "Prediction",
     "Planner",
@@ -25,6 +28,15 @@ __all__ = [
 ]
 
 __version__: str
+
+class LeapoError(Exception):
+    """Base class of every error leapo raises."""
+
+class InvalidInputError(LeapoError, ValueError):
+    """Bad input: wrong shape, NaN or infinite values, bad settings, unknown names."""
+
+class SolverError(LeapoError):
+    """A numerical failure inside leapo that is not the caller's input."""
 
 _Position = Union[Sequence[float], npt.NDArray[np.float64]]
 _Scenario = Union[str, "os.PathLike[str]", Mapping[str, Any]]
@@ -272,16 +284,22 @@ def scenarios() -> list[str]:
 def simulate(
     scenario: _Scenario,
     seed: int = 0,
-    predictor: _PredictorName = "lds",
+    predictor: Optional[_PredictorName] = None,
     planner: Union[Literal["default", "reference"], Mapping[str, Any]] = "default",
-    horizon: int = 8,
-    recovery: bool = True,
-    confidence: float = 0.95,
+    horizon: Optional[int] = None,
+    recovery: Optional[bool] = None,
+    confidence: Optional[float] = None,
     rk4_substeps: int = 10,
     mcap: Optional[Union[str, "os.PathLike[str]"]] = None,
-    calibration: Literal["miss_ratio", "miss_floor", "model"] = "miss_ratio",
+    calibration: Optional[Literal["miss_ratio", "miss_floor", "model"]] = None,
+    settings: Optional[Mapping[str, Any]] = None,
 ) -> SimulationResult:
     """Runs ``scenario`` in closed loop, with the GIL released.
+
+    The layers, each over the one before, as ``leapo-sim run``: the ``planner`` preset or
+    dict, then ``settings`` (``NavigatorSettings`` fields, as ``run --settings FILE``), then
+    each keyword argument given (defaults: ``lds``, H = 8, recovery on, γ = 0.95, the
+    ``miss_ratio`` calibration).
 
     ``scenario`` is a built-in name (see ``scenarios()``), a path to a scenario TOML file (a str
     ending in ``.toml``, or any ``os.PathLike``), or a dict with the TOML file's fields.
