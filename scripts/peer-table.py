@@ -4,7 +4,11 @@ metrics from `leapo-sim run SCENARIO --seed N --json`, medians over seeds like t
 Usage, from the repository root:
 
     cargo build --release -p leapo-sim && python3 scripts/peer-table.py
+    python3 scripts/peer-table.py --smoke    # seeds 0-1 of circle, default planner: seconds
+
+The peer's figures are quoted from its README, so this needs no peer installed.
 """
+import argparse
 import json
 import statistics
 import subprocess
@@ -20,9 +24,9 @@ PEER = {
 }
 
 
-def runs(scenario, planner):
+def runs(scenario, planner, seeds):
     out = []
-    for seed in range(10):
+    for seed in range(seeds):
         text = subprocess.run([BIN, "run", scenario, "--seed", str(seed), "--planner", planner,
                                "--json", "--no-mcap", "--no-plot"],
                               capture_output=True, text=True)
@@ -34,14 +38,21 @@ def runs(scenario, planner):
 
 
 def main():
-    print("| scenario | who | runs with a collision / 10 | min clearance, median (worst) [m] | "
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--smoke", action="store_true", help="seeds 0-1 of circle, default planner")
+    args = ap.parse_args()
+    seeds, scenarios, planners = 10, list(PEER), ["default", "reference"]
+    if args.smoke:
+        seeds, scenarios, planners = 2, ["circle"], ["default"]
+    print(f"| scenario | who | runs with a collision / {seeds} | min clearance, median (worst) [m] | "
           "tracking error, median [m] | planner ms, median of run medians |")
     print("|---|---|---|---|---|---|")
-    for scenario, peer in PEER.items():
+    for scenario in scenarios:
+        peer = PEER[scenario]
         print(f"| {scenario} | peer (its README) | {peer['collision_runs']} | {peer['clearance']} | "
               f"{peer['tracking']:.2f} | {peer['plan_ms']:.1f} |")
-        for planner in ["default", "reference"]:
-            r = runs(scenario, planner)
+        for planner in planners:
+            r = runs(scenario, planner, seeds)
             clearance = [m["min_clearance"] for m in r]
             print(f"| {scenario} | leapo, {planner} planner | "
                   f"{sum(m['collision_steps'] > 0 for m in r)} | "

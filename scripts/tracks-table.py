@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Runs `leapo-sim eval-tracks --json` on the three ETH/UCY scenes of ../shared/data and prints the
-README's pedestrian table (markdown). Usage, from the repository root:
+pedestrian table of docs/results/ethucy.md (markdown). Usage, from the repository root:
 
     cargo build --release -p leapo-sim && python3 scripts/tracks-table.py
+    python3 scripts/tracks-table.py --smoke    # biwi_hotel, strict, two variants: seconds
 
 Means do not depend on the scene calibration (it only rescales boxes), so each row shows the
 coverage of the predictor's own boxes and of the scene-conformal ones side by side. "+ cv" is
 `--scene-combination with-cv`, "+ damping" `--scene-damping fitted` (both scene learners, causal).
 """
+import argparse
 import json
 import os
 import subprocess
@@ -27,26 +29,34 @@ VARIANTS = [("cv", "none", "fitted")] + [
     for c, d in [("none", "none"), ("with_cv", "none"), ("with_cv", "fitted")]]
 
 
-def run(predictor, protocol, combination, damping, calibration):
+def run(predictor, protocol, combination, damping, calibration, scenes):
     args = [BIN, "eval-tracks", "--json", "--predictor", predictor, "--protocol", protocol,
             "--scene-combination", combination.replace("_", "-"), "--scene-damping", damping,
             "--scene-calibration", calibration]
-    for s in SCENES:
+    for s in scenes:
         args += ["--input", os.path.join(DATA, s)]
     return json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
 
 
 def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--smoke", action="store_true",
+                    help="biwi_hotel only, strict protocol, constant velocity and the recommended")
+    args = ap.parse_args()
+    scenes, protocols, variants = SCENES, ["strict", "online"], VARIANTS
+    if args.smoke:
+        scenes, protocols = SCENES[:1], ["strict"]
+        variants = [VARIANTS[0], RECOMMENDED]
     if not os.path.isdir(DATA):
         raise SystemExit(f"no data at {DATA}: this table needs ../shared/data/ethucy")
     print("| scene | protocol | predictor | ADE / FDE [m] | coverage, own boxes | "
           "coverage, scene conformal | NLL, scene conformal | published CV |")
     print("|---|---|---|---|---|---|---|---|")
-    for protocol in ["strict", "online"]:
+    for protocol in protocols:
         rows = {}
-        for i, (predictor, combination, damping) in enumerate(VARIANTS):
-            own = run(predictor, protocol, combination, damping, "none")
-            conf = run(predictor, protocol, combination, damping, "conformal")
+        for i, (predictor, combination, damping) in enumerate(variants):
+            own = run(predictor, protocol, combination, damping, "none", scenes)
+            conf = run(predictor, protocol, combination, damping, "conformal", scenes)
             name = predictor + (" + cv" if combination == "with_cv" else "") + \
                 (" + damping" if damping == "fitted" else "")
             if (predictor, combination, damping) == RECOMMENDED:

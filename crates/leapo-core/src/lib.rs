@@ -23,3 +23,7 @@ pub mod runtime;
 pub use error::Error;
 pub use invalid_setting::InvalidSetting;
 pub(crate) use invalid_setting::{MaybeInvalidSetting, nested};
+
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;

@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Runs the criterion benchmarks of `benches/` and prints the latency table of
+docs/results/latency.md (markdown): one row per benchmark, criterion's median and mean. Usage,
+from the repository root:
+
+    python3 scripts/latency-table.py                 # every bench, criterion's default times
+    python3 scripts/latency-table.py --smoke         # the prediction bench, 0.2 s per benchmark
+
+It reads criterion's own estimates (<target>/criterion/<group>/<bench>/new/estimates.json), so
+figures come from the run this script started, on this machine, under its load.
+"""
+import argparse
+import json
+import subprocess
+
+from cargo_target import ROOT, target_directory
+
+BENCHES = ["prediction", "planning", "recovery", "crowd_planning"]
+
+
+def bench(names, criterion_args):
+    args = ["cargo", "bench", "-j2", "-p", "leapo-benches", "--quiet"]
+    for name in names:
+        args += ["--bench", name]
+    subprocess.run(args + ["--"] + criterion_args, cwd=ROOT, check=True,
+                   stdout=subprocess.DEVNULL)
+
+
+def fmt_ns(ns):
+    if ns >= 1e6:
+        return f"{ns / 1e6:.2f} ms"
+    if ns >= 1e3:
+        return f"{ns / 1e3:.1f} µs"
+    return f"{ns:.0f} ns"
+
+
+def estimates():
+    """(benchmark id, median ns, mean ns) of every benchmark criterion has a report of."""
+    rows = []
+    for path in sorted((target_directory() / "criterion").glob("**/new/estimates.json")):
+        e = json.loads(path.read_text())
+        bench_id = "/".join(path.relative_to(target_directory() / "criterion").parts[:-2])
+        rows.append((bench_id, e["median"]["point_estimate"], e["mean"]["point_estimate"]))
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--smoke", action="store_true",
+                    help="the prediction bench only, 0.1 s warm-up and 0.2 s measurement each")
+    args = ap.parse_args()
+    if args.smoke:
+        bench(["prediction"], ["--warm-up-time", "0.1", "--measurement-time", "0.2"])
+    else:
+        bench(BENCHES, [])
+    print("| benchmark | median | mean |")
+    print("|---|---|---|")
+    for bench_id, median, mean in estimates():
+        print(f"| {bench_id} | {fmt_ns(median)} | {fmt_ns(mean)} |")
+
+
+if __name__ == "__main__":
+    main()
