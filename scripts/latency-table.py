@@ -12,6 +12,7 @@ figures come from the run this script started, on this machine, under its load.
 import argparse
 import json
 import subprocess
+import time
 
 from cargo_target import ROOT, target_directory
 
@@ -34,10 +35,13 @@ def fmt_ns(ns):
     return f"{ns:.0f} ns"
 
 
-def estimates():
-    """(benchmark id, median ns, mean ns) of every benchmark criterion has a report of."""
+def estimates(since):
+    """(benchmark id, median ns, mean ns) of every benchmark criterion reported on after `since`
+    (a time.time()), so that reports of earlier runs are left out."""
     rows = []
     for path in sorted((target_directory() / "criterion").glob("**/new/estimates.json")):
+        if path.stat().st_mtime < since:
+            continue
         e = json.loads(path.read_text())
         bench_id = "/".join(path.relative_to(target_directory() / "criterion").parts[:-2])
         rows.append((bench_id, e["median"]["point_estimate"], e["mean"]["point_estimate"]))
@@ -49,13 +53,14 @@ def main():
     ap.add_argument("--smoke", action="store_true",
                     help="the prediction bench only, 0.1 s warm-up and 0.2 s measurement each")
     args = ap.parse_args()
+    start = time.time()
     if args.smoke:
         bench(["prediction"], ["--warm-up-time", "0.1", "--measurement-time", "0.2"])
     else:
         bench(BENCHES, [])
     print("| benchmark | median | mean |")
     print("|---|---|---|")
-    for bench_id, median, mean in estimates():
+    for bench_id, median, mean in estimates(start):
         print(f"| {bench_id} | {fmt_ns(median)} | {fmt_ns(mean)} |")
 
 
