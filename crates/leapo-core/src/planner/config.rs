@@ -229,6 +229,48 @@ impl ScpSettings {
     }
 }
 
+/// The look-ahead beyond the horizon: a cost-to-go on the plan's last state towards a
+/// look-ahead point, and seeding from manoeuvre roll-outs where the SCP's local model is blind.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LookAheadSettings {
+    /// Weight w of the cost-to-go (default 1: a second of delay in turning towards the
+    /// look-ahead point costs what a second of standing still does); 0 turns it off.
+    pub weight: f64,
+    /// For a plan given a reference only: the look-ahead point is r_H continued along the
+    /// reference's last segment by this many steps (default 8, one horizon further).
+    pub extension: usize,
+    /// Whether the SCP starts from the best of a set of manoeuvre roll-outs (steering levels x
+    /// braking, coasting, accelerating) when they beat the warm start on the merit and the warm
+    /// start is at rest (default true). At rest the linearised dynamics give steering no effect,
+    /// so no local step finds the turn a robot parked facing away needs.
+    pub seed_at_rest: bool,
+}
+
+impl Default for LookAheadSettings {
+    fn default() -> Self {
+        Self {
+            weight: 1.0,
+            extension: 8,
+            seed_at_rest: true,
+        }
+    }
+}
+
+impl LookAheadSettings {
+    /// Checks the settings.
+    ///
+    /// # Errors
+    /// [`PlannerError::InvalidSetting`] naming the bad field.
+    pub fn validate(&self) -> Result<(), PlannerError> {
+        finite_nonneg("look_ahead.weight", self.weight)?;
+        if self.extension == 0 {
+            return Err(bad("look_ahead.extension", 0.0, "must be >= 1"));
+        }
+        Ok(())
+    }
+}
+
 /// Planner configuration: horizon, robot, cost weights, risk cost and SCP settings.
 ///
 /// The cost of (19a) is Σ_i (p_i − r_i)ᵀ Q (p_i − r_i) + Σ_i u_iᵀ R u_i
@@ -267,6 +309,8 @@ pub struct PlannerConfig {
     pub screening: bool,
     /// SCP settings.
     pub scp: ScpSettings,
+    /// The look-ahead beyond H (default: on).
+    pub look_ahead: LookAheadSettings,
 }
 
 impl Default for PlannerConfig {
@@ -287,6 +331,7 @@ impl Default for PlannerConfig {
             },
             screening: true,
             scp: ScpSettings::default(),
+            look_ahead: LookAheadSettings::default(),
         }
     }
 }
@@ -383,6 +428,7 @@ impl PlannerConfig {
             }
         }
         self.risk.validate()?;
+        self.look_ahead.validate()?;
         self.scp.validate()
     }
 }

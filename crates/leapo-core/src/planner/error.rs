@@ -30,6 +30,14 @@ pub enum PlannerError {
         /// Horizon step i (1-based) of the bad point.
         step: usize,
     },
+    /// The look-ahead point (a goal, or a point of a path) is not finite.
+    #[error("look-ahead point is not finite: ({x}, {y})")]
+    NonFiniteLookAhead {
+        /// Its x \[m\].
+        x: f64,
+        /// Its y \[m\].
+        y: f64,
+    },
     /// An obstacle's centres or half widths do not have one entry per horizon step.
     #[error(
         "obstacle {obstacle} has {centers} centres and {half_widths} half widths, the horizon needs {expected}"

@@ -13,10 +13,12 @@
 
 mod assembly;
 mod config;
+mod cost_to_go;
 mod error;
 mod geometry;
 mod input_check;
 mod layout;
+mod manoeuvres;
 mod outcome;
 mod plan;
 #[allow(clippy::module_inception)]
@@ -25,13 +27,15 @@ mod problem;
 mod restart;
 mod scp;
 mod screening;
+mod seeding;
 mod sparse;
 mod status;
 mod subproblem;
 
-pub use config::{MAX_DT, PlannerConfig, RiskCost, ScpSettings};
+pub use config::{LookAheadSettings, MAX_DT, PlannerConfig, RiskCost, ScpSettings};
 pub use error::PlannerError;
 pub use geometry::box_clearance;
+pub(crate) use manoeuvres::manoeuvres;
 pub use plan::Plan;
 pub use planner::Planner;
 pub use status::{FallbackKind, FallbackReason, ScpStatus};

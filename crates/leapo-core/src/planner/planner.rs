@@ -7,7 +7,7 @@ use super::input_check::check_input;
 use super::problem::{DynDuals, Problem, shift};
 use super::scp;
 use super::subproblem::Subproblem;
-use super::{Plan, PlannerConfig, PlannerError, outcome, restart};
+use super::{Plan, PlannerConfig, PlannerError, outcome, restart, seeding};
 use crate::chance::InflatedObstacle;
 use crate::robot::{RobotInput, RobotState};
 
@@ -100,16 +100,43 @@ impl Planner {
         reference: &[Vector2<f64>],
         obstacles: &[InflatedObstacle],
     ) -> Result<Plan, PlannerError> {
+        self.plan_towards(periods, state, reference, None, obstacles)
+    }
+
+    /// As [`plan_after`](Self::plan_after), with the plan's end valued by its cost-to-go
+    /// towards `look_ahead` (a goal, or a point on a path beyond r_H; see
+    /// [`LookAheadSettings`](super::LookAheadSettings)). Without one the point is the reference
+    /// continued beyond r_H.
+    ///
+    /// # Errors
+    /// As [`plan`](Self::plan), and [`PlannerError::NonFiniteLookAhead`].
+    pub fn plan_towards(
+        &mut self,
+        periods: usize,
+        state: &RobotState,
+        reference: &[Vector2<f64>],
+        look_ahead: Option<Vector2<f64>>,
+        obstacles: &[InflatedObstacle],
+    ) -> Result<Plan, PlannerError> {
         let t0 = Instant::now();
         check_input(self.config.horizon, state, reference, obstacles)?;
+        if let Some(p) = look_ahead
+            && !p.iter().all(|v| v.is_finite())
+        {
+            return Err(PlannerError::NonFiniteLookAhead { x: p.x, y: p.y });
+        }
         let cfg = self.config;
         let h = cfg.horizon;
-        let problem = Problem::new(&cfg, *state, reference, obstacles);
-        let (start_inputs, duals) = match &self.warm {
+        let problem = Problem::new(&cfg, *state, reference, look_ahead, obstacles);
+        let (start_inputs, mut duals) = match &self.warm {
             Some(w) => (shift(&w.inputs, periods), shift(&w.dyn_duals, periods)),
             None => (vec![RobotInput::default(); h], vec![Default::default(); h]),
         };
         let start = problem.iterate(start_inputs);
+        let seeded = seeding::seed(&problem, &start);
+        if seeded.is_some() {
+            duals = vec![Default::default(); h];
+        }
         let n = problem.layout.n_pairs();
         if self.solvers.len() <= n {
             self.solvers.resize_with(n + 1, || None);
@@ -117,7 +144,7 @@ impl Planner {
         let total = cfg.scp.max_total_iterations;
         let first = scp::run(
             &problem,
-            start.clone(),
+            seeded.unwrap_or_else(|| start.clone()),
             duals,
             self.radius,
             cfg.scp.max_iterations.min(total),

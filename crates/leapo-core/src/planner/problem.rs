@@ -4,6 +4,7 @@
 use nalgebra::{Rotation2, Vector2, Vector4};
 
 use super::PlannerConfig;
+use super::cost_to_go::CostToGo;
 use super::geometry::separation;
 use super::layout::Layout;
 use super::screening::{PairIndex, active_pairs};
@@ -23,6 +24,8 @@ pub(crate) struct Problem<'a> {
     /// outside them, to what full braking (or full acceleration) reaches by each step, so that
     /// every subproblem stays feasible.
     pub v_bounds: Vec<(f64, f64)>,
+    /// The value of s_H beyond the horizon, when there is one.
+    pub cost_to_go: Option<CostToGo>,
 }
 
 /// Duals and margin of one (obstacle, step) pair at an iterate.
@@ -57,10 +60,13 @@ fn split(w: Vector2<f64>) -> [f64; 4] {
 }
 
 impl<'a> Problem<'a> {
+    /// The problem from `state0` along `reference`, its end valued towards `look_ahead` (or,
+    /// without one, towards the reference continued beyond r_H).
     pub fn new(
         cfg: &'a PlannerConfig,
         state0: RobotState,
         reference: &'a [Vector2<f64>],
+        look_ahead: Option<Vector2<f64>>,
         obstacles: &'a [InflatedObstacle],
     ) -> Self {
         let m = &cfg.model;
@@ -74,6 +80,9 @@ impl<'a> Problem<'a> {
             })
             .collect();
         let pairs = active_pairs(cfg, &state0, obstacles);
+        let cost_to_go = look_ahead
+            .or_else(|| CostToGo::point_beyond(reference, &state0, cfg.look_ahead.extension))
+            .and_then(|point| CostToGo::new(cfg, &state0, reference, point));
         Self {
             cfg,
             layout: Layout {
@@ -85,6 +94,7 @@ impl<'a> Problem<'a> {
             obstacles,
             pairs,
             v_bounds,
+            cost_to_go,
         }
     }
 
@@ -152,7 +162,7 @@ impl<'a> Problem<'a> {
         }
     }
 
-    /// The NLP objective (19a) without the slack penalty.
+    /// The NLP objective (19a), plus the cost-to-go of s_H, without the slack penalty.
     pub fn cost(&self, states: &[RobotState], inputs: &[RobotInput], pairs: &[PairState]) -> f64 {
         let cfg = self.cfg;
         let q = cfg.tracking_weight;
@@ -169,7 +179,11 @@ impl<'a> Problem<'a> {
             c += rd[0] * (w[1].steer - w[0].steer).powi(2)
                 + rd[1] * (w[1].accel - w[0].accel).powi(2);
         }
-        c + pairs.iter().map(|p| cfg.risk.value(p.alpha)).sum::<f64>()
+        let beyond = match (&self.cost_to_go, states.last()) {
+            (Some(c2g), Some(end)) => c2g.value(end),
+            _ => 0.0,
+        };
+        c + beyond + pairs.iter().map(|p| cfg.risk.value(p.alpha)).sum::<f64>()
     }
 
     /// The iterate as a subproblem vector, with σ = its violation (so it is feasible there).

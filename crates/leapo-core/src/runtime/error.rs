@@ -40,6 +40,15 @@ pub enum RuntimeError {
         /// The value given.
         value: f64,
     },
+    /// A goal's speed is not finite and positive, or one of its points is not finite (or
+    /// beyond [`MAX_COORDINATE`](super::MAX_COORDINATE)).
+    #[error("goal: {what} is not valid: {value}")]
+    InvalidGoal {
+        /// Which field (`speed`, `position.x`, `path[2].y`).
+        what: String,
+        /// The value given.
+        value: f64,
+    },
     /// An object observed after `now`.
     #[error("object {id} is stamped {time} s, after now = {now} s")]
     ObservationInFuture {

@@ -16,6 +16,7 @@
 
 mod decision;
 mod error;
+mod goal;
 mod messages;
 mod navigator;
 mod recovery;
@@ -25,6 +26,7 @@ mod tracked_object;
 
 pub use decision::{Decision, InputSource};
 pub use error::RuntimeError;
+pub use goal::Goal;
 pub use messages::{NavigatorMessages, NavigatorSink, TrackMessage};
 pub use navigator::{MAX_COORDINATE, Navigator, PredictorFactory};
 pub use recovery::{Recovery, RecoverySettings};

@@ -5,7 +5,7 @@ use std::{collections::BTreeMap, fmt};
 use nalgebra::Vector2;
 
 use super::{
-    Decision, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
+    Decision, Goal, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
     RuntimeError, TrackMessage, TrackedObject, track::Track,
 };
 use crate::{
@@ -217,6 +217,46 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         reference: &[Vector2<f64>],
         objects: &[TrackedObject],
     ) -> Result<Decision, Error> {
+        self.step_with(now, state, reference, None, objects)
+    }
+
+    /// As [`Self::step`], towards `goal`: the reference r_1..r_H is the way to the goal
+    /// from its point nearest the robot, at the goal's speed and capped at the goal, and the
+    /// plan's end is valued by its cost-to-go towards the point
+    /// [`extension`](crate::planner::LookAheadSettings::extension) steps further on.
+    ///
+    /// # Errors
+    /// As [`Self::step`], and [`RuntimeError::InvalidGoal`] for a bad goal.
+    pub fn step_to_goal(
+        &mut self,
+        now: f64,
+        state: &RobotState,
+        goal: &Goal,
+        objects: &[TrackedObject],
+    ) -> Result<Decision, Error> {
+        goal.validate()?;
+        if !state.is_finite() {
+            return Err(PlannerError::NonFiniteState { state: *state }.into());
+        }
+        let (h, dt) = (self.horizon(), self.dt());
+        let steps = h + self.settings.planner.look_ahead.extension;
+        let mut reference = goal.points_along(
+            state.position(),
+            (1..=steps).map(|i| goal.speed * i as f64 * dt),
+        );
+        let look_ahead = reference.pop();
+        reference.truncate(h);
+        self.step_with(now, state, &reference, look_ahead, objects)
+    }
+
+    fn step_with(
+        &mut self,
+        now: f64,
+        state: &RobotState,
+        reference: &[Vector2<f64>],
+        look_ahead: Option<Vector2<f64>>,
+        objects: &[TrackedObject],
+    ) -> Result<Decision, Error> {
         self.check(now, state, reference, objects)?;
         let (h, dt) = (self.horizon(), self.dt());
         let forget = self.settings.forget_after;
@@ -273,7 +313,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         };
         let plan = self
             .planner
-            .plan_after(periods, state, reference, &self.boxes)?;
+            .plan_towards(periods, state, reference, look_ahead, &self.boxes)?;
         self.last_now = Some(now);
         let recovered = if self.settings.recovery {
             let cfg = *self.planner.config();

@@ -5,6 +5,7 @@ mod messages;
 mod navigator;
 mod recovery;
 mod settings;
+mod start_from_rest;
 
 use leapo_core::{
     chance::ConfidenceSchedule,

@@ -1,5 +1,5 @@
 //! The quadratic cost (19a): tracking, inputs and input rates, the risk cost on every margin
-//! and the L1 penalty on every collision slack.
+//! and the L1 penalty on every collision slack; and the local model of the cost-to-go of s_H.
 
 use super::super::RiskCost;
 use super::{Data, Linearisation};
@@ -28,6 +28,26 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
             if i + 1 < h {
                 d.p.push(l.u(i, k), l.u(i + 1, k), -2.0 * rd[k]);
             }
+        }
+    }
+    // The cost-to-go's model in (x, y, θ) of s_H, as g (x − x̄) + ½ (x − x̄)ᵀ C (x − x̄); its
+    // entries are pushed (zeros without one) so that the pattern does not depend on it.
+    let end = [l.s(h, 0), l.s(h, 1), l.s(h, 2)];
+    let model = pb
+        .cost_to_go
+        .as_ref()
+        .zip(lin.iterate.states.last())
+        .map(|(c2g, s)| c2g.model(s));
+    for r in 0..3 {
+        for c in r..3 {
+            let v = model.as_ref().map_or(0.0, |m| m.curvature[(r, c)]);
+            d.p.push(end[r], end[c], v);
+        }
+        if let Some(m) = &model {
+            let cx: f64 = (0..3)
+                .map(|c| m.curvature[(r, c)] * lin.x_bar[end[c]])
+                .sum();
+            d.q[end[r]] += m.gradient[r] - cx;
         }
     }
     let rho = cfg.scp.slack_penalty;

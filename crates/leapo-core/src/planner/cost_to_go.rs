@@ -1,0 +1,143 @@
+//! The value of the plan's end beyond the horizon: a cost-to-go towards a look-ahead point.
+//!
+//! Within H the tracking cost sees positions only. What it cannot see is that a robot facing
+//! away from where it must go will need time to turn after H. For a car-like robot with the
+//! smallest turning radius R, a goal at distance d ≫ R and a heading error Δ (the angle between
+//! its heading and the bearing of the goal), the shortest path (turn, then straight on) is
+//! longer than the straight line by about e = R (|Δ| − sin |Δ|): third order for small errors
+//! (tracking within H is not disturbed), πR when facing away. A robot that may reverse takes
+//! the smaller of its forward and backward heading errors. Near the point the turning radius is
+//! replaced by ℓ(d) = R d / (d + R), so that the value vanishes there.
+//!
+//! The extra path is priced as the time it costs at the reference's speed v_r, and a second of
+//! delay as a second of standing still at the reference's start: standing still costs
+//! q̄ Σ_i (v_r i τ)² per period, q̄ the mean tracking weight. The cost-to-go is then
+//! w q̄ v_r τ Σ_i i² e(s_H), with w the configured weight.
+
+use nalgebra::{Matrix3, Vector2, Vector3};
+
+use super::PlannerConfig;
+use crate::robot::RobotState;
+
+/// The cost-to-go of one planning call.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct CostToGo {
+    /// The look-ahead point.
+    point: Vector2<f64>,
+    /// Cost per metre of extra path.
+    price: f64,
+    /// Smallest turning radius R \[m\].
+    turn_radius: f64,
+    /// Whether the robot may reverse.
+    reverses: bool,
+}
+
+/// A local model of the cost-to-go in (x, y, θ) of s_H: value, gradient, and a positive
+/// semidefinite curvature.
+pub(crate) struct LocalModel {
+    pub value: f64,
+    pub gradient: Vector3<f64>,
+    pub curvature: Matrix3<f64>,
+}
+
+/// The angle wrapped to [−π, π].
+fn wrap(angle: f64) -> f64 {
+    let a = angle.rem_euclid(std::f64::consts::TAU);
+    if a > std::f64::consts::PI {
+        a - std::f64::consts::TAU
+    } else {
+        a
+    }
+}
+
+impl CostToGo {
+    /// The cost-to-go towards `point` for a plan along `reference` (r_1..r_H) from `state0`, or
+    /// `None` when it is off (weight 0) or the reference stands still.
+    pub fn new(
+        cfg: &PlannerConfig,
+        state0: &RobotState,
+        reference: &[Vector2<f64>],
+        point: Vector2<f64>,
+    ) -> Option<Self> {
+        let h = reference.len();
+        let weight = cfg.look_ahead.weight;
+        if weight == 0.0 || h == 0 || !point.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let before = if h >= 2 {
+            reference[h - 2]
+        } else {
+            state0.position()
+        };
+        let speed = (reference[h - 1] - before).norm() / cfg.dt;
+        let tracking = 0.5 * (cfg.tracking_weight[0] + cfg.tracking_weight[1]);
+        let squares: f64 = (1..=h).map(|i| (i * i) as f64).sum();
+        let price = weight * tracking * speed * cfg.dt * squares;
+        let m = &cfg.model;
+        let turn_radius = m.wheelbase / m.steer_max.tan();
+        (price > 0.0 && price.is_finite() && turn_radius.is_finite()).then_some(Self {
+            point,
+            price,
+            turn_radius,
+            reverses: m.v_min < 0.0,
+        })
+    }
+
+    /// The look-ahead point for a reference given alone: r_H continued along its last segment
+    /// by `extension` steps.
+    pub fn point_beyond(
+        reference: &[Vector2<f64>],
+        state0: &RobotState,
+        extension: usize,
+    ) -> Option<Vector2<f64>> {
+        let h = reference.len();
+        let last = *reference.last()?;
+        let before = if h >= 2 {
+            reference[h - 2]
+        } else {
+            state0.position()
+        };
+        Some(last + (last - before) * extension as f64)
+    }
+
+    /// The cost-to-go at `state` (only its position and heading count).
+    pub fn value(&self, state: &RobotState) -> f64 {
+        self.model(state).value
+    }
+
+    /// The value and a local model at `state`. The gradient is exact but for ℓ(d), which is
+    /// held; the curvature is the Gauss-Newton part f''(Δ) ∇Δ ∇Δᵀ (f'' = sin |Δ| >= 0).
+    pub fn model(&self, state: &RobotState) -> LocalModel {
+        let to_point = self.point - state.position();
+        let d = to_point.norm();
+        let r = self.turn_radius;
+        let length = r * d / (d + r);
+        if d < 1e-9 {
+            return LocalModel {
+                value: 0.0,
+                gradient: Vector3::zeros(),
+                curvature: Matrix3::zeros(),
+            };
+        }
+        let bearing = to_point.y.atan2(to_point.x);
+        let mut delta = wrap(bearing - state.theta);
+        if self.reverses {
+            let backward = wrap(delta - std::f64::consts::PI);
+            if backward.abs() < delta.abs() {
+                delta = backward;
+            }
+        }
+        let a = delta.abs();
+        let f = a - a.sin();
+        let df = delta.signum() * (1.0 - a.cos());
+        let ddf = a.sin();
+        // ∂Δ/∂(x, y, θ): the bearing turns by 1/d per metre across the line of sight.
+        let grad_delta = Vector3::new(to_point.y / (d * d), -to_point.x / (d * d), -1.0);
+        let scale = self.price * length;
+        LocalModel {
+            value: scale * f,
+            gradient: grad_delta * (scale * df),
+            curvature: grad_delta * grad_delta.transpose() * (scale * ddf),
+        }
+    }
+}
