@@ -24,8 +24,15 @@ pub enum InputSource {
 pub struct Decision {
     /// The input to apply now.
     pub input: RobotInput,
-    /// Where `input` comes from.
+    /// Where `input` comes from (before passive safety's braking).
     pub source: InputSource,
+    /// Passive safety acted: neither the plan nor any recovery manoeuvre avoids contact with an
+    /// inflated box within the horizon, so `input` brakes to rest as fast as the limits allow
+    /// (the largest deceleration towards standstill, never reversing; the steering is
+    /// `source`'s) and the planner's warm start has been reset. If contact comes, the robot is
+    /// then as slow as it can be. See
+    /// [`NavigatorSettings::passive_safety`](super::NavigatorSettings::passive_safety).
+    pub passive_safety: bool,
     /// This period's plan (its status says what kind of plan it is).
     pub plan: Plan,
     /// What was avoided, per track id (ascending): each track's predicted boxes at now + iτ,

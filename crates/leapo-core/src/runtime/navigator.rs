@@ -14,7 +14,7 @@ use crate::{
     nested,
     planner::{Planner, PlannerError},
     predictor::{ObstaclePredictor, Prediction, Predictor, PredictorError},
-    robot::RobotState,
+    robot::{RobotInput, RobotState},
 };
 
 /// Largest coordinate magnitude of an observed position \[m\]: positions are metres in the
@@ -322,7 +322,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         } else {
             None
         };
-        let (input, source) = match recovered {
+        let (mut input, source) = match recovered {
             Some(input) => {
                 // The planner's warm start is its own last plan, which no longer matches the
                 // trajectory after another input.
@@ -332,6 +332,17 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             None if plan.is_fallback() => (plan.inputs[0], InputSource::Fallback),
             None => (plan.inputs[0], InputSource::Plan),
         };
+        // Recovery searches for the most clearance first: when what it settled on overlaps a
+        // box within H, so does every manoeuvre it tried.
+        let contact = match source {
+            InputSource::Recovery => self.recovery.first_contact().is_some_and(|k| k <= h),
+            _ => plan.min_clearance() < 0.0,
+        };
+        let passive_safety = self.settings.passive_safety && contact;
+        if passive_safety {
+            input = braking(&self.settings.planner, state, input);
+            self.planner.reset();
+        }
         let obstacles = self
             .tracks
             .keys()
@@ -341,6 +352,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         Ok(Decision {
             input,
             source,
+            passive_safety,
             plan,
             obstacles,
             predictor_failures,
@@ -472,6 +484,19 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         }
         Ok(())
     }
+}
+
+/// `input` with the largest deceleration towards standstill from `state` (never reversing).
+fn braking(
+    cfg: &crate::planner::PlannerConfig,
+    state: &RobotState,
+    input: RobotInput,
+) -> RobotInput {
+    let m = &cfg.model;
+    RobotInput::new(
+        input.steer,
+        (-state.v / cfg.dt).clamp(m.accel_min, m.accel_max),
+    )
 }
 
 /// r_i for any i >= 1: the reference as given up to H, then continued along its last segment

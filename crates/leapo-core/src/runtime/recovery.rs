@@ -82,6 +82,9 @@ pub struct Recovery {
     settings: RecoverySettings,
     /// The rest of the manoeuvre recovery applied last period, while it is in charge.
     committed: Option<Vec<RobotInput>>,
+    /// The look-ahead step (1-based) of the first overlap of what the last call chose (the
+    /// plan continued, or its manoeuvre), if any and if it scored one.
+    first_contact: Option<usize>,
 }
 
 impl Recovery {
@@ -90,6 +93,7 @@ impl Recovery {
         Self {
             settings,
             committed: None,
+            first_contact: None,
         }
     }
 
@@ -101,6 +105,16 @@ impl Recovery {
     /// Forgets the manoeuvre under way.
     pub fn reset(&mut self) {
         self.committed = None;
+        self.first_contact = None;
+    }
+
+    /// The look-ahead step (1-based, τ apart from now) at which what the last
+    /// [`choose`](Self::choose) settled on (the plan with its best continuation, or the
+    /// manoeuvre it returned) first overlaps an obstacle's inflated box, or `None` when it
+    /// overlaps none within the look-ahead or the last call scored nothing. The manoeuvres are
+    /// searched for the most clearance first, so an overlap here means none of them avoids it.
+    pub fn first_contact(&self) -> Option<usize> {
+        self.first_contact
     }
 }
 
@@ -214,6 +228,7 @@ impl Recovery {
             clearance_cap,
             check_ok_plans,
         } = self.settings;
+        self.first_contact = None;
         if (plan.ok() && !check_ok_plans)
             || obstacles.is_empty()
             || lookahead == 0
@@ -273,6 +288,7 @@ impl Recovery {
             u
         });
         self.committed = choice;
+        self.first_contact = (best.safe_steps < n).then_some(best.safe_steps + 1);
         input
     }
 }

@@ -23,6 +23,10 @@ pub struct NavigatorSettings {
     pub recovery: bool,
     /// The recovery mode's search.
     pub recovery_settings: RecoverySettings,
+    /// Passive safety (default on): when neither the plan nor any recovery manoeuvre avoids
+    /// contact with an inflated box within the horizon, brake to rest as fast as the limits
+    /// allow ([`Decision::passive_safety`](super::Decision::passive_safety)).
+    pub passive_safety: bool,
     /// For a track whose model failed: the speed \[m/s\] it may have beyond its constant-velocity
     /// estimate, so its box half width grows by this much per second ahead (default 3, three
     /// times the 1 m/s velocity noise of the built-in scenarios).
@@ -37,6 +41,7 @@ impl Default for NavigatorSettings {
             forget_after: 1.0,
             recovery: true,
             recovery_settings: RecoverySettings::default(),
+            passive_safety: true,
             fallback_spread: 3.0,
         }
     }

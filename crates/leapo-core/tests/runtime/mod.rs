@@ -3,6 +3,7 @@
 mod bad_input;
 mod messages;
 mod navigator;
+mod passive_safety;
 mod recovery;
 mod settings;
 mod start_from_rest;
