@@ -1,5 +1,5 @@
 use std::fmt;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use nalgebra::Vector2;
 
@@ -100,13 +100,15 @@ impl Planner {
         reference: &[Vector2<f64>],
         obstacles: &[InflatedObstacle],
     ) -> Result<Plan, PlannerError> {
-        self.plan_towards(periods, state, reference, None, obstacles)
+        self.plan_towards(periods, state, reference, None, obstacles, None)
     }
 
     /// As [`plan_after`](Self::plan_after), with the plan's end valued by its cost-to-go
     /// towards `look_ahead` (a goal, or a point on a path beyond r_H; see
     /// [`LookAheadSettings`](super::LookAheadSettings)). Without one the point is the reference
-    /// continued beyond r_H.
+    /// continued beyond r_H. No subproblem is begun after `deadline` (nor after
+    /// [`time_budget_ms`](super::ScpSettings::time_budget_ms) from the call); without either
+    /// the plan does not depend on the clock.
     ///
     /// # Errors
     /// As [`plan`](Self::plan), and [`PlannerError::NonFiniteLookAhead`].
@@ -117,8 +119,17 @@ impl Planner {
         reference: &[Vector2<f64>],
         look_ahead: Option<Vector2<f64>>,
         obstacles: &[InflatedObstacle],
+        deadline: Option<Instant>,
     ) -> Result<Plan, PlannerError> {
         let t0 = Instant::now();
+        // An infinite (or absurdly large) budget means no budget: `try_from` rather than a panic.
+        let own = Duration::try_from_secs_f64(self.config.scp.time_budget_ms / 1e3)
+            .ok()
+            .and_then(|b| t0.checked_add(b));
+        let deadline = match (own, deadline) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
         check_input(self.config.horizon, state, reference, obstacles)?;
         if let Some(p) = look_ahead
             && !p.iter().all(|v| v.is_finite())
@@ -149,11 +160,11 @@ impl Planner {
             self.radius,
             cfg.scp.max_iterations.min(total),
             &mut self.solvers[n],
-            t0,
+            deadline,
         );
         self.radius = first.radius;
         let (run, iterations) =
-            restart::with_swerve_restarts(&problem, first, &mut self.solvers[n], t0);
+            restart::with_swerve_restarts(&problem, first, &mut self.solvers[n], deadline);
         let (iterate, status, dyn_duals) =
             outcome::resolve(&problem, run.end, start, self.warm.is_some());
         let clearance = problem.clearances(&iterate);

@@ -29,7 +29,7 @@ pub(crate) fn with_swerve_restarts(
     problem: &Problem<'_>,
     mut run: ScpRun,
     solver: &mut Option<Subproblem>,
-    t0: Instant,
+    deadline: Option<Instant>,
 ) -> (ScpRun, usize) {
     let cfg = problem.cfg;
     let total = cfg.scp.max_total_iterations;
@@ -54,7 +54,7 @@ pub(crate) fn with_swerve_restarts(
             radius.max(cfg.scp.trust_init),
             cfg.scp.restart_iterations.min(left),
             solver,
-            t0,
+            deadline,
         );
         iterations += restart.iterations;
         if less_bad(&restart.end, &run.end, cfg.scp.tol_violation) {

@@ -2,7 +2,7 @@
 //! dynamics, accept or reject on the true merit, adapt the trust radius, stop on small
 //! predicted decrease, small actual decrease or small step.
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use super::ScpStatus;
 use super::assembly::{Linearisation, scale};
@@ -36,8 +36,8 @@ fn scaled_step(layout: &Layout, a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Runs the SCP from `start`, at most `max_iterations` subproblems. `cache` holds the solver
-/// for this layout (built on first use).
+/// Runs the SCP from `start`, at most `max_iterations` subproblems, none begun after
+/// `deadline`. `cache` holds the solver for this layout (built on first use).
 pub(crate) fn run(
     problem: &Problem<'_>,
     start: Iterate,
@@ -45,19 +45,17 @@ pub(crate) fn run(
     mut radius: f64,
     max_iterations: usize,
     cache: &mut Option<Subproblem>,
-    t0: Instant,
+    deadline: Option<Instant>,
 ) -> ScpRun {
     let s = &problem.cfg.scp;
     let layout = problem.layout;
-    // An infinite (or absurdly large) budget means no budget: `try_from` rather than a panic.
-    let budget = Duration::try_from_secs_f64(s.time_budget_ms / 1e3).ok();
     let mut it = start;
     let mut accepted = 0usize;
     let mut iterations = 0usize;
     let mut status = ScpStatus::MaxIterations;
     let mut failure = None;
     while iterations < max_iterations {
-        if iterations > 0 && budget.is_some_and(|b| t0.elapsed() >= b) {
+        if deadline.is_some_and(|d| Instant::now() >= d) {
             status = ScpStatus::TimeBudget;
             if accepted == 0 {
                 failure = Some(super::FallbackReason::TimeBudget);

@@ -33,6 +33,11 @@ pub struct Decision {
     /// then as slow as it can be. See
     /// [`NavigatorSettings::passive_safety`](super::NavigatorSettings::passive_safety).
     pub passive_safety: bool,
+    /// The step's time budget ([`NavigatorSettings::step_budget`](super::NavigatorSettings::step_budget))
+    /// or the planner's own ran out: the plan is the best one so far (status `TimeBudget`), or
+    /// the planner's fallback when no step was accepted (reason `TimeBudget`), and when the
+    /// budget was spent before the recovery search, that search was skipped.
+    pub deadline_hit: bool,
     /// This period's plan (its status says what kind of plan it is).
     pub plan: Plan,
     /// What was avoided, per track id (ascending): each track's predicted boxes at now + iτ,

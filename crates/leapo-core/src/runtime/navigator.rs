@@ -1,6 +1,10 @@
 //! The navigator: tracks, predictions, planning and recovery, one `step` per control period.
 
-use std::{collections::BTreeMap, fmt};
+use std::{
+    collections::BTreeMap,
+    fmt,
+    time::{Duration, Instant},
+};
 
 use nalgebra::Vector2;
 
@@ -12,7 +16,7 @@ use crate::{
     Error,
     chance::InflatedObstacle,
     nested,
-    planner::{Planner, PlannerError},
+    planner::{FallbackReason, Planner, PlannerError, ScpStatus},
     predictor::{ObstaclePredictor, Prediction, Predictor, PredictorError},
     robot::{RobotInput, RobotState},
 };
@@ -257,6 +261,12 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         look_ahead: Option<Vector2<f64>>,
         objects: &[TrackedObject],
     ) -> Result<Decision, Error> {
+        // The clock is read only behind a budget: without one the decision does not depend on it.
+        let deadline = self
+            .settings
+            .step_budget
+            .and_then(|share| Duration::try_from_secs_f64(share * self.dt()).ok())
+            .and_then(|budget| Instant::now().checked_add(budget));
         self.check(now, state, reference, objects)?;
         let (h, dt) = (self.horizon(), self.dt());
         let forget = self.settings.forget_after;
@@ -311,11 +321,29 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             Some(previous) => ((now - previous) / dt).round() as usize,
             None => 1,
         };
-        let plan = self
-            .planner
-            .plan_towards(periods, state, reference, look_ahead, &self.boxes)?;
+        let plan = self.planner.plan_towards(
+            periods,
+            state,
+            reference,
+            look_ahead,
+            &self.boxes,
+            deadline,
+        )?;
         self.last_now = Some(now);
-        let recovered = if self.settings.recovery {
+        // Past the deadline the recovery search is skipped: the plan so far (or the planner's
+        // fallback) is the decision.
+        let spent = deadline.is_some_and(|d| Instant::now() >= d);
+        let deadline_hit = spent
+            || matches!(
+                plan.status,
+                ScpStatus::TimeBudget
+                    | ScpStatus::Fallback {
+                        reason: FallbackReason::TimeBudget,
+                        ..
+                    }
+            );
+        self.recovery.reset_contact();
+        let recovered = if self.settings.recovery && !spent {
             let cfg = *self.planner.config();
             self.recovery
                 .choose(&cfg, state, &plan, &self.boxes, |i| extended(reference, i))
@@ -353,6 +381,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             input,
             source,
             passive_safety,
+            deadline_hit,
             plan,
             obstacles,
             predictor_failures,

@@ -116,6 +116,12 @@ impl Recovery {
     pub fn first_contact(&self) -> Option<usize> {
         self.first_contact
     }
+
+    /// Forgets the last call's [`first_contact`](Self::first_contact), for a period in which
+    /// [`choose`](Self::choose) is not called.
+    pub fn reset_contact(&mut self) {
+        self.first_contact = None;
+    }
 }
 
 /// The obstacle's box centre and half widths at look-ahead step `i` (1-based): the prediction

@@ -27,6 +27,12 @@ pub struct NavigatorSettings {
     /// contact with an inflated box within the horizon, brake to rest as fast as the limits
     /// allow ([`Decision::passive_safety`](super::Decision::passive_safety)).
     pub passive_safety: bool,
+    /// Wall-time budget of one [`step`](super::Navigator::step), as a share of the period τ
+    /// (default 0.5: half the period). No planner subproblem begins after it, and the recovery
+    /// search is skipped once it is spent ([`Decision::deadline_hit`](super::Decision::deadline_hit)).
+    /// `None` turns it off: a simulation that must not depend on the machine's load sets it off
+    /// (and lifts [`time_budget_ms`](crate::planner::ScpSettings::time_budget_ms) too).
+    pub step_budget: Option<f64>,
     /// For a track whose model failed: the speed \[m/s\] it may have beyond its constant-velocity
     /// estimate, so its box half width grows by this much per second ahead (default 3, three
     /// times the 1 m/s velocity noise of the built-in scenarios).
@@ -42,6 +48,7 @@ impl Default for NavigatorSettings {
             recovery: true,
             recovery_settings: RecoverySettings::default(),
             passive_safety: true,
+            step_budget: Some(0.5),
             fallback_spread: 3.0,
         }
     }
@@ -86,6 +93,11 @@ impl NavigatorSettings {
                 "must be finite and >= 0",
             )
             .into());
+        }
+        if let Some(share) = self.step_budget
+            && !(share.is_finite() && share > 0.0)
+        {
+            return Err(InvalidSetting::new("step_budget", share, "must be finite and > 0").into());
         }
         self.recovery_settings
             .validate()

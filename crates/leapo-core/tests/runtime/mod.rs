@@ -1,6 +1,7 @@
 //! Navigator behaviour tests and the helpers they share.
 
 mod bad_input;
+mod deadline;
 mod messages;
 mod navigator;
 mod passive_safety;

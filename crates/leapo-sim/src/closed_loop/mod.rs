@@ -129,12 +129,18 @@ impl LoopConfig {
         }
     }
 
-    /// The navigator's settings for control period `dt`.
+    /// The navigator's settings for control period `dt`. The step's budget is on (at its
+    /// default) only when the planner's is: a lifted budget means a run that must not depend on
+    /// the clock.
     pub(crate) fn navigator_settings(&self, dt: f64) -> NavigatorSettings {
+        let defaults = NavigatorSettings::default();
         NavigatorSettings {
             planner: self.planner,
             recovery: self.recovery,
-            ..NavigatorSettings::default()
+            step_budget: defaults
+                .step_budget
+                .filter(|_| self.planner.scp.time_budget_ms.is_finite()),
+            ..defaults
         }
         .with_timing(self.horizon, dt)
     }
