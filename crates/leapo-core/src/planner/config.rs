@@ -250,7 +250,7 @@ pub struct LookAheadSettings {
 impl Default for LookAheadSettings {
     fn default() -> Self {
         Self {
-            weight: 0.3,
+            weight: 1.0,
             extension: 8,
             seed_at_rest: true,
         }

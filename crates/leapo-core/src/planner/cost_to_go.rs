@@ -11,8 +11,11 @@
 //!
 //! The extra path is priced as the time it costs at the reference's speed v_r, and a second of
 //! delay as a second of standing still at the reference's start: standing still costs
-//! q̄ Σ_i (v_r i τ)² per period, q̄ the mean tracking weight. The cost-to-go is then
-//! w q̄ v_r τ Σ_i i² e(s_H), with w the configured weight.
+//! q̄ Σ_i (v_r i τ)² per period, q̄ the mean tracking weight. That is the price for a robot at
+//! rest. A robot already moving at the reference's speed has its heading priced by the tracking
+//! cost within H (its heading moves its positions), so the price is scaled by how much slower
+//! than the reference it starts, max(0, 1 − |v_0| / v_r). The cost-to-go is then
+//! w q̄ v_r τ Σ_i i² max(0, 1 − |v_0| / v_r) e(s_H), with w the configured weight.
 
 use nalgebra::{Matrix3, Vector2, Vector3};
 
@@ -52,7 +55,7 @@ fn wrap(angle: f64) -> f64 {
 
 impl CostToGo {
     /// The cost-to-go towards `point` for a plan along `reference` (r_1..r_H) from `state0`, or
-    /// `None` when it is off (weight 0) or the reference stands still.
+    /// `None` when it is off (weight 0), the reference stands still or the robot keeps pace.
     pub fn new(
         cfg: &PlannerConfig,
         state0: &RobotState,
@@ -72,7 +75,12 @@ impl CostToGo {
         let speed = (reference[h - 1] - before).norm() / cfg.dt;
         let tracking = 0.5 * (cfg.tracking_weight[0] + cfg.tracking_weight[1]);
         let squares: f64 = (1..=h).map(|i| (i * i) as f64).sum();
-        let price = weight * tracking * speed * cfg.dt * squares;
+        let slowness = if speed > 0.0 {
+            (1.0 - state0.v.abs() / speed).max(0.0)
+        } else {
+            0.0
+        };
+        let price = weight * tracking * speed * cfg.dt * squares * slowness;
         let m = &cfg.model;
         let turn_radius = m.wheelbase / m.steer_max.tan();
         (price > 0.0 && price.is_finite() && turn_radius.is_finite()).then_some(Self {

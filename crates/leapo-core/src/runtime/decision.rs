@@ -27,7 +27,7 @@ pub struct Decision {
     /// Where `input` comes from (before passive safety's braking).
     pub source: InputSource,
     /// Passive safety acted: neither the plan nor any recovery manoeuvre avoids contact with an
-    /// inflated box within the horizon, so `input` brakes to rest as fast as the limits allow
+    /// inflated box at the next step, so `input` brakes to rest as fast as the limits allow
     /// (the largest deceleration towards standstill, never reversing; the steering is
     /// `source`'s) and the planner's warm start has been reset. If contact comes, the robot is
     /// then as slow as it can be. See

@@ -361,10 +361,16 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             None => (plan.inputs[0], InputSource::Plan),
         };
         // Recovery searches for the most clearance first: when what it settled on overlaps a
-        // box within H, so does every manoeuvre it tried.
+        // box at the next step, so does every manoeuvre it tried, and braking changes only how
+        // fast the robot meets it. (Contact later within H is not certain: the boxes are
+        // conservative and people move; measured on 7 scenarios x 100 seeds, braking for any
+        // contact within H stopped the car in the way of moving obstacles, 5 collision runs.)
         let contact = match source {
-            InputSource::Recovery => self.recovery.first_contact().is_some_and(|k| k <= h),
-            _ => plan.min_clearance() < 0.0,
+            InputSource::Recovery => self.recovery.first_contact() == Some(1),
+            _ => plan
+                .clearance
+                .iter()
+                .any(|c| c.first().is_some_and(|&d| d < 0.0)),
         };
         let passive_safety = self.settings.passive_safety && contact;
         if passive_safety {

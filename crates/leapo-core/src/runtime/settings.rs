@@ -24,7 +24,7 @@ pub struct NavigatorSettings {
     /// The recovery mode's search.
     pub recovery_settings: RecoverySettings,
     /// Passive safety (default on): when neither the plan nor any recovery manoeuvre avoids
-    /// contact with an inflated box within the horizon, brake to rest as fast as the limits
+    /// contact with an inflated box at the next step, brake to rest as fast as the limits
     /// allow ([`Decision::passive_safety`](super::Decision::passive_safety)).
     pub passive_safety: bool,
     /// Wall-time budget of one [`step`](super::Navigator::step), as a share of the period τ

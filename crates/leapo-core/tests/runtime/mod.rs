@@ -5,6 +5,7 @@ mod deadline;
 mod messages;
 mod navigator;
 mod passive_safety;
+mod person_on_path;
 mod recovery;
 mod settings;
 mod start_from_rest;
@@ -18,11 +19,13 @@ use leapo_core::{
 use nalgebra::Vector2;
 
 /// A predictor that knows its object moves at `velocity`: it predicts the line through the last
-/// observation exactly, with unit variance per step; with `fail` every refit fails.
+/// observation exactly, with `variance` per step (1 from [`Line::new`]); with `fail` every
+/// refit fails.
 pub struct Line {
     pub horizon: usize,
     pub dt: f64,
     pub velocity: Vector2<f64>,
+    pub variance: f64,
     pub fail: bool,
     pub last: Option<(f64, Vector2<f64>)>,
     pub observations: usize,
@@ -34,6 +37,7 @@ impl Line {
             horizon: 8,
             dt: 0.1,
             velocity,
+            variance: 1.0,
             fail,
             last: None,
             observations: 0,
@@ -63,7 +67,7 @@ impl Predictor for Line {
                 .clone()
                 .map(|i| p + self.velocity * (i as f64 * self.dt))
                 .collect(),
-            steps.map(|_| Vector2::repeat(1.0)).collect(),
+            steps.map(|_| Vector2::repeat(self.variance)).collect(),
             &ConfidenceSchedule::Constant(0.95),
         )
     }
