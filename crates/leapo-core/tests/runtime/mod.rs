@@ -2,6 +2,7 @@
 
 mod bad_input;
 mod deadline;
+mod goal;
 mod messages;
 mod navigator;
 mod passive_safety;
