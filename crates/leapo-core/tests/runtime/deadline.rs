@@ -6,7 +6,6 @@ use leapo_core::{
     robot::RobotState,
     runtime::{NavigatorSettings, TrackedObject},
 };
-use nalgebra::Vector2;
 
 use super::{line_navigator, object, reference, timeless};
 

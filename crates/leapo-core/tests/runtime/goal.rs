@@ -16,7 +16,10 @@ fn a_bad_goal_names_its_field_and_changes_nothing() {
     let cases = [
         (Goal::new(fine, 0.0), "speed"),
         (Goal::new(fine, f64::NAN), "speed"),
-        (Goal::new(Vector2::new(f64::INFINITY, 0.0), 1.0), "position.x"),
+        (
+            Goal::new(Vector2::new(f64::INFINITY, 0.0), 1.0),
+            "position.x",
+        ),
         (
             Goal {
                 path: vec![Vector2::new(1.0, 1.0), Vector2::new(2.0, f64::NAN)],
@@ -32,7 +35,10 @@ fn a_bad_goal_names_its_field_and_changes_nothing() {
         }
     }
     // Nothing changed: the first valid call is the first period.
-    assert!(nav.step_to_goal(0.0, &state, &Goal::new(fine, 1.0), &[]).is_ok());
+    assert!(
+        nav.step_to_goal(0.0, &state, &Goal::new(fine, 1.0), &[])
+            .is_ok()
+    );
 }
 
 #[test]
@@ -54,7 +60,8 @@ fn a_path_is_followed_through_its_way_points_to_the_goal() {
     for k in 0..200 {
         let d = nav.step_to_goal(k as f64 * dt, &state, &goal, &[]).unwrap();
         state = planner.model.step_euler(&state, &d.input, dt);
-        closest_to_corner = closest_to_corner.min((state.position() - Vector2::new(5.0, 0.0)).norm());
+        closest_to_corner =
+            closest_to_corner.min((state.position() - Vector2::new(5.0, 0.0)).norm());
     }
     assert!(closest_to_corner < 0.5, "{closest_to_corner}");
     assert!((state.position() - goal.position).norm() < 0.3, "{state:?}");
