@@ -58,11 +58,14 @@ fn allocations_are_bounded() {
 
 /// Allocations of one `Navigator::step` (one track, full window), and of the same period done by
 /// hand with a predictor and a planner fed the same (the navigator's boxes are the predictor's
-/// on the τ grid, so both plan the same problem). Recovery is off: the hand loop has none (the
-/// robot here stands still, and recovery would act and reset the planner).
+/// on the τ grid, so both plan the same problem). Recovery and passive safety are off: the hand
+/// loop has neither (the robot here stands still, and they would act and reset the planner);
+/// so is the step budget, which the hand loop's planner does not get.
 fn navigator_and_hand_loop_allocations() -> (usize, usize) {
     let settings = NavigatorSettings {
         recovery: false,
+        passive_safety: false,
+        step_budget: None,
         ..NavigatorSettings::default()
     };
     let full = settings.predictor.window + 5;
