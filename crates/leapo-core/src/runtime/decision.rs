@@ -24,8 +24,20 @@ pub enum InputSource {
 pub struct Decision {
     /// The input to apply now.
     pub input: RobotInput,
-    /// Where `input` comes from.
+    /// Where `input` comes from (before passive safety's braking).
     pub source: InputSource,
+    /// Passive safety acted: neither the plan nor any recovery manoeuvre avoids contact with an
+    /// inflated box at the next step, so `input` brakes to rest as fast as the limits allow
+    /// (the largest deceleration towards standstill, never reversing; the steering is
+    /// `source`'s) and the planner's warm start has been reset. If contact comes, the robot is
+    /// then as slow as it can be. See
+    /// [`NavigatorSettings::passive_safety`](super::NavigatorSettings::passive_safety).
+    pub passive_safety: bool,
+    /// The step's time budget ([`NavigatorSettings::step_budget`](super::NavigatorSettings::step_budget))
+    /// or the planner's own ran out: the plan is the best one so far (status `TimeBudget`), or
+    /// the planner's fallback when no step was accepted (reason `TimeBudget`), and when the
+    /// budget was spent before the recovery search, that search was skipped.
+    pub deadline_hit: bool,
     /// This period's plan (its status says what kind of plan it is).
     pub plan: Plan,
     /// What was avoided, per track id (ascending): each track's predicted boxes at now + iτ,

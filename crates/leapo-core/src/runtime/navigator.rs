@@ -1,20 +1,24 @@
 //! The navigator: tracks, predictions, planning and recovery, one `step` per control period.
 
-use std::{collections::BTreeMap, fmt};
+use std::{
+    collections::BTreeMap,
+    fmt,
+    time::{Duration, Instant},
+};
 
 use nalgebra::Vector2;
 
 use super::{
-    Decision, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
+    Decision, Goal, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
     RuntimeError, TrackMessage, TrackedObject, track::Track,
 };
 use crate::{
     Error,
     chance::InflatedObstacle,
     nested,
-    planner::{Planner, PlannerError},
+    planner::{FallbackReason, Planner, PlannerError, ScpStatus},
     predictor::{Prediction, Predictor, PredictorError},
-    robot::RobotState,
+    robot::{RobotInput, RobotState},
 };
 
 /// Largest coordinate magnitude of an observed position \[m\]: positions are metres in the
@@ -211,6 +215,52 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         reference: &[Vector2<f64>],
         objects: &[TrackedObject],
     ) -> Result<Decision, Error> {
+        self.step_with(now, state, reference, None, objects)
+    }
+
+    /// As [`Self::step`], towards `goal`: the reference r_1..r_H is the way to the goal
+    /// from its point nearest the robot, at the goal's speed and capped at the goal, and the
+    /// plan's end is valued by its cost-to-go towards the point
+    /// [`extension`](crate::planner::LookAheadSettings::extension) steps further on.
+    ///
+    /// # Errors
+    /// As [`Self::step`], and [`RuntimeError::InvalidGoal`] for a bad goal.
+    pub fn step_to_goal(
+        &mut self,
+        now: f64,
+        state: &RobotState,
+        goal: &Goal,
+        objects: &[TrackedObject],
+    ) -> Result<Decision, Error> {
+        goal.validate()?;
+        if !state.is_finite() {
+            return Err(PlannerError::NonFiniteState { state: *state }.into());
+        }
+        let (h, dt) = (self.horizon(), self.dt());
+        let steps = h + self.settings.planner.look_ahead.extension;
+        let mut reference = goal.points_along(
+            state.position(),
+            (1..=steps).map(|i| goal.speed * i as f64 * dt),
+        );
+        let look_ahead = reference.pop();
+        reference.truncate(h);
+        self.step_with(now, state, &reference, look_ahead, objects)
+    }
+
+    fn step_with(
+        &mut self,
+        now: f64,
+        state: &RobotState,
+        reference: &[Vector2<f64>],
+        look_ahead: Option<Vector2<f64>>,
+        objects: &[TrackedObject],
+    ) -> Result<Decision, Error> {
+        // The clock is read only behind a budget: without one the decision does not depend on it.
+        let deadline = self
+            .settings
+            .step_budget
+            .and_then(|share| Duration::try_from_secs_f64(share * self.dt()).ok())
+            .and_then(|budget| Instant::now().checked_add(budget));
         self.check(now, state, reference, objects)?;
         let (h, dt) = (self.horizon(), self.dt());
         let forget = self.settings.forget_after;
@@ -265,18 +315,36 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             Some(previous) => ((now - previous) / dt).round() as usize,
             None => 1,
         };
-        let plan = self
-            .planner
-            .plan_after(periods, state, reference, &self.boxes)?;
+        let plan = self.planner.plan_towards(
+            periods,
+            state,
+            reference,
+            look_ahead,
+            &self.boxes,
+            deadline,
+        )?;
         self.last_now = Some(now);
-        let recovered = if self.settings.recovery {
+        // Past the deadline the recovery search is skipped: the plan so far (or the planner's
+        // fallback) is the decision.
+        let spent = deadline.is_some_and(|d| Instant::now() >= d);
+        let deadline_hit = spent
+            || matches!(
+                plan.status,
+                ScpStatus::TimeBudget
+                    | ScpStatus::Fallback {
+                        reason: FallbackReason::TimeBudget,
+                        ..
+                    }
+            );
+        self.recovery.reset_contact();
+        let recovered = if self.settings.recovery && !spent {
             let cfg = *self.planner.config();
             self.recovery
                 .choose(&cfg, state, &plan, &self.boxes, |i| extended(reference, i))
         } else {
             None
         };
-        let (input, source) = match recovered {
+        let (mut input, source) = match recovered {
             Some(input) => {
                 // The planner's warm start is its own last plan, which no longer matches the
                 // trajectory after another input.
@@ -286,6 +354,23 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             None if plan.is_fallback() => (plan.inputs[0], InputSource::Fallback),
             None => (plan.inputs[0], InputSource::Plan),
         };
+        // Recovery searches for the most clearance first: when what it settled on overlaps a
+        // box at the next step, so does every manoeuvre it tried, and braking changes only how
+        // fast the robot meets it. (Contact later within H is not certain: the boxes are
+        // conservative and people move; measured on 7 scenarios x 100 seeds, braking for any
+        // contact within H stopped the car in the way of moving obstacles, 5 collision runs.)
+        let contact = match source {
+            InputSource::Recovery => self.recovery.first_contact() == Some(1),
+            _ => plan
+                .clearance
+                .iter()
+                .any(|c| c.first().is_some_and(|&d| d < 0.0)),
+        };
+        let passive_safety = self.settings.passive_safety && contact;
+        if passive_safety {
+            input = braking(&self.settings.planner, state, input);
+            self.planner.reset();
+        }
         let obstacles = self
             .tracks
             .keys()
@@ -295,6 +380,8 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         Ok(Decision {
             input,
             source,
+            passive_safety,
+            deadline_hit,
             plan,
             obstacles,
             predictor_failures,
@@ -426,6 +513,19 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         }
         Ok(())
     }
+}
+
+/// `input` with the largest deceleration towards standstill from `state` (never reversing).
+fn braking(
+    cfg: &crate::planner::PlannerConfig,
+    state: &RobotState,
+    input: RobotInput,
+) -> RobotInput {
+    let m = &cfg.model;
+    RobotInput::new(
+        input.steer,
+        (-state.v / cfg.dt).clamp(m.accel_min, m.accel_max),
+    )
 }
 
 /// r_i for any i >= 1: the reference as given up to H, then continued along its last segment

@@ -29,7 +29,7 @@ use super::RuntimeError;
 use crate::{
     InvalidSetting,
     chance::InflatedObstacle,
-    planner::{Plan, PlannerConfig, box_clearance},
+    planner::{Plan, PlannerConfig, box_clearance, manoeuvres},
     robot::{RobotInput, RobotState},
 };
 
@@ -82,6 +82,9 @@ pub struct Recovery {
     settings: RecoverySettings,
     /// The rest of the manoeuvre recovery applied last period, while it is in charge.
     committed: Option<Vec<RobotInput>>,
+    /// The look-ahead step (1-based) of the first overlap of what the last call chose (the
+    /// plan continued, or its manoeuvre), if any and if it scored one.
+    first_contact: Option<usize>,
 }
 
 impl Recovery {
@@ -90,6 +93,7 @@ impl Recovery {
         Self {
             settings,
             committed: None,
+            first_contact: None,
         }
     }
 
@@ -101,6 +105,22 @@ impl Recovery {
     /// Forgets the manoeuvre under way.
     pub fn reset(&mut self) {
         self.committed = None;
+        self.first_contact = None;
+    }
+
+    /// The look-ahead step (1-based, τ apart from now) at which what the last
+    /// [`choose`](Self::choose) settled on (the plan with its best continuation, or the
+    /// manoeuvre it returned) first overlaps an obstacle's inflated box, or `None` when it
+    /// overlaps none within the look-ahead or the last call scored nothing. The manoeuvres are
+    /// searched for the most clearance first, so an overlap here means none of them avoids it.
+    pub fn first_contact(&self) -> Option<usize> {
+        self.first_contact
+    }
+
+    /// Forgets the last call's [`first_contact`](Self::first_contact), for a period in which
+    /// [`choose`](Self::choose) is not called.
+    pub fn reset_contact(&mut self) {
+        self.first_contact = None;
     }
 }
 
@@ -191,33 +211,6 @@ fn score(
     }
 }
 
-/// The manoeuvres searched: steering in seven levels from full left to full right, held
-/// throughout or for the first half and then straight on, each with full braking, coasting or
-/// full acceleration.
-fn manoeuvres(cfg: &PlannerConfig, n: usize) -> Vec<Vec<RobotInput>> {
-    let m = &cfg.model;
-    let mut out = Vec::new();
-    for k in -3..=3 {
-        let steer = m.steer_max * f64::from(k) / 3.0;
-        for accel in [m.accel_min, 0.0, m.accel_max] {
-            for straighten in [false, true] {
-                if straighten && k == 0 {
-                    continue;
-                }
-                out.push(
-                    (0..n)
-                        .map(|i| {
-                            let steer = if straighten && i >= n / 2 { 0.0 } else { steer };
-                            RobotInput::new(steer, accel)
-                        })
-                        .collect(),
-                );
-            }
-        }
-    }
-    out
-}
-
 impl Recovery {
     /// The input recovery applies instead of the plan's first one, or `None` to keep the plan's.
     ///
@@ -241,6 +234,7 @@ impl Recovery {
             clearance_cap,
             check_ok_plans,
         } = self.settings;
+        self.first_contact = None;
         if (plan.ok() && !check_ok_plans)
             || obstacles.is_empty()
             || lookahead == 0
@@ -300,6 +294,7 @@ impl Recovery {
             u
         });
         self.committed = choice;
+        self.first_contact = (best.safe_steps < n).then_some(best.safe_steps + 1);
         input
     }
 }

@@ -160,9 +160,15 @@ impl LoopConfig {
         }
     }
 
-    /// The navigator's settings for control period `dt`.
+    /// The navigator's settings for control period `dt`. The step's budget is on (at its
+    /// default) only when the planner's is: a lifted budget means a run that must not depend on
+    /// the clock.
     pub(crate) fn navigator_settings(&self, dt: f64) -> NavigatorSettings {
-        self.settings.clone().with_timing(self.horizon(), dt)
+        let mut settings = self.settings.clone().with_timing(self.horizon(), dt);
+        if !settings.planner.scp.time_budget_ms.is_finite() {
+            settings.step_budget = None;
+        }
+        settings
     }
 }
 
