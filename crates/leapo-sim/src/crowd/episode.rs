@@ -65,8 +65,9 @@ pub struct EpisodeMetrics {
     pub reached: bool,
     /// Whether the robot's rectangle overlapped a person's disc at any step.
     pub collided: bool,
-    /// The kind of the first collision, judged at its first step.
-    pub collision_kind: Option<CollisionKind>,
+    /// Every kind of the first collision, judged at its first step (empty without a
+    /// collision).
+    pub collision_kinds: Vec<CollisionKind>,
     /// Reached and never collided.
     pub success: bool,
     /// Seconds to the goal, when reached.
@@ -103,7 +104,7 @@ impl EpisodeMetrics {
             task: task.clone(),
             reached: false,
             collided: false,
-            collision_kind: None,
+            collision_kinds: Vec::new(),
             success: false,
             time_to_goal: None,
             path_length: 0.0,
@@ -174,7 +175,7 @@ fn perceive(
     observed
 }
 
-/// The kind of a collision with person `j` at recording time `time`, observed for
+/// The kinds of a collision with person `j` at recording time `time`, observed for
 /// `observed_for` seconds; their velocity is the recording's over the last period.
 fn classify(
     recording: &Recording,
@@ -183,7 +184,7 @@ fn classify(
     dt: f64,
     state: &RobotState,
     observed_for: f64,
-) -> CollisionKind {
+) -> Vec<CollisionKind> {
     let track = &recording.tracks[j];
     let now = track.position_at(time, recording.step);
     let before = track.position_at(time - dt, recording.step);
@@ -281,15 +282,15 @@ pub fn run_episode(
                 if c < best.0 { (c, Some(j)) } else { best }
             });
         m.measure(clearance, scenario.personal_space, dt);
-        if let (true, None, Some(j)) = (clearance < 0.0, m.collision_kind, nearest) {
-            m.collision_kind = Some(classify(
+        if let (true, true, Some(j)) = (clearance < 0.0, m.collision_kinds.is_empty(), nearest) {
+            m.collision_kinds = classify(
                 recording,
                 j,
                 clock + t,
                 dt,
                 &state,
                 t - observed_since.get(&j).copied().unwrap_or(t),
-            ));
+            );
         }
         let mut step = EpisodeStep {
             time: t,

@@ -18,8 +18,12 @@ pub struct CrowdReport {
     pub episodes: usize,
     /// Episodes with at least one step in collision.
     pub collision_episodes: usize,
-    /// Collision episodes per kind of their first collision ([`CollisionKind::name`]).
+    /// Collision episodes per kind of their first collision ([`CollisionKind::name`]); an
+    /// episode counts under every kind that applies.
     pub collision_kinds: BTreeMap<String, usize>,
+    /// Collision episodes whose robot was moving and whose person had not just appeared
+    /// ([`CollisionKind::avoidable`]).
+    pub robot_moving_avoidable: usize,
     /// Episodes that reached the goal within the time limit without a collision.
     pub success_episodes: usize,
     /// Episodes that reached the goal within the time limit.
@@ -70,11 +74,15 @@ impl CrowdReport {
                 .map(|k| {
                     let n = episodes
                         .iter()
-                        .filter(|e| e.collision_kind == Some(*k))
+                        .filter(|e| e.collision_kinds.contains(k))
                         .count();
                     (k.name().to_string(), n)
                 })
                 .collect(),
+            robot_moving_avoidable: episodes
+                .iter()
+                .filter(|e| CollisionKind::avoidable(&e.collision_kinds))
+                .count(),
             success_episodes: episodes.iter().filter(|e| e.success).count(),
             reached_episodes: episodes.iter().filter(|e| e.reached).count(),
             min_clearance: episodes
@@ -94,17 +102,17 @@ impl CrowdReport {
 
     /// The table's header line.
     pub fn table_header() -> &'static str {
-        "| scene | predictor | episodes | success | with a collision | of which appeared / at rest \
-         / robot closed / person closed | min clearance [m] | \
+        "| scene | predictor | episodes | success | with a collision | of which moving / at rest \
+         / robot closed / person closed / appeared | moving, avoidable | min clearance [m] | \
          time to goal, mean [s] | path, mean [m] | personal-space intrusion, mean [s] | \
          planner ms, median / p99 / max | most tracked |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|"
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|"
     }
 
     /// This report as a table row.
     pub fn table_row(&self) -> String {
         format!(
-            "| {} | {} | {} | {} | {} | {} | {:.2} | {:.1} | {:.1} | {:.2} | {:.2} / {:.1} / {:.0} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.1} | {:.1} | {:.2} | {:.2} / {:.1} / {:.0} | {} |",
             self.scene,
             self.predictor,
             self.episodes,
@@ -120,6 +128,7 @@ impl CrowdReport {
                     .to_string())
                 .collect::<Vec<_>>()
                 .join(" / "),
+            self.robot_moving_avoidable,
             self.min_clearance,
             self.time_to_goal_mean,
             self.path_length_mean,

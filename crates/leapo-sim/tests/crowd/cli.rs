@@ -1,3 +1,5 @@
+use leapo_sim::crowd::CollisionKind;
+
 use super::{two_walkers, write_recording};
 use crate::{ethucy_scene, run_cli};
 
@@ -31,8 +33,12 @@ fn crowd_json_has_the_issue_s_fields_and_one_object_per_predictor() {
             "min_clearance",
             "time_to_goal_mean",
             "intrusion_s_mean",
+            "robot_moving_avoidable",
         ] {
             assert!(v[key].is_number(), "{key}: {v}");
+        }
+        for kind in CollisionKind::ALL {
+            assert!(v["collision_kinds"][kind.name()].is_number(), "{v}");
         }
         for q in ["median", "p99", "max"] {
             assert!(v["plan_ms"][q].as_f64().unwrap() > 0.0, "{v}");

@@ -83,7 +83,10 @@ fn a_person_who_appears_on_the_robot_is_a_collision_of_kind_appeared() {
     let r = run("appears.txt", &text, along_x(5.0));
     let m = &r.metrics;
     assert!(m.collided, "{m:?}");
-    assert_eq!(m.collision_kind, Some(CollisionKind::Appeared));
+    assert!(
+        m.collision_kinds.contains(&CollisionKind::Appeared),
+        "{m:?}"
+    );
 }
 
 #[test]
@@ -96,7 +99,7 @@ fn the_oracle_runs_an_episode_among_recorded_people() {
     let r = run_episode(&scenario, &recording, &along_x(25.0), &config).unwrap();
     let m = &r.metrics;
     assert!(
-        m.reached && !m.collided && m.collision_kind.is_none(),
+        m.reached && !m.collided && m.collision_kinds.is_empty(),
         "{m:?}"
     );
     // Its boxes are the person's future positions, not a spread around the present one.
