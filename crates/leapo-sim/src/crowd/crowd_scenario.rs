@@ -1,11 +1,12 @@
-//! A crowd scenario: a recording replayed as obstacles, the robot, and how it perceives and
-//! judges; as a TOML file, or the defaults around a bare recording.
+//! A crowd scenario: the people (a recording, or CrowdNav's circle crossing), the robot, and
+//! how it perceives and judges; as a TOML file, the defaults around a bare recording, or the
+//! built-in `circle_crossing`.
 
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::{CrowdError, RobotSpec, Task, recording::Bounds};
+use super::{CircleCrossing, CrowdError, OrcaSettings, RobotSpec, Task, recording::Bounds};
 use crate::tracks::Preset;
 
 /// Where the people come from.
@@ -59,8 +60,15 @@ pub struct CrowdScenario {
     /// defaults).
     #[serde(default = "default_predictor_preset")]
     pub predictor_preset: Preset,
-    /// The people.
-    pub recording: RecordingSpec,
+    /// The people as recorded (exactly one of `recording` and `circle_crossing`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub recording: Option<RecordingSpec>,
+    /// The people of CrowdNav's circle crossing, driven by ORCA.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub circle_crossing: Option<CircleCrossing>,
+    /// How ORCA people avoid each other (circle crossing, `crowd --people orca`).
+    #[serde(default)]
+    pub orca: OrcaSettings,
     /// A person is observed while their centre is this close to the robot's \[m\] (default 8).
     #[serde(default = "default_detection_range")]
     pub detection_range: f64,
@@ -77,6 +85,10 @@ pub struct CrowdScenario {
     /// as an intrusion \[m\] (default 0.5).
     #[serde(default = "default_personal_space")]
     pub personal_space: f64,
+    /// Discomfort: steps with the robot this close to a person's disc \[m\] (default 0.2,
+    /// CrowdNav's).
+    #[serde(default = "default_discomfort_distance")]
+    pub discomfort_distance: f64,
     /// One task to run (`crowd` places its own episodes instead).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub task: Option<Task>,
@@ -100,6 +112,34 @@ fn default_goal_tolerance() -> f64 {
 fn default_personal_space() -> f64 {
     0.5
 }
+fn default_discomfort_distance() -> f64 {
+    0.2
+}
+
+/// The name `crowd --input` takes for the built-in circle crossing.
+pub const CIRCLE_CROSSING: &str = "circle_crossing";
+
+/// The built-in circle crossing: CrowdNav's layout and step (0.25 s), a disc robot of 0.3 m
+/// (the pedestrian preset's model capped at CrowdNav's 1 m/s) with reference speed 1 m/s.
+const CIRCLE_CROSSING_TOML: &str = r#"
+name = "circle_crossing"
+dt = 0.25
+speed = 1.0
+
+[robot]
+preset = "pedestrian"
+disc_radius = 0.3
+
+[robot.model]
+wheelbase = 0.3
+steer_max = 1.0
+accel_min = -2.0
+accel_max = 1.0
+v_min = 0.0
+v_max = 1.0
+
+[circle_crossing]
+"#;
 
 impl CrowdScenario {
     /// The defaults around the recording at `path`.
@@ -109,24 +149,48 @@ impl CrowdScenario {
             dt: default_dt(),
             plan_step: None,
             predictor_preset: default_predictor_preset(),
-            recording: RecordingSpec {
+            recording: Some(RecordingSpec {
                 path: path.to_path_buf(),
                 step_seconds: default_step(),
                 time_offset: 0.0,
                 radius: default_radius(),
                 bounds: None,
-            },
+            }),
+            circle_crossing: None,
+            orca: OrcaSettings::default(),
             detection_range: default_detection_range(),
             robot: RobotSpec::default(),
             speed: default_speed(),
             goal_tolerance: default_goal_tolerance(),
             personal_space: default_personal_space(),
+            discomfort_distance: default_discomfort_distance(),
             task: None,
         }
         .named()
     }
 
-    /// A scenario TOML file (`.toml`), or the defaults around a recording (any other file).
+    /// The built-in circle crossing ([`CIRCLE_CROSSING`]).
+    pub fn circle_crossing() -> Self {
+        Self::parse(CIRCLE_CROSSING, CIRCLE_CROSSING_TOML).expect("the built-in scenario parses")
+    }
+
+    /// A scenario TOML text from `origin` (a recording's path stays as written).
+    ///
+    /// # Errors
+    /// [`CrowdError::Parse`] for invalid TOML or an unknown key, [`CrowdError::Invalid`]
+    /// naming a bad field.
+    pub fn parse(origin: &str, text: &str) -> Result<Self, CrowdError> {
+        let s: Self = toml::from_str(text).map_err(|e| CrowdError::Parse {
+            origin: origin.into(),
+            message: e.to_string(),
+        })?;
+        let s = s.named();
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// A scenario TOML file (`.toml`), the built-in circle crossing ([`CIRCLE_CROSSING`], when
+    /// no such file exists), or the defaults around a recording (any other file).
     ///
     /// # Errors
     /// [`CrowdError::Parse`] for an unreadable or invalid TOML file, [`CrowdError::Invalid`]
@@ -138,16 +202,16 @@ impl CrowdScenario {
                 origin: origin.clone(),
                 message: e.to_string(),
             })?;
-            let mut s: Self = toml::from_str(&text).map_err(|e| CrowdError::Parse {
-                origin,
-                message: e.to_string(),
-            })?;
-            if s.recording.path.is_relative()
+            let mut s = Self::parse(&origin, &text)?;
+            if let Some(r) = &mut s.recording
+                && r.path.is_relative()
                 && let Some(dir) = path.parent()
             {
-                s.recording.path = dir.join(&s.recording.path);
+                r.path = dir.join(&r.path);
             }
-            s.named()
+            s
+        } else if path == Path::new(CIRCLE_CROSSING) && !path.exists() {
+            Self::circle_crossing()
         } else {
             Self::around(path)
         };
@@ -160,13 +224,24 @@ impl CrowdScenario {
         self.plan_step.unwrap_or(self.dt)
     }
 
+    /// Every person's disc radius \[m\]: the recording's or the circle crossing's.
+    pub fn people_radius(&self) -> f64 {
+        match (&self.recording, &self.circle_crossing) {
+            (Some(r), _) => r.radius,
+            (None, Some(c)) => c.human_radius,
+            (None, None) => default_radius(),
+        }
+    }
+
     fn named(mut self) -> Self {
         if self.name.is_empty() {
-            self.name = self
-                .recording
-                .path
-                .file_stem()
-                .map_or_else(|| "crowd".into(), |s| s.to_string_lossy().into_owned());
+            self.name = match &self.recording {
+                Some(r) => r
+                    .path
+                    .file_stem()
+                    .map_or_else(|| "crowd".into(), |s| s.to_string_lossy().into_owned()),
+                None => CIRCLE_CROSSING.into(),
+            };
         }
         self
     }
@@ -183,10 +258,15 @@ impl CrowdScenario {
                 reason: reason.into(),
             })
         };
+        if self.recording.is_some() == self.circle_crossing.is_some() {
+            return bad(
+                "recording",
+                "exactly one of `recording` and `circle_crossing` must be given",
+            );
+        }
         let positive = [
             ("dt", self.dt),
             ("plan_step", self.plan_step()),
-            ("recording.step_seconds", self.recording.step_seconds),
             ("detection_range", self.detection_range),
             ("speed", self.speed),
             ("goal_tolerance", self.goal_tolerance),
@@ -197,27 +277,39 @@ impl CrowdScenario {
             }
         }
         let nonneg = [
-            ("recording.radius", self.recording.radius),
             ("personal_space", self.personal_space),
+            ("discomfort_distance", self.discomfort_distance),
         ];
         for (field, v) in nonneg {
             if !(v.is_finite() && v >= 0.0) {
                 return bad(field, "must be finite and >= 0");
             }
         }
-        if !self.recording.time_offset.is_finite() {
-            return bad("recording.time_offset", "must be finite");
+        if let Some(r) = &self.recording {
+            if !(r.step_seconds.is_finite() && r.step_seconds > 0.0) {
+                return bad("recording.step_seconds", "must be finite and > 0");
+            }
+            if !(r.radius.is_finite() && r.radius >= 0.0) {
+                return bad("recording.radius", "must be finite and >= 0");
+            }
+            if !r.time_offset.is_finite() {
+                return bad("recording.time_offset", "must be finite");
+            }
+            if let Some([x0, y0, x1, y1]) = r.bounds
+                && !([x0, y0, x1, y1].iter().all(|v| v.is_finite()) && x0 < x1 && y0 < y1)
+            {
+                return bad(
+                    "recording.bounds",
+                    "must be finite [x_min, y_min, x_max, y_max] with min < max",
+                );
+            }
         }
-        if let Some([x0, y0, x1, y1]) = self.recording.bounds
-            && !([x0, y0, x1, y1].iter().all(|v| v.is_finite()) && x0 < x1 && y0 < y1)
-        {
-            return bad(
-                "recording.bounds",
-                "must be finite [x_min, y_min, x_max, y_max] with min < max",
-            );
+        if let Some(c) = &self.circle_crossing {
+            c.validate(&self.name)?;
         }
-        if let Err(e) = self.robot.planner_config().validate() {
-            return bad("robot", &e.to_string());
+        self.orca.validate(&self.name)?;
+        if let Err((field, reason)) = self.robot.validate() {
+            return bad(&field, &reason);
         }
         if let Some(t) = &self.task {
             let all = t.start.iter().chain(&t.goal).chain([&t.start_time]);

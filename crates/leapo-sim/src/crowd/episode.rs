@@ -1,15 +1,19 @@
-//! One episode: the robot's navigator among the replayed crowd, from the start until the goal
-//! is reached or the time limit passes, and its measures.
+//! One episode: the robot's navigator among the crowd, from the start until the goal is
+//! reached or the time limit passes, and its measures.
 //!
-//! Per control period k (t = k dt from the episode's start): every person present in the recording at
-//! that time is placed at their interpolated position; the exact clearance of the robot's
-//! rectangle to each person's disc is measured; the goal test is made; each person within the
-//! detection range is observed by the navigator (its id is the track's index; a person no longer
-//! observed is forgotten at once, as by a perception that reports lost tracks); the navigator
-//! plans along the task's reference (H steps of the scenario's plan step τ); and the robot moves
-//! by RK4 on the continuous model for one period. The people do not see the robot.
+//! Per control period k (t = k dt from the episode's start): every person present then is
+//! placed (replayed: at their interpolated recorded position; ORCA: where the simulation has
+//! them); the exact clearance of the robot's footprint to each person's disc is measured; the
+//! goal test is made; each person within the detection range is observed by the navigator (a
+//! person no longer observed is forgotten at once, as by a perception that reports lost
+//! tracks); the navigator plans along the task's reference (H steps of the scenario's plan step
+//! τ); then the robot moves by RK4 on the continuous model for one period while ORCA people
+//! take one ORCA step, seeing the robot (when visible) where it was at t.
 
-use std::{collections::BTreeMap, sync::Arc};
+use std::{
+    collections::BTreeMap,
+    sync::{Arc, RwLock},
+};
 
 use leapo_core::{
     chance::InflatedObstacle,
@@ -20,11 +24,13 @@ use leapo_core::{
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::{CollisionKind, CrowdScenario, RecordedOracle, Recording, Task};
+use super::{
+    CollisionKind, CrowdScenario, EpisodeSetup, People, Person, RecordedOracle, RobotDisc,
+    SharedFutures, SimulatedOracle, Task,
+};
 use crate::{
     Percentiles, PredictorKind, SimError, SimPredictor,
     closed_loop::LoopConfig,
-    collision::robot_disc_clearance,
     tracks::{Preset, TracksConfig},
 };
 
@@ -63,7 +69,7 @@ pub struct EpisodeMetrics {
     pub task: Task,
     /// Whether the robot reached the goal within the time limit.
     pub reached: bool,
-    /// Whether the robot's rectangle overlapped a person's disc at any step.
+    /// Whether the robot's footprint overlapped a person's disc at any step.
     pub collided: bool,
     /// Every kind of the first collision, judged at its first step (empty without a
     /// collision).
@@ -76,6 +82,14 @@ pub struct EpisodeMetrics {
     pub path_length: f64,
     /// Steps in collision.
     pub collision_steps: usize,
+    /// Steps measured (every period and the last step).
+    pub steps: usize,
+    /// Steps with the robot closer than the scenario's discomfort distance to a person's disc
+    /// (collisions included).
+    pub discomfort_steps: usize,
+    /// Mean magnitude of the robot's jerk, the third difference of its position over the
+    /// control period \[m/s³\] (0 over fewer than four steps).
+    pub jerk_mean: f64,
     /// Smallest exact clearance to any person \[m\] (∞ with nobody present).
     pub min_clearance: f64,
     /// Time with some person's disc within the personal space of the robot's rectangle \[s\].
@@ -109,6 +123,9 @@ impl EpisodeMetrics {
             time_to_goal: None,
             path_length: 0.0,
             collision_steps: 0,
+            steps: 0,
+            discomfort_steps: 0,
+            jerk_mean: 0.0,
             min_clearance: f64::INFINITY,
             intrusion_s: 0.0,
             periods: 0,
@@ -122,10 +139,15 @@ impl EpisodeMetrics {
     }
 
     /// Counts one step's clearance to the nearest person.
-    fn measure(&mut self, clearance: f64, personal_space: f64, dt: f64) {
+    fn measure(&mut self, clearance: f64, scenario: &CrowdScenario) {
+        let (personal_space, dt) = (scenario.personal_space, scenario.dt);
+        self.steps += 1;
         self.min_clearance = self.min_clearance.min(clearance);
         if clearance < 0.0 {
             self.collision_steps += 1;
+        }
+        if clearance < scenario.discomfort_distance {
+            self.discomfort_steps += 1;
         }
         if clearance < personal_space {
             self.intrusion_s += dt;
@@ -152,19 +174,19 @@ impl EpisodeMetrics {
 /// leaves the range), so that a track that ended does not linger as a growing box.
 fn perceive(
     navigator: &mut Navigator<dyn SimPredictor>,
-    people: &[(usize, Vector2<f64>)],
+    people: &[Person],
     state: &RobotState,
     scenario: &CrowdScenario,
     t: f64,
 ) -> Vec<TrackedObject> {
     let observed: Vec<TrackedObject> = people
         .iter()
-        .filter(|(_, p)| (p - state.position()).norm() <= scenario.detection_range)
-        .map(|&(j, position)| TrackedObject {
-            id: j as u64,
+        .filter(|p| (p.position - state.position()).norm() <= scenario.detection_range)
+        .map(|p| TrackedObject {
+            id: p.id as u64,
             time: t,
-            position,
-            radius: scenario.recording.radius,
+            position: p.position,
+            radius: p.radius,
         })
         .collect();
     for id in navigator.tracked_ids() {
@@ -175,32 +197,22 @@ fn perceive(
     observed
 }
 
-/// The kinds of a collision with person `j` at recording time `time`, observed for
-/// `observed_for` seconds; their velocity is the recording's over the last period.
-fn classify(
-    recording: &Recording,
-    j: usize,
-    time: f64,
-    dt: f64,
-    state: &RobotState,
-    observed_for: f64,
-) -> Vec<CollisionKind> {
-    let track = &recording.tracks[j];
-    let now = track.position_at(time, recording.step);
-    let before = track.position_at(time - dt, recording.step);
-    let (person, person_velocity) = match (now, before) {
-        (Some(p), Some(q)) => (p, (p - q) / dt),
-        (Some(p), None) => (p, Vector2::zeros()),
-        _ => (state.position(), Vector2::zeros()),
-    };
-    let heading = Vector2::new(state.theta.cos(), state.theta.sin());
-    CollisionKind::classify(
-        observed_for,
-        state.position(),
-        heading * state.v,
-        person,
-        person_velocity,
-    )
+/// The robot's velocity vector at `state` \[m/s\].
+fn velocity(state: &RobotState) -> Vector2<f64> {
+    Vector2::new(state.theta.cos(), state.theta.sin()) * state.v
+}
+
+/// The mean magnitude of the third difference of `positions` over `dt` \[m/s³\].
+fn mean_jerk(positions: &[Vector2<f64>], dt: f64) -> f64 {
+    let jerks: Vec<f64> = positions
+        .windows(4)
+        .map(|w| ((w[3] - w[2] * 3.0 + w[1] * 3.0 - w[0]) / dt.powi(3)).norm())
+        .collect();
+    if jerks.is_empty() {
+        0.0
+    } else {
+        jerks.iter().sum::<f64>() / jerks.len() as f64
+    }
 }
 
 /// An episode's steps and measures.
@@ -212,18 +224,19 @@ pub struct EpisodeRecord {
     pub metrics: EpisodeMetrics,
 }
 
-/// Runs `task` among `recording`'s people with `config`'s predictor kind, horizon, seed and
+/// Runs `setup`'s task among its people with `config`'s predictor kind, horizon, seed and
 /// recovery; the planner's settings are the scenario robot's, the predictors' settings the
-/// scenario's preset (the oracle reads the recording).
+/// scenario's preset (the oracle reads the recording, or rolls the ORCA crowd forward each
+/// period with the robot at its present velocity: exact for an invisible robot).
 ///
 /// # Errors
 /// [`SimError`] for invalid settings, or a navigator rejecting its input.
 pub fn run_episode(
     scenario: &CrowdScenario,
-    recording: &Recording,
-    task: &Task,
+    setup: &EpisodeSetup<'_>,
     config: &LoopConfig,
 ) -> Result<EpisodeRecord, SimError> {
+    let task: &Task = &setup.task;
     scenario.validate().map_err(|e| SimError::InvalidOption {
         option: "scenario",
         reason: e.to_string(),
@@ -241,14 +254,33 @@ pub fn run_episode(
     // (50 episodes each), hotel 45 -> 43 successes and 3 -> 7 collisions, zara1 46 -> 49 and
     // 3 -> 1, univ 21 -> 7 and 20 -> 13 at three times the run time (README, Crowds).
     settings.recovery_settings.check_ok_plans = false;
-    let (shape, model) = (settings.planner.shape, settings.planner.model);
-    let clock = scenario.recording.time_offset + task.start_time;
-    let factory: PredictorFactory<dyn SimPredictor> = if config.predictor == PredictorKind::Oracle {
-        let (tracks, step) = (Arc::new(recording.tracks.clone()), recording.step);
-        Box::new(move |id| {
-            let track = tracks[id as usize].clone();
-            Ok(Box::new(RecordedOracle::new(track, step, clock, h, tau)) as Box<dyn SimPredictor>)
-        })
+    let model = settings.planner.model;
+    let footprint = scenario.robot.footprint();
+    let futures: SharedFutures = Arc::new(RwLock::new(BTreeMap::new()));
+    let oracle = config.predictor == PredictorKind::Oracle;
+    let factory: PredictorFactory<dyn SimPredictor> = if oracle {
+        match &setup.people {
+            People::Replay {
+                recording, clock, ..
+            } => {
+                let (tracks, step) = (Arc::new(recording.tracks.clone()), recording.step);
+                let clock = *clock;
+                Box::new(move |id| {
+                    let track = tracks[id as usize].clone();
+                    Ok(Box::new(RecordedOracle::new(track, step, clock, h, tau))
+                        as Box<dyn SimPredictor>)
+                })
+            }
+            People::Orca(_) => {
+                let futures = futures.clone();
+                Box::new(move |id| {
+                    Ok(
+                        Box::new(SimulatedOracle::new(id as usize, futures.clone(), h, tau))
+                            as Box<dyn SimPredictor>,
+                    )
+                })
+            }
+        }
     } else {
         let predictors = match scenario.predictor_preset {
             Preset::Core => loop_config.predictor_config(tau).settings(),
@@ -264,7 +296,8 @@ pub fn run_episode(
         Box::new(move |_| predictors.build_sim(None))
     };
     let mut navigator: Navigator<dyn SimPredictor> = Navigator::with_predictors(settings, factory)?;
-    let radius = scenario.recording.radius;
+    let mut people_now = setup.people.clone();
+    let mut positions = Vec::new();
     // Since when each observed person has been observed without a break.
     let mut observed_since: BTreeMap<usize, f64> = BTreeMap::new();
     let goal = task.goal();
@@ -274,28 +307,28 @@ pub fn run_episode(
     let mut m = EpisodeMetrics::start(task);
     for k in 0..=last_step {
         let t = k as f64 * dt;
-        let people: Vec<(usize, Vector2<f64>)> = recording.present_at(clock + t).collect();
+        let people = people_now.present(t);
+        positions.push(state.position());
         let (clearance, nearest) = people
             .iter()
-            .map(|(j, p)| (robot_disc_clearance(&shape, &state, p, radius), *j))
-            .fold((f64::INFINITY, None), |best, (c, j)| {
-                if c < best.0 { (c, Some(j)) } else { best }
+            .map(|p| (footprint.clearance(&state, &p.position, p.radius), p))
+            .fold((f64::INFINITY, None), |best, (c, p)| {
+                if c < best.0 { (c, Some(p)) } else { best }
             });
-        m.measure(clearance, scenario.personal_space, dt);
-        if let (true, true, Some(j)) = (clearance < 0.0, m.collision_kinds.is_empty(), nearest) {
-            m.collision_kinds = classify(
-                recording,
-                j,
-                clock + t,
-                dt,
-                &state,
-                t - observed_since.get(&j).copied().unwrap_or(t),
+        m.measure(clearance, scenario);
+        if let (true, true, Some(p)) = (clearance < 0.0, m.collision_kinds.is_empty(), nearest) {
+            m.collision_kinds = CollisionKind::classify(
+                t - observed_since.get(&p.id).copied().unwrap_or(t),
+                state.position(),
+                velocity(&state),
+                p.position,
+                p.velocity,
             );
         }
         let mut step = EpisodeStep {
             time: t,
             state,
-            people: people.iter().map(|&(j, p)| (j, p, false)).collect(),
+            people: people.iter().map(|p| (p.id, p.position, false)).collect(),
             reference: Vec::new(),
             plan: None,
             input: RobotInput::default(),
@@ -318,6 +351,17 @@ pub fn run_episode(
         for o in &observed {
             observed_since.entry(o.id as usize).or_insert(t);
         }
+        let robot = RobotDisc {
+            position: state.position(),
+            velocity: velocity(&state),
+            radius: footprint.outer_radius(),
+        };
+        if let (true, People::Orca(crowd)) = (oracle, &people_now) {
+            let mut table = futures
+                .write()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            *table = crowd.futures(h, tau, dt, &robot).into_iter().collect();
+        }
         let reference = task.reference(state.position(), scenario.speed, tau, h);
         let decision = navigator.step(t, &state, &reference, &observed)?;
         for person in &mut step.people {
@@ -335,8 +379,10 @@ pub fn run_episode(
         steps.push(step);
         let next = model.step_rk4(&state, &decision.input, dt, config.rk4_substeps);
         m.path_length += (next.position() - state.position()).norm();
+        people_now.advance(dt, &robot);
         state = next;
     }
+    m.jerk_mean = mean_jerk(&positions, dt);
     m.collided = m.collision_steps > 0;
     m.success = m.reached && !m.collided;
     m.plan_ms_summary = Percentiles::of(m.plan_ms.clone());

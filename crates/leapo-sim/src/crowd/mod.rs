@@ -1,36 +1,59 @@
-//! Crowds: a recorded crowd (a `frame ped_id x y` file, e.g. ETH/UCY) replayed as obstacles
-//! around a robot with a task (start, goal, straight reference), episodes placed across a scene,
-//! and their success measures.
+//! Crowds: people around a robot with a task (start, goal, straight reference), episodes
+//! placed deterministically, and their success measures.
 //!
-//! The people are non-reactive: they walk as recorded and do not see the robot, as in the
-//! crowd-navigation benchmarks that replay ETH/UCY (SocNavBench). A person the robot does not
-//! avoid will walk into it.
+//! The people are a recording (a `frame ped_id x y` file, e.g. ETH/UCY) or CrowdNav's circle
+//! crossing. A recording is replayed non-reactively by default (as SocNavBench replays
+//! ETH/UCY): people walk as recorded and a person the robot does not avoid walks into it; with
+//! [`PeopleMotion::Orca`] every recorded person is an ORCA walker instead. The circle crossing's
+//! humans are always ORCA walkers, blind to the robot by default (CrowdNav's invisible robot).
 //!
-//! The pieces, one per file: [`Recording`] replays the file, [`CrowdScenario`] (TOML) holds the
-//! robot ([`RobotSpec`]), perception and judging, [`Task`] is one start and goal,
-//! [`place_episodes`] draws tasks deterministically, [`run_episode`] runs one, [`run_episodes`]
-//! many in parallel, and [`CrowdReport`] summarises them.
+//! The pieces, one per file: [`Recording`] replays the file, [`CircleCrossing`] draws the
+//! synthetic layout, [`OrcaCrowd`] steps ORCA [`Walker`]s, [`People`] is either, the
+//! [`CrowdScenario`] (TOML) holds the robot ([`RobotSpec`], [`Footprint`]), perception and
+//! judging, [`Task`] is one start and goal, [`place_episodes`] draws a recording's tasks,
+//! [`setup_episodes`] a scenario's [`EpisodeSetup`]s, [`run_episode`] runs one,
+//! [`run_episodes`] many in parallel, and [`CrowdReport`] summarises them.
 
+mod circle_crossing;
 mod collision_kind;
 mod crowd_scenario;
 mod episode;
+mod episode_setup;
 mod episodes;
 mod error;
+mod footprint;
+mod orca_crowd;
+mod orca_settings;
+mod people;
+mod people_motion;
+mod person;
 mod placement;
 mod recorded_oracle;
 mod recording;
 mod report;
 mod robot_spec;
+mod simulated_oracle;
 mod task;
+mod walker;
 
+pub use circle_crossing::CircleCrossing;
 pub use collision_kind::{AT_REST_SPEED, CollisionKind, MIN_WARNING};
-pub use crowd_scenario::{CrowdScenario, RecordingSpec};
+pub use crowd_scenario::{CIRCLE_CROSSING, CrowdScenario, RecordingSpec};
 pub use episode::{EpisodeMetrics, EpisodeRecord, EpisodeStep, run_episode};
+pub use episode_setup::{EpisodeSetup, setup_episodes};
 pub use episodes::run_episodes;
 pub use error::CrowdError;
+pub use footprint::Footprint;
+pub use orca_crowd::{OrcaCrowd, RobotDisc};
+pub use orca_settings::OrcaSettings;
+pub use people::People;
+pub use people_motion::PeopleMotion;
+pub use person::Person;
 pub use placement::place_episodes;
 pub use recorded_oracle::RecordedOracle;
 pub use recording::{Bounds, RecordedTrack, Recording};
 pub use report::CrowdReport;
 pub use robot_spec::{RobotPreset, RobotSpec};
+pub use simulated_oracle::{SharedFutures, SimulatedOracle};
 pub use task::Task;
+pub use walker::Walker;

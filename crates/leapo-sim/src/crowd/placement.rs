@@ -32,7 +32,8 @@ pub fn place_episodes(
     n: usize,
     seed: u64,
 ) -> Result<Vec<Task>, CrowdError> {
-    let (lo, hi) = match scenario.recording.bounds {
+    let spec = scenario.recording.as_ref();
+    let (lo, hi) = match spec.and_then(|r| r.bounds) {
         Some([x0, y0, x1, y1]) => (Vector2::new(x0, y0), Vector2::new(x1, y1)),
         None => recording.extent,
     };
@@ -41,7 +42,7 @@ pub fn place_episodes(
     let size = hi - lo;
     let (along, across) = if size.x >= size.y { (0, 1) } else { (1, 0) };
     let (first, last) = recording.span();
-    let offset = scenario.recording.time_offset;
+    let offset = spec.map_or(0.0, |r| r.time_offset);
     (0..n)
         .map(|e| {
             let mut rng = ChaCha8Rng::seed_from_u64(seed);

@@ -60,6 +60,18 @@ impl RecordedTrack {
         let f = s - k as f64;
         Some(self.positions[k] + (next - self.positions[k]) * f)
     }
+
+    /// The person's velocity at `time` \[m/s\]: that of the frame interval holding it (the
+    /// interpolation's), zero for a one-frame track; `None` when absent then.
+    pub fn velocity_at(&self, time: f64, step: f64) -> Option<Vector2<f64>> {
+        self.position_at(time, step)?;
+        let last = self.positions.len().saturating_sub(2);
+        let k = (((time - self.start) / step).floor().max(0.0) as usize).min(last);
+        Some(match self.positions.get(k + 1) {
+            Some(next) => (next - self.positions[k]) / step,
+            None => Vector2::zeros(),
+        })
+    }
 }
 
 impl Recording {

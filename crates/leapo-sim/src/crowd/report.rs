@@ -28,12 +28,26 @@ pub struct CrowdReport {
     pub success_episodes: usize,
     /// Episodes that reached the goal within the time limit.
     pub reached_episodes: usize,
+    /// Share of episodes that succeeded.
+    pub success_rate: f64,
+    /// Share of episodes with a collision.
+    pub collision_rate: f64,
+    /// Share of episodes that neither collided nor reached the goal in time (so that the three
+    /// rates add up to 1, as CrowdNav's do).
+    pub timeout_rate: f64,
     /// Smallest exact clearance to a person over every episode \[m\].
     pub min_clearance: f64,
-    /// Mean time to the goal over the episodes that reached it \[s\] (0 when none did).
+    /// Mean over the episodes with somebody present of their smallest clearance \[m\].
+    pub min_clearance_mean: f64,
+    /// Discomfort: the share of all steps of all episodes with the robot closer than the
+    /// scenario's discomfort distance to a person's disc (CrowdNav's 0.2 m).
+    pub discomfort_share: f64,
+    /// Mean time to the goal over the successful episodes \[s\] (0 when none).
     pub time_to_goal_mean: f64,
     /// Mean driven path length \[m\].
     pub path_length_mean: f64,
+    /// Mean over the episodes of their mean jerk magnitude \[m/s³\].
+    pub jerk_mean: f64,
     /// Mean time within a person's personal space per episode \[s\].
     pub intrusion_s_mean: f64,
     /// Planner wall time over every period of every episode \[ms\].
@@ -64,6 +78,11 @@ impl CrowdReport {
                 .map(|(k, _)| k)
                 .collect()
         };
+        let n = episodes.len();
+        let share = |k: usize| if n == 0 { 0.0 } else { k as f64 / n as f64 };
+        let count = |f: fn(&EpisodeMetrics) -> bool| episodes.iter().filter(|e| f(e)).count();
+        let steps: usize = episodes.iter().map(|e| e.steps).sum();
+        let discomfort: usize = episodes.iter().map(|e| e.discomfort_steps).sum();
         Self {
             scene: scene.to_string(),
             predictor: predictor.to_string(),
@@ -85,12 +104,32 @@ impl CrowdReport {
                 .count(),
             success_episodes: episodes.iter().filter(|e| e.success).count(),
             reached_episodes: episodes.iter().filter(|e| e.reached).count(),
+            success_rate: share(count(|e| e.success)),
+            collision_rate: share(count(|e| e.collided)),
+            timeout_rate: share(count(|e| !e.collided && !e.reached)),
             min_clearance: episodes
                 .iter()
                 .map(|e| e.min_clearance)
                 .fold(f64::INFINITY, f64::min),
-            time_to_goal_mean: mean(episodes.iter().filter_map(|e| e.time_to_goal)),
+            min_clearance_mean: mean(
+                episodes
+                    .iter()
+                    .map(|e| e.min_clearance)
+                    .filter(|c| c.is_finite()),
+            ),
+            discomfort_share: if steps == 0 {
+                0.0
+            } else {
+                discomfort as f64 / steps as f64
+            },
+            time_to_goal_mean: mean(
+                episodes
+                    .iter()
+                    .filter(|e| e.success)
+                    .filter_map(|e| e.time_to_goal),
+            ),
             path_length_mean: mean(episodes.iter().map(|e| e.path_length)),
+            jerk_mean: mean(episodes.iter().map(|e| e.jerk_mean)),
             intrusion_s_mean: mean(episodes.iter().map(|e| e.intrusion_s)),
             plan_ms: Percentiles::of(episodes.iter().flat_map(|e| e.plan_ms.clone()).collect()),
             max_tracked: episodes.iter().map(|e| e.max_tracked).max().unwrap_or(0),
@@ -102,22 +141,23 @@ impl CrowdReport {
 
     /// The table's header line.
     pub fn table_header() -> &'static str {
-        "| scene | predictor | episodes | success | with a collision | of which moving / at rest \
-         / robot closed / person closed / appeared | moving, avoidable | min clearance [m] | \
-         time to goal, mean [s] | path, mean [m] | personal-space intrusion, mean [s] | \
-         planner ms, median / p99 / max | most tracked |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "| scene | predictor | episodes | success | collision | timeout | collisions: moving / at rest \
+         / robot closed / person closed / appeared | moving, avoidable | time to goal, mean [s] | \
+         discomfort share | min clearance, mean / min [m] | path, mean [m] | jerk, mean [m/s³] | \
+         personal-space intrusion, mean [s] | planner ms, median / p99 / max | most tracked |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     }
 
     /// This report as a table row.
     pub fn table_row(&self) -> String {
         format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.1} | {:.1} | {:.2} | {:.2} / {:.1} / {:.0} | {} |",
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {} | {} | {:.2} | {:.3} | {:.2} / {:.2} | {:.1} | {:.2} | {:.2} | {:.2} / {:.1} / {:.0} | {} |",
             self.scene,
             self.predictor,
             self.episodes,
-            self.success_episodes,
-            self.collision_episodes,
+            self.success_rate,
+            self.collision_rate,
+            self.timeout_rate,
             CollisionKind::ALL
                 .iter()
                 .map(|k| self
@@ -129,9 +169,12 @@ impl CrowdReport {
                 .collect::<Vec<_>>()
                 .join(" / "),
             self.robot_moving_avoidable,
-            self.min_clearance,
             self.time_to_goal_mean,
+            self.discomfort_share,
+            self.min_clearance_mean,
+            self.min_clearance,
             self.path_length_mean,
+            self.jerk_mean,
             self.intrusion_s_mean,
             self.plan_ms.median,
             self.plan_ms.p99,

@@ -1,10 +1,13 @@
-//! The robot of a crowd scenario: a preset, with its model and shape overridable in the TOML.
+//! The robot of a crowd scenario: a preset, with its model and shape overridable in the TOML,
+//! or a disc (CrowdNav's robot) that the planner plans as its circumscribing square.
 
 use leapo_core::{
     planner::PlannerConfig,
     robot::{BicycleModel, RobotShape},
 };
 use serde::{Deserialize, Serialize};
+
+use super::Footprint;
 
 /// A named robot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -29,6 +32,11 @@ pub struct RobotSpec {
     /// The footprint instead of the preset's.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shape: Option<RobotShape>,
+    /// A disc robot of this radius \[m\] instead of a rectangle (CrowdNav's is 0.3 m): the world
+    /// measures collisions and distances to the disc, the planner plans the square of side
+    /// 2 r around it. It stays kinematic (car-like), not holonomic. Not with `shape`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub disc_radius: Option<f64>,
 }
 
 impl Default for RobotSpec {
@@ -37,6 +45,7 @@ impl Default for RobotSpec {
             preset: RobotPreset::Pedestrian,
             model: None,
             shape: None,
+            disc_radius: None,
         }
     }
 }
@@ -54,6 +63,41 @@ impl RobotSpec {
         if let Some(shape) = self.shape {
             cfg.shape = shape;
         }
+        if let Some(r) = self.disc_radius {
+            cfg.shape = RobotShape {
+                half_length: r,
+                half_width: r,
+            };
+        }
         cfg
+    }
+
+    /// What the world measures people against.
+    pub fn footprint(&self) -> Footprint {
+        match self.disc_radius {
+            Some(r) => Footprint::Disc(r),
+            None => Footprint::Rectangle(self.planner_config().shape),
+        }
+    }
+
+    /// Checks the disc and the planner's settings.
+    ///
+    /// # Errors
+    /// The bad field (`disc_radius`, or the planner's) and why.
+    pub fn validate(&self) -> Result<(), (String, String)> {
+        if let Some(r) = self.disc_radius {
+            if !(r.is_finite() && r > 0.0) {
+                return Err(("robot.disc_radius".into(), "must be finite and > 0".into()));
+            }
+            if self.shape.is_some() {
+                return Err((
+                    "robot.disc_radius".into(),
+                    "cannot be given with robot.shape".into(),
+                ));
+            }
+        }
+        self.planner_config()
+            .validate()
+            .map_err(|e| ("robot".into(), e.to_string()))
     }
 }

@@ -132,3 +132,29 @@ fn crowd_mcap_writes_a_log_per_chosen_episode_and_the_oracle_runs() {
         assert!(stats.channel_message_counts[&people.id] > 10, "{name}");
     }
 }
+
+#[test]
+fn crowd_drives_recorded_people_by_orca_and_rejects_replaying_a_circle_crossing() {
+    let path = two_walkers("cli_orca.txt");
+    let out = run_cli([
+        "crowd".as_ref(),
+        "--input".as_ref(),
+        path.as_os_str(),
+        "--episodes".as_ref(),
+        "2".as_ref(),
+        "--people".as_ref(),
+        "orca".as_ref(),
+        "--predictor".as_ref(),
+        "oracle".as_ref(),
+        "--json".as_ref(),
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(v["episodes"], 2);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["crowd", "--input", "circle_crossing", "--people", "replay"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("circle_crossing"), "{err}");
+}

@@ -4,14 +4,14 @@ use leapo_sim::{
     crowd::{CollisionKind, CrowdScenario, EpisodeRecord, Recording, Task, run_episode},
 };
 
-use super::{track_lines, write_recording};
+use super::{replay, track_lines, write_recording};
 
 fn run(name: &str, text: &str, task: Task) -> EpisodeRecord {
     let path = write_recording(name, text);
     let scenario = CrowdScenario::around(&path);
     let recording = Recording::load(&path, 0.4, None).unwrap();
     let config = LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0);
-    run_episode(&scenario, &recording, &task, &config).unwrap()
+    run_episode(&scenario, &replay(&recording, &task), &config).unwrap()
 }
 
 fn along_x(time_limit: f64) -> Task {
@@ -96,7 +96,7 @@ fn the_oracle_runs_an_episode_among_recorded_people() {
     let scenario = CrowdScenario::around(&path);
     let recording = Recording::load(&path, 0.4, None).unwrap();
     let config = LoopConfig::new(PredictorKind::Oracle, PlannerPreset::Default, 8, 0);
-    let r = run_episode(&scenario, &recording, &along_x(25.0), &config).unwrap();
+    let r = run_episode(&scenario, &replay(&recording, &along_x(25.0)), &config).unwrap();
     let m = &r.metrics;
     assert!(
         m.reached && !m.collided && m.collision_kinds.is_empty(),
@@ -117,7 +117,7 @@ fn a_plan_step_longer_than_the_period_looks_further_ahead_and_a_bad_one_is_named
     scenario.plan_step = Some(0.25);
     let recording = Recording::load(&path, 0.4, None).unwrap();
     let config = LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0);
-    let r = run_episode(&scenario, &recording, &along_x(25.0), &config).unwrap();
+    let r = run_episode(&scenario, &replay(&recording, &along_x(25.0)), &config).unwrap();
     // r_1 is 1.2 m/s x 0.25 s ahead, r_H 2 s ahead; the robot still moves every 0.1 s.
     let first = &r.steps[0];
     assert!(

@@ -8,7 +8,7 @@ use leapo_sim::{
     mcap_log::{episode_messages, write_episode_file},
 };
 
-use super::{track_lines, write_recording};
+use super::{replay, track_lines, write_recording};
 
 #[test]
 fn a_crowd_episode_log_shows_every_person_present_and_the_plan() {
@@ -28,7 +28,7 @@ fn a_crowd_episode_log_shows_every_person_present_and_the_plan() {
         time_limit: 20.0,
     };
     let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
-    let record = run_episode(&scenario, &recording, &task, &config).unwrap();
+    let record = run_episode(&scenario, &replay(&recording, &task), &config).unwrap();
     let shape = scenario.robot.planner_config().shape;
     let file = std::env::temp_dir()
         .join(format!("leapo-crowd-log-{}", std::process::id()))

@@ -1,13 +1,17 @@
 //! Crowd tests and the helpers they share: synthetic recordings written to a scratch folder.
 
+mod circle_crossing;
 mod cli;
 mod episode;
 mod episode_log;
+mod orca_crowd;
 mod placement;
 mod recorded_oracle;
 mod recording;
 
 use std::path::PathBuf;
+
+use leapo_sim::crowd::{EpisodeSetup, People, Recording, Task};
 
 /// Writes `text` as recording `name` in this process's scratch folder and returns its path.
 pub fn write_recording(name: &str, text: &str) -> PathBuf {
@@ -32,4 +36,16 @@ pub fn two_walkers(name: &str) -> PathBuf {
     let a: Vec<(f64, f64)> = (0..=100).map(|k| (0.2 * k as f64, 3.0)).collect();
     let b: Vec<(f64, f64)> = (0..=100).map(|k| (20.0 - 0.2 * k as f64, 7.0)).collect();
     write_recording(name, &(track_lines(1, 0, &a) + &track_lines(2, 0, &b)))
+}
+
+/// `task` among `recording`'s people replayed from the task's start time (0.3 m discs).
+pub fn replay<'a>(recording: &'a Recording, task: &Task) -> EpisodeSetup<'a> {
+    EpisodeSetup {
+        task: task.clone(),
+        people: People::Replay {
+            recording,
+            clock: task.start_time,
+            radius: 0.3,
+        },
+    }
 }

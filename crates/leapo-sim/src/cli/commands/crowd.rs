@@ -6,8 +6,8 @@ use leapo_sim::{
     PredictorKind, SimError,
     closed_loop::{LoopConfig, PlannerPreset},
     crowd::{
-        CrowdError, CrowdReport, CrowdScenario, Recording, place_episodes, run_episode,
-        run_episodes,
+        CrowdError, CrowdReport, CrowdScenario, PeopleMotion, Recording, run_episode, run_episodes,
+        setup_episodes,
     },
     mcap_log::write_episode_file,
     plot::write_crowd_svg,
@@ -15,16 +15,28 @@ use leapo_sim::{
 
 use crate::cli::{args::ByName, printing::print_json};
 
-/// `leapo-sim crowd`: episodes among a recorded crowd.
+/// `leapo-sim crowd`: episodes among a recorded crowd or CrowdNav's circle crossing.
 #[derive(Debug, Clone, clap::Args)]
 pub struct CrowdArgs {
-    /// A `frame ped_id x y` recording (with the default crowd scenario around it) or a crowd
-    /// scenario TOML file.
+    /// A `frame ped_id x y` recording (with the default crowd scenario around it), a crowd
+    /// scenario TOML file, or `circle_crossing` (the built-in CrowdNav layout).
     #[arg(long, value_name = "FILE")]
     pub input: PathBuf,
-    /// Episodes (start/goal pairs at different start times) to place and run.
+    /// Episodes to place and run (a recording: start/goal pairs at different start times; a
+    /// circle crossing: humans drawn anew).
     #[arg(long, default_value_t = 50)]
     pub episodes: usize,
+    /// How a recording's people move: `replay` (as recorded, the default) or `orca` (each an
+    /// ORCA walker from the track's first position and time to its last position at its mean
+    /// speed, avoiding the others and the robot). A circle crossing's are always ORCA.
+    #[arg(long, value_parser = ByName::<PeopleMotion>::new())]
+    pub people: Option<PeopleMotion>,
+    /// ORCA people do not see the robot (the default of a circle crossing).
+    #[arg(long, conflicts_with = "robot_visible")]
+    pub robot_invisible: bool,
+    /// ORCA people see and avoid the robot (the default of `--people orca`).
+    #[arg(long)]
+    pub robot_visible: bool,
     /// The predictor of every person; comma-separated for several, run on the same episodes.
     /// `oracle` reads each person's future from the recording (zero variance): the ceiling of
     /// any predictor.
@@ -69,13 +81,24 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
         reason: e.to_string(),
     };
     let scenario = CrowdScenario::load(&args.input).map_err(invalid)?;
-    let recording = Recording::load(
-        &scenario.recording.path,
-        scenario.recording.step_seconds,
-        scenario.recording.bounds,
+    let recording = match &scenario.recording {
+        Some(r) => Some(Recording::load(&r.path, r.step_seconds, r.bounds).map_err(invalid)?),
+        None => None,
+    };
+    let visible = match (args.robot_visible, args.robot_invisible) {
+        (true, _) => Some(true),
+        (_, true) => Some(false),
+        _ => None,
+    };
+    let tasks = setup_episodes(
+        &scenario,
+        recording.as_ref(),
+        args.episodes,
+        args.seed,
+        args.people,
+        visible,
     )
     .map_err(invalid)?;
-    let tasks = place_episodes(&scenario, &recording, args.episodes, args.seed).map_err(invalid)?;
     let bar = indicatif::ProgressBar::new((tasks.len() * args.predictor.len()) as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
@@ -87,14 +110,7 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
     let mut reports = Vec::new();
     for &kind in &args.predictor {
         let config = LoopConfig::new(kind, PlannerPreset::Default, args.horizon, args.seed);
-        let episodes = run_episodes(
-            &scenario,
-            &recording,
-            &tasks,
-            &config,
-            args.threads,
-            &|| bar.inc(1),
-        );
+        let episodes = run_episodes(&scenario, &tasks, &config, args.threads, &|| bar.inc(1));
         let episodes = match episodes {
             Ok(e) => e,
             Err(e) => {
@@ -112,7 +128,6 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
             for e in chosen.into_iter().filter(|&e| e < tasks.len()).take(6) {
                 let record = run_episode(
                     &scenario,
-                    &recording,
                     &tasks[e],
                     &config.with_seed(args.seed + e as u64),
                 )?;
@@ -132,7 +147,7 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
                 );
                 let stem = format!("{}_{}_{e}", scenario.name, kind.name());
                 let shape = scenario.robot.planner_config().shape;
-                let radius = scenario.recording.radius;
+                let radius = scenario.people_radius();
                 if let Some(dir) = &args.plots {
                     let path = dir.join(format!("{stem}.svg"));
                     write_crowd_svg(&path, &record, &shape, radius, &title)?;
@@ -159,7 +174,9 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
         println!(
             "crowd: {} ({}), {} episodes, seed {}, H = {}, {} threads",
             scenario.name,
-            recording.path,
+            recording
+                .as_ref()
+                .map_or(args.input.display().to_string(), |r| r.path.clone()),
             tasks.len(),
             args.seed,
             args.horizon,

@@ -1,0 +1,82 @@
+//! An episode's task and people, and the episodes of a scenario.
+
+use super::{
+    CrowdError, CrowdScenario, OrcaCrowd, People, PeopleMotion, Recording, Task, place_episodes,
+};
+
+/// One episode before it runs: the robot's task and the people around it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EpisodeSetup<'a> {
+    /// The robot's task.
+    pub task: Task,
+    /// The people at the episode's start.
+    pub people: People<'a>,
+}
+
+/// Episodes 0..n of `scenario` with `seed`. A circle crossing draws its humans
+/// ([`super::CircleCrossing::walkers`]), who see the robot when `robot_visible` says so, else
+/// as its layout says. A recording (`recording`, loaded from the scenario's) places tasks
+/// ([`place_episodes`]) and its people move by `motion` (default replay); ORCA people see the
+/// robot unless `robot_visible` is `Some(false)`.
+///
+/// # Errors
+/// [`CrowdError::Placement`] when some episode cannot be placed, [`CrowdError::Invalid`] for
+/// replayed circle-crossing people or a recording scenario without its recording.
+pub fn setup_episodes<'a>(
+    scenario: &CrowdScenario,
+    recording: Option<&'a Recording>,
+    n: usize,
+    seed: u64,
+    motion: Option<PeopleMotion>,
+    robot_visible: Option<bool>,
+) -> Result<Vec<EpisodeSetup<'a>>, CrowdError> {
+    let invalid = |field: &str, reason: &str| CrowdError::Invalid {
+        scenario: scenario.name.clone(),
+        field: field.into(),
+        reason: reason.into(),
+    };
+    if let Some(layout) = &scenario.circle_crossing {
+        if motion == Some(PeopleMotion::Replay) {
+            return Err(invalid(
+                "circle_crossing",
+                "its people are ORCA walkers, there is no recording to replay",
+            ));
+        }
+        let visible = robot_visible.unwrap_or(layout.robot_visible);
+        return (0..n)
+            .map(|e| {
+                let walkers = layout.walkers(e, seed)?;
+                Ok(EpisodeSetup {
+                    task: layout.task(),
+                    people: People::Orca(OrcaCrowd::new(walkers, scenario.orca.clone(), visible)),
+                })
+            })
+            .collect();
+    }
+    let (Some(spec), Some(recording)) = (&scenario.recording, recording) else {
+        return Err(invalid("recording", "the recording is not loaded"));
+    };
+    let tasks = place_episodes(scenario, recording, n, seed)?;
+    Ok(tasks
+        .into_iter()
+        .map(|task| {
+            let clock = spec.time_offset + task.start_time;
+            let people = match motion.unwrap_or_default() {
+                PeopleMotion::Replay => People::Replay {
+                    recording,
+                    clock,
+                    radius: spec.radius,
+                },
+                PeopleMotion::Orca => People::Orca(OrcaCrowd::from_recording(
+                    recording,
+                    clock,
+                    task.time_limit,
+                    spec.radius,
+                    scenario.orca.clone(),
+                    robot_visible.unwrap_or(true),
+                )),
+            };
+            EpisodeSetup { task, people }
+        })
+        .collect())
+}
