@@ -3,6 +3,7 @@
 
 mod batch_py;
 mod convert;
+mod crowd_py;
 mod errors;
 mod navigator_py;
 mod planner_py;
@@ -30,5 +31,7 @@ fn _leapo(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch_py::scenario_dict, m)?)?;
     m.add_function(wrap_pyfunction!(batch_py::run_outcome, m)?)?;
     m.add_function(wrap_pyfunction!(batch_py::summarise, m)?)?;
+    m.add_function(wrap_pyfunction!(crowd_py::crowd_episode, m)?)?;
+    m.add_function(wrap_pyfunction!(crowd_py::crowd_summary, m)?)?;
     Ok(())
 }

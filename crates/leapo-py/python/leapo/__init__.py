@@ -4,6 +4,7 @@ The LEAP-O method, implemented in Rust (``leapo-core``) and exposed here with nu
 """
 
 from ._batch import batch
+from ._crowd import crowd
 from ._errors import InvalidInputError, LeapoError, SolverError
 from ._leapo import (
     Decision,
@@ -36,6 +37,7 @@ __all__ = [
     "TrackedObject",
     "__version__",
     "batch",
+    "crowd",
     "predict_eval",
     "scenarios",
     "simulate",

@@ -308,3 +308,9 @@ def run_outcome(result: SimulationResult) -> dict[str, Any]:
 
 def summarise(outcomes: list[dict[str, Any]]) -> dict[str, Any]:
     """The summary of one scenario's run outcomes: what ``leapo-sim batch --json`` prints."""
+
+def crowd_episode(unit: dict[str, Any]) -> dict[str, Any]:
+    """One crowd episode from a work unit: ``{"scene": name, "metrics": dict}``."""
+
+def crowd_summary(scene: str, predictor: str, metrics: list[dict[str, Any]]) -> dict[str, Any]:
+    """The summary of one predictor's episodes: what ``leapo-sim crowd --json`` prints."""

@@ -25,8 +25,8 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    CollisionKind, CrowdScenario, EpisodeSetup, People, Person, RecordedOracle, RobotDisc,
-    SharedFutures, SimulatedOracle, Task,
+    CollisionKind, CrowdOracle, CrowdScenario, EpisodeSetup, People, Person, RobotDisc,
+    SharedFutures, Task,
 };
 use crate::{
     Percentiles, PredictorKind, SimError, SimPredictor,
@@ -90,7 +90,9 @@ pub struct EpisodeMetrics {
     /// Mean magnitude of the robot's jerk, the third difference of its position over the
     /// control period \[m/s³\] (0 over fewer than four steps).
     pub jerk_mean: f64,
-    /// Smallest exact clearance to any person \[m\] (∞ with nobody present).
+    /// Smallest exact clearance to any person \[m\] (∞ with nobody present, which JSON
+    /// writes as null).
+    #[serde(deserialize_with = "infinite_if_null")]
     pub min_clearance: f64,
     /// Time with some person's disc within the personal space of the robot's rectangle \[s\].
     pub intrusion_s: f64,
@@ -109,6 +111,11 @@ pub struct EpisodeMetrics {
     pub plan_ms: Vec<f64>,
     /// Their summary.
     pub plan_ms_summary: Percentiles,
+}
+
+/// A clearance read back from JSON, where ∞ was written as null.
+fn infinite_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
 }
 
 impl EpisodeMetrics {
@@ -267,7 +274,7 @@ pub fn run_episode(
                 let clock = *clock;
                 Box::new(move |id| {
                     let track = tracks[id as usize].clone();
-                    Ok(Box::new(RecordedOracle::new(track, step, clock, h, tau))
+                    Ok(Box::new(CrowdOracle::recorded(track, step, clock, h, tau))
                         as Box<dyn SimPredictor>)
                 })
             }
@@ -275,7 +282,7 @@ pub fn run_episode(
                 let futures = futures.clone();
                 Box::new(move |id| {
                     Ok(
-                        Box::new(SimulatedOracle::new(id as usize, futures.clone(), h, tau))
+                        Box::new(CrowdOracle::simulated(id as usize, futures.clone(), h, tau))
                             as Box<dyn SimPredictor>,
                     )
                 })

@@ -1,7 +1,7 @@
 //! An episode's task and people, and the episodes of a scenario.
 
 use super::{
-    CrowdError, CrowdScenario, OrcaCrowd, People, PeopleMotion, Recording, Task, place_episodes,
+    CrowdError, CrowdScenario, OrcaCrowd, People, PeopleMotion, Recording, Task, place_episode,
 };
 
 /// One episode before it runs: the robot's task and the people around it.
@@ -13,15 +13,10 @@ pub struct EpisodeSetup<'a> {
     pub people: People<'a>,
 }
 
-/// Episodes 0..n of `scenario` with `seed`. A circle crossing draws its humans
-/// ([`super::CircleCrossing::walkers`]), who see the robot when `robot_visible` says so, else
-/// as its layout says. A recording (`recording`, loaded from the scenario's) places tasks
-/// ([`place_episodes`]) and its people move by `motion` (default replay); ORCA people see the
-/// robot unless `robot_visible` is `Some(false)`.
+/// Episodes 0..n of `scenario` with `seed` ([`setup_episode`] each).
 ///
 /// # Errors
-/// [`CrowdError::Placement`] when some episode cannot be placed, [`CrowdError::Invalid`] for
-/// replayed circle-crossing people or a recording scenario without its recording.
+/// As [`setup_episode`], for the first episode that fails.
 pub fn setup_episodes<'a>(
     scenario: &CrowdScenario,
     recording: Option<&'a Recording>,
@@ -30,6 +25,28 @@ pub fn setup_episodes<'a>(
     motion: Option<PeopleMotion>,
     robot_visible: Option<bool>,
 ) -> Result<Vec<EpisodeSetup<'a>>, CrowdError> {
+    (0..n)
+        .map(|e| setup_episode(scenario, recording, e, seed, motion, robot_visible))
+        .collect()
+}
+
+/// Episode `e` of `scenario` with `seed`. A circle crossing draws its humans
+/// ([`super::CircleCrossing::walkers`]), who see the robot when `robot_visible` says so, else
+/// as its layout says. A recording (`recording`, loaded from the scenario's) places the task
+/// ([`place_episode`]) and its people move by `motion` (default replay); ORCA people see the
+/// robot unless `robot_visible` is `Some(false)`.
+///
+/// # Errors
+/// [`CrowdError::Placement`] when the episode cannot be placed, [`CrowdError::Invalid`] for
+/// replayed circle-crossing people or a recording scenario without its recording.
+pub fn setup_episode<'a>(
+    scenario: &CrowdScenario,
+    recording: Option<&'a Recording>,
+    e: usize,
+    seed: u64,
+    motion: Option<PeopleMotion>,
+    robot_visible: Option<bool>,
+) -> Result<EpisodeSetup<'a>, CrowdError> {
     let invalid = |field: &str, reason: &str| CrowdError::Invalid {
         scenario: scenario.name.clone(),
         field: field.into(),
@@ -43,40 +60,31 @@ pub fn setup_episodes<'a>(
             ));
         }
         let visible = robot_visible.unwrap_or(layout.robot_visible);
-        return (0..n)
-            .map(|e| {
-                let walkers = layout.walkers(e, seed)?;
-                Ok(EpisodeSetup {
-                    task: layout.task(),
-                    people: People::Orca(OrcaCrowd::new(walkers, scenario.orca.clone(), visible)),
-                })
-            })
-            .collect();
+        let walkers = layout.walkers(e, seed)?;
+        return Ok(EpisodeSetup {
+            task: layout.task(),
+            people: People::Orca(OrcaCrowd::new(walkers, scenario.orca.clone(), visible)),
+        });
     }
     let (Some(spec), Some(recording)) = (&scenario.recording, recording) else {
         return Err(invalid("recording", "the recording is not loaded"));
     };
-    let tasks = place_episodes(scenario, recording, n, seed)?;
-    Ok(tasks
-        .into_iter()
-        .map(|task| {
-            let clock = spec.time_offset + task.start_time;
-            let people = match motion.unwrap_or_default() {
-                PeopleMotion::Replay => People::Replay {
-                    recording,
-                    clock,
-                    radius: spec.radius,
-                },
-                PeopleMotion::Orca => People::Orca(OrcaCrowd::from_recording(
-                    recording,
-                    clock,
-                    task.time_limit,
-                    spec.radius,
-                    scenario.orca.clone(),
-                    robot_visible.unwrap_or(true),
-                )),
-            };
-            EpisodeSetup { task, people }
-        })
-        .collect())
+    let task = place_episode(scenario, recording, e, seed)?;
+    let clock = spec.time_offset + task.start_time;
+    let people = match motion.unwrap_or_default() {
+        PeopleMotion::Replay => People::Replay {
+            recording,
+            clock,
+            radius: spec.radius,
+        },
+        PeopleMotion::Orca => People::Orca(OrcaCrowd::from_recording(
+            recording,
+            clock,
+            task.time_limit,
+            spec.radius,
+            scenario.orca.clone(),
+            robot_visible.unwrap_or(true),
+        )),
+    };
+    Ok(EpisodeSetup { task, people })
 }

@@ -12,10 +12,12 @@
 //! [`CrowdScenario`] (TOML) holds the robot ([`RobotSpec`], [`Footprint`]), perception and
 //! judging, [`Task`] is one start and goal, [`place_episodes`] draws a recording's tasks,
 //! [`setup_episodes`] a scenario's [`EpisodeSetup`]s, [`run_episode`] runs one,
-//! [`run_episodes`] many in parallel, and [`CrowdReport`] summarises them.
+//! [`run_episodes`] many in parallel ([`CrowdOracle`] for the oracle), and [`CrowdReport`]
+//! summarises them.
 
 mod circle_crossing;
 mod collision_kind;
+mod crowd_oracle;
 mod crowd_scenario;
 mod episode;
 mod episode_setup;
@@ -28,19 +30,18 @@ mod people;
 mod people_motion;
 mod person;
 mod placement;
-mod recorded_oracle;
 mod recording;
 mod report;
 mod robot_spec;
-mod simulated_oracle;
 mod task;
 mod walker;
 
 pub use circle_crossing::CircleCrossing;
 pub use collision_kind::{AT_REST_SPEED, CollisionKind, MIN_WARNING};
+pub use crowd_oracle::{CrowdOracle, SharedFutures};
 pub use crowd_scenario::{CIRCLE_CROSSING, CrowdScenario, RecordingSpec};
 pub use episode::{EpisodeMetrics, EpisodeRecord, EpisodeStep, run_episode};
-pub use episode_setup::{EpisodeSetup, setup_episodes};
+pub use episode_setup::{EpisodeSetup, setup_episode, setup_episodes};
 pub use episodes::run_episodes;
 pub use error::CrowdError;
 pub use footprint::Footprint;
@@ -49,11 +50,9 @@ pub use orca_settings::OrcaSettings;
 pub use people::People;
 pub use people_motion::PeopleMotion;
 pub use person::Person;
-pub use placement::place_episodes;
-pub use recorded_oracle::RecordedOracle;
+pub use placement::{place_episode, place_episodes};
 pub use recording::{Bounds, RecordedTrack, Recording};
 pub use report::CrowdReport;
 pub use robot_spec::{RobotPreset, RobotSpec};
-pub use simulated_oracle::{SharedFutures, SimulatedOracle};
 pub use task::Task;
 pub use walker::Walker;

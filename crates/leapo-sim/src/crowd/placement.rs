@@ -32,6 +32,21 @@ pub fn place_episodes(
     n: usize,
     seed: u64,
 ) -> Result<Vec<Task>, CrowdError> {
+    (0..n)
+        .map(|e| place_episode(scenario, recording, e, seed))
+        .collect()
+}
+
+/// Episode `e` of `scenario` with `seed` (the same as [`place_episodes`]' e-th).
+///
+/// # Errors
+/// [`CrowdError::Placement`] when it finds no clear start in its draws.
+pub fn place_episode(
+    scenario: &CrowdScenario,
+    recording: &Recording,
+    e: usize,
+    seed: u64,
+) -> Result<Task, CrowdError> {
     let spec = scenario.recording.as_ref();
     let (lo, hi) = match spec.and_then(|r| r.bounds) {
         Some([x0, y0, x1, y1]) => (Vector2::new(x0, y0), Vector2::new(x1, y1)),
@@ -43,41 +58,37 @@ pub fn place_episodes(
     let (along, across) = if size.x >= size.y { (0, 1) } else { (1, 0) };
     let (first, last) = recording.span();
     let offset = spec.map_or(0.0, |r| r.time_offset);
-    (0..n)
-        .map(|e| {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
-            rng.set_stream(e as u64);
-            let mut u = || -> f64 { StandardUniform.sample(&mut rng) };
-            for _ in 0..ATTEMPTS {
-                let mut start = Vector2::zeros();
-                let mut goal = Vector2::zeros();
-                start[along] = lo[along] + 0.1 * size[along] * u();
-                goal[along] = hi[along] - 0.1 * size[along] * u();
-                start[across] = lo[across] + size[across] * u();
-                goal[across] = lo[across] + size[across] * u();
-                if u() < 0.5 {
-                    std::mem::swap(&mut start, &mut goal);
-                }
-                let time_limit = 2.0 * (goal - start).norm() / scenario.speed + 10.0;
-                let latest = (last - time_limit).max(first);
-                let start_time = first + (latest - first) * u() - offset;
-                let crowded = recording
-                    .present_at(start_time + offset)
-                    .any(|(_, p)| (p - start).norm() < START_CLEARANCE);
-                if !crowded {
-                    return Ok(Task {
-                        start: [start.x, start.y],
-                        goal: [goal.x, goal.y],
-                        start_time,
-                        time_limit,
-                    });
-                }
-            }
-            Err(CrowdError::Placement {
-                scene: scenario.name.clone(),
-                episode: e,
-                attempts: ATTEMPTS,
-            })
-        })
-        .collect()
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(e as u64);
+    let mut u = || -> f64 { StandardUniform.sample(&mut rng) };
+    for _ in 0..ATTEMPTS {
+        let mut start = Vector2::zeros();
+        let mut goal = Vector2::zeros();
+        start[along] = lo[along] + 0.1 * size[along] * u();
+        goal[along] = hi[along] - 0.1 * size[along] * u();
+        start[across] = lo[across] + size[across] * u();
+        goal[across] = lo[across] + size[across] * u();
+        if u() < 0.5 {
+            std::mem::swap(&mut start, &mut goal);
+        }
+        let time_limit = 2.0 * (goal - start).norm() / scenario.speed + 10.0;
+        let latest = (last - time_limit).max(first);
+        let start_time = first + (latest - first) * u() - offset;
+        let crowded = recording
+            .present_at(start_time + offset)
+            .any(|(_, p)| (p - start).norm() < START_CLEARANCE);
+        if !crowded {
+            return Ok(Task {
+                start: [start.x, start.y],
+                goal: [goal.x, goal.y],
+                start_time,
+                time_limit,
+            });
+        }
+    }
+    Err(CrowdError::Placement {
+        scene: scenario.name.clone(),
+        episode: e,
+        attempts: ATTEMPTS,
+    })
 }

@@ -5,6 +5,7 @@ use leapo_sim::{
 };
 use nalgebra::Vector2;
 
+use super::json_lines;
 use crate::run_cli;
 
 #[test]
@@ -102,11 +103,7 @@ fn crowd_runs_the_built_in_circle_crossing_with_every_measure() {
         "cv,oracle",
         "--json",
     ]);
-    let text = String::from_utf8(out).unwrap();
-    let lines: Vec<serde_json::Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let lines = json_lines(out);
     assert_eq!(lines.len(), 2);
     for v in &lines {
         assert_eq!(v["scene"], "circle_crossing");

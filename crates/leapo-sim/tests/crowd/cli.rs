@@ -1,6 +1,6 @@
 use leapo_sim::crowd::CollisionKind;
 
-use super::{two_walkers, write_recording};
+use super::{json_lines, two_walkers, write_recording};
 use crate::{ethucy_scene, run_cli};
 
 #[test]
@@ -16,11 +16,7 @@ fn crowd_json_has_the_issue_s_fields_and_one_object_per_predictor() {
         "cv,lds".as_ref(),
         "--json".as_ref(),
     ]);
-    let text = String::from_utf8(out).unwrap();
-    let lines: Vec<serde_json::Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let lines = json_lines(out);
     assert_eq!(lines.len(), 2);
     assert_eq!(lines[0]["predictor"], "cv");
     assert_eq!(lines[1]["predictor"], "lds");

@@ -2,11 +2,11 @@
 
 mod circle_crossing;
 mod cli;
+mod crowd_oracle;
 mod episode;
 mod episode_log;
 mod orca_crowd;
 mod placement;
-mod recorded_oracle;
 mod recording;
 
 use std::path::PathBuf;
@@ -48,4 +48,13 @@ pub fn replay<'a>(recording: &'a Recording, task: &Task) -> EpisodeSetup<'a> {
             radius: 0.3,
         },
     }
+}
+
+/// `leapo-sim crowd --json`'s output `out`: one object per line.
+pub fn json_lines(out: Vec<u8>) -> Vec<serde_json::Value> {
+    String::from_utf8(out)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
 }

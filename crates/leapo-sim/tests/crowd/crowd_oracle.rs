@@ -1,5 +1,5 @@
 use leapo_core::predictor::Predictor;
-use leapo_sim::crowd::{RecordedOracle, Recording};
+use leapo_sim::crowd::{CrowdOracle, Recording};
 use nalgebra::Vector2;
 
 use super::{track_lines, write_recording};
@@ -11,7 +11,7 @@ fn the_oracle_predicts_the_recorded_future_and_holds_the_last_position() {
     let path = write_recording("oracle.txt", &track_lines(1, 0, &positions));
     let recording = Recording::load(&path, 0.4, None).unwrap();
     // Episode time 0 is recording time 0.5.
-    let mut oracle = RecordedOracle::new(recording.tracks[0].clone(), 0.4, 0.5, 16, 0.1);
+    let mut oracle = CrowdOracle::recorded(recording.tracks[0].clone(), 0.4, 0.5, 16, 0.1);
     oracle.observe(0.0, Vector2::new(0.5, 1.0)).unwrap();
     let p = oracle.predict().unwrap();
     assert_eq!(p.mean().len(), 16);
