@@ -38,7 +38,8 @@ pub fn setup_episodes<'a>(
 ///
 /// # Errors
 /// [`CrowdError::Placement`] when the episode cannot be placed, [`CrowdError::Invalid`] for
-/// replayed circle-crossing people or a recording scenario without its recording.
+/// replayed circle-crossing people, a visibility for replayed people, or a recording scenario
+/// without its recording.
 pub fn setup_episode<'a>(
     scenario: &CrowdScenario,
     recording: Option<&'a Recording>,
@@ -66,12 +67,19 @@ pub fn setup_episode<'a>(
             people: People::Orca(OrcaCrowd::new(walkers, scenario.orca.clone(), visible)),
         });
     }
+    let motion = motion.unwrap_or_default();
+    if motion == PeopleMotion::Replay && robot_visible.is_some() {
+        return Err(invalid(
+            "robot_visible",
+            "replayed people never see the robot: visibility needs ORCA people (--people orca)",
+        ));
+    }
     let (Some(spec), Some(recording)) = (&scenario.recording, recording) else {
         return Err(invalid("recording", "the recording is not loaded"));
     };
     let task = place_episode(scenario, recording, e, seed)?;
     let clock = spec.time_offset + task.start_time;
-    let people = match motion.unwrap_or_default() {
+    let people = match motion {
         PeopleMotion::Replay => People::Replay {
             recording,
             clock,

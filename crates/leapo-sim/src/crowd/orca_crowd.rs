@@ -125,11 +125,6 @@ impl OrcaCrowd {
         &self.walkers
     }
 
-    /// Episode time \[s\].
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     /// Every walker present now.
     pub fn present(&self) -> Vec<Person> {
         self.walkers
@@ -180,6 +175,10 @@ impl OrcaCrowd {
             .enumerate()
             .map(|(i, (a, w))| {
                 let a = (*a)?;
+                if w.speed <= 0.0 {
+                    // A recorded person who stood still stays put.
+                    return Some(Vec2::ZERO);
+                }
                 let mut near: Vec<(f32, &Agent)> = agents
                     .iter()
                     .enumerate()
@@ -201,9 +200,6 @@ impl OrcaCrowd {
                 } else {
                     to_goal.normalize() * w.speed
                 };
-                if w.speed <= 0.0 {
-                    return Some(Vec2::ZERO);
-                }
                 let v = a.compute_avoiding_velocity(
                     &neighbours,
                     &[],

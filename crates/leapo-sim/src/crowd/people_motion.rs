@@ -13,10 +13,3 @@ pub enum PeopleMotion {
     /// last position at the track's mean speed ([`super::OrcaCrowd::from_recording`]).
     Orca,
 }
-
-impl PeopleMotion {
-    /// Its name on the command line.
-    pub fn name(&self) -> &'static str {
-        crate::settings_loader::variant_name(self)
-    }
-}

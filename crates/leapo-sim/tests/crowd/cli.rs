@@ -153,4 +153,13 @@ fn crowd_drives_recorded_people_by_orca_and_rejects_replaying_a_circle_crossing(
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("circle_crossing"), "{err}");
+    // Replayed people cannot see the robot: asking them to is an error, not a no-op.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["crowd", "--robot-visible", "--input"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("robot_visible"), "{err}");
 }
