@@ -73,22 +73,31 @@ fn the_same_seed_gives_the_same_episodes() {
 
 #[test]
 fn a_bad_layout_parameter_is_an_error_naming_its_key() {
-    let err = CrowdScenario::parse("t", "[circle_crossing]\nhuman_radius = -0.3\n")
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("circle_crossing.human_radius"), "{err}");
-    let err = CrowdScenario::parse("t", "[circle_crossing]\nhumans_count = 3\n")
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("humans_count"), "{err}");
-    let err = CrowdScenario::parse("t", "[robot]\ndisc_radius = 0.0\n[circle_crossing]\n")
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("robot.disc_radius"), "{err}");
-    let err = CrowdScenario::parse("t", "dt = 0.25\n")
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("circle_crossing"), "{err}");
+    // (TOML, what the error must name)
+    let cases = [
+        (
+            "[circle_crossing]\nhuman_radius = -0.3\n",
+            "circle_crossing.human_radius",
+        ),
+        (
+            "[circle_crossing]\nstart_noise = nan\n",
+            "circle_crossing.start_noise",
+        ),
+        ("[circle_crossing]\nhumans_count = 3\n", "humans_count"),
+        (
+            "[robot]\ndisc_radius = 0.0\n[circle_crossing]\n",
+            "robot.disc_radius",
+        ),
+        (
+            "[orca]\ntime_horizon = 0.0\n[circle_crossing]\n",
+            "orca.time_horizon",
+        ),
+        ("dt = 0.25\n", "circle_crossing"),
+    ];
+    for (text, key) in cases {
+        let err = CrowdScenario::parse("t", text).unwrap_err().to_string();
+        assert!(err.contains(key), "{text}: {err}");
+    }
 }
 
 #[test]
