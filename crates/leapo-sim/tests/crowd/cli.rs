@@ -1,4 +1,6 @@
-use super::{two_walkers, write_recording};
+use leapo_sim::crowd::CollisionKind;
+
+use super::{json_lines, two_walkers, write_recording};
 use crate::{ethucy_scene, run_cli};
 
 #[test]
@@ -14,11 +16,7 @@ fn crowd_json_has_the_issue_s_fields_and_one_object_per_predictor() {
         "cv,lds".as_ref(),
         "--json".as_ref(),
     ]);
-    let text = String::from_utf8(out).unwrap();
-    let lines: Vec<serde_json::Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let lines = json_lines(out);
     assert_eq!(lines.len(), 2);
     assert_eq!(lines[0]["predictor"], "cv");
     assert_eq!(lines[1]["predictor"], "lds");
@@ -31,8 +29,12 @@ fn crowd_json_has_the_issue_s_fields_and_one_object_per_predictor() {
             "min_clearance",
             "time_to_goal_mean",
             "intrusion_s_mean",
+            "robot_moving_avoidable",
         ] {
             assert!(v[key].is_number(), "{key}: {v}");
+        }
+        for kind in CollisionKind::ALL {
+            assert!(v["collision_kinds"][kind.name()].is_number(), "{v}");
         }
         for q in ["median", "p99", "max"] {
             assert!(v["plan_ms"][q].as_f64().unwrap() > 0.0, "{v}");
@@ -125,4 +127,39 @@ fn crowd_mcap_writes_a_log_per_chosen_episode_and_the_oracle_runs() {
         let stats = summary.stats.as_ref().expect("statistics");
         assert!(stats.channel_message_counts[&people.id] > 10, "{name}");
     }
+}
+
+#[test]
+fn crowd_drives_recorded_people_by_orca_and_rejects_replaying_a_circle_crossing() {
+    let path = two_walkers("cli_orca.txt");
+    let out = run_cli([
+        "crowd".as_ref(),
+        "--input".as_ref(),
+        path.as_os_str(),
+        "--episodes".as_ref(),
+        "2".as_ref(),
+        "--people".as_ref(),
+        "orca".as_ref(),
+        "--predictor".as_ref(),
+        "oracle".as_ref(),
+        "--json".as_ref(),
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(v["episodes"], 2);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["crowd", "--input", "circle_crossing", "--people", "replay"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("circle_crossing"), "{err}");
+    // Replayed people cannot see the robot: asking them to is an error, not a no-op.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args(["crowd", "--robot-visible", "--input"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("robot_visible"), "{err}");
 }
