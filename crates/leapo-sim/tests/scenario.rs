@@ -140,3 +140,117 @@ fn piecewise_motion_turns_and_is_checked() {
         (0.0, 2.0, 0.0, 6.0)
     );
 }
+
+#[test]
+fn segments_turn_ramp_and_hold_after_the_last() {
+    use leapo_sim::scenario::{Motion, Segment};
+    let motion = Motion::Segments {
+        heading: 0.0,
+        speed: 2.0,
+        segments: vec![
+            Segment {
+                duration: 1.0,
+                turn_rate: std::f64::consts::FRAC_PI_2,
+                end_speed: 4.0,
+            },
+            Segment {
+                duration: 2.0,
+                turn_rate: -std::f64::consts::FRAC_PI_4,
+                end_speed: 0.0,
+            },
+        ],
+    };
+    assert!(motion.invalid().is_none());
+    let close =
+        |a: nalgebra::Vector2<f64>, b: [f64; 2]| (a.x - b[0]).abs() + (a.y - b[1]).abs() < 1e-9;
+    assert!(close(motion.velocity(0.0), [2.0, 0.0]));
+    // Half-way through the first: turned by π/4, speed 3.
+    let h = std::f64::consts::FRAC_PI_4;
+    assert!(close(motion.velocity(0.5), [3.0 * h.cos(), 3.0 * h.sin()]));
+    // The second turns back by π/4 per second while slowing to a stop.
+    let v = motion.velocity(2.0);
+    assert!(
+        (v.norm() - 2.0).abs() < 1e-9 && (v.y.atan2(v.x) - h).abs() < 1e-9,
+        "{v}"
+    );
+    // Stopped after the last.
+    assert!(motion.velocity(5.0).norm() < 1e-12);
+    let bad = Motion::Segments {
+        heading: 0.0,
+        speed: 1.0,
+        segments: vec![Segment {
+            duration: 0.0,
+            turn_rate: 0.0,
+            end_speed: 1.0,
+        }],
+    };
+    assert_eq!(bad.invalid().map(|(f, _)| f), Some("segments.duration"));
+}
+
+#[test]
+fn the_manoeuvre_family_is_seeded_valid_and_manoeuvres() {
+    use leapo_sim::scenario::{ScenarioFamily, manoeuvre_family};
+    let family = manoeuvre_family(40, 3);
+    assert_eq!(family, ScenarioFamily::Manoeuvre.generate(40, 3));
+    assert_ne!(family, manoeuvre_family(40, 4));
+    // The first scenarios do not depend on how many are drawn.
+    assert_eq!(family[..10], manoeuvre_family(10, 3)[..]);
+    let mut counts = [0; 4];
+    let (mut stops, mut left, mut right) = (0, 0, 0);
+    for s in &family {
+        s.validate().unwrap();
+        counts[s.obstacles.len()] += 1;
+        let back = Scenario::from_toml(&toml::to_string(s).unwrap(), &s.name).unwrap();
+        assert_eq!(&back, s);
+        for o in &s.obstacles {
+            assert!((0.5..1.5).contains(&o.noise_std));
+            let speeds: Vec<f64> = (0..80)
+                .map(|k| o.motion.velocity(k as f64 * 0.1).norm())
+                .collect();
+            if speeds.iter().any(|&v| v < 1e-9) {
+                stops += 1;
+            }
+            // The heading's rate of change, where the obstacle moves.
+            for k in 0..79 {
+                let (a, b) = (
+                    o.motion.velocity(k as f64 * 0.1),
+                    o.motion.velocity((k + 1) as f64 * 0.1),
+                );
+                if a.norm() > 0.5 && b.norm() > 0.5 {
+                    let turn = a.perp(&b).atan2(a.dot(&b));
+                    if turn > 0.01 {
+                        left += 1;
+                    } else if turn < -0.01 {
+                        right += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(counts[0], 0);
+    assert!(counts[1..].iter().all(|&c| c > 5), "{counts:?}");
+    assert!(stops > 5, "{stops} obstacles stop");
+    assert!(
+        left > 100 && right > 100,
+        "{left} left, {right} right turning steps"
+    );
+}
+
+#[test]
+fn a_directory_loads_every_scenario_file_in_it_by_name() {
+    let dir = std::env::temp_dir().join(format!("leapo-scenarios-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (file, name) in [("b.toml", "two"), ("a.toml", "circle")] {
+        std::fs::write(dir.join(file), builtin_toml(name).unwrap()).unwrap();
+    }
+    std::fs::write(dir.join("notes.txt"), "not a scenario").unwrap();
+    let loaded = Scenario::load_all(dir.to_str().unwrap()).unwrap();
+    let names: Vec<&str> = loaded.iter().map(|s| s.name.as_str()).collect();
+    assert_eq!(names, ["circle", "two"]);
+    assert_eq!(Scenario::load_all("sine").unwrap().len(), 1);
+    let empty = dir.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let err = Scenario::load_all(empty.to_str().unwrap()).unwrap_err();
+    assert!(matches!(err, ScenarioError::Read { .. }), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -42,19 +42,50 @@ pub fn predict_eval(
     config: &PredictorConfig,
     seeds: u64,
 ) -> Result<PredictEvalReport, SimError> {
-    scenario.validate()?;
+    predict_eval_pooled(
+        std::slice::from_ref(scenario),
+        &scenario.name,
+        config,
+        seeds,
+    )
+}
+
+/// Runs `seeds` seeds of every scenario of `scenarios` and scores them together, as one
+/// scenario named `name` (a generated family: the RMSE at step k is over every scenario's
+/// predictions made at step k).
+///
+/// # Errors
+/// As [`predict_eval`]; [`SimError::InvalidOption`] for no scenarios.
+pub fn predict_eval_pooled(
+    scenarios: &[Scenario],
+    name: &str,
+    config: &PredictorConfig,
+    seeds: u64,
+) -> Result<PredictEvalReport, SimError> {
+    if scenarios.is_empty() {
+        return Err(SimError::InvalidOption {
+            option: "--scenario",
+            reason: "no scenarios to evaluate".into(),
+        });
+    }
+    for scenario in scenarios {
+        scenario.validate()?;
+    }
     let h = config.horizon;
+    let steps = scenarios.iter().map(|s| s.steps).max().unwrap_or(0);
     let mut scores = Scores {
-        rmse_by_time: vec![Vec::new(); scenario.steps + 1],
+        rmse_by_time: vec![Vec::new(); steps + 1],
         inside_by_step: vec![0; h],
         half_width_sum_by_step: vec![0.0; h],
         ..Scores::default()
     };
-    for seed in 0..seeds {
-        evaluate_seed(scenario, config, seed, &mut scores)?;
+    for scenario in scenarios {
+        for seed in 0..seeds {
+            evaluate_seed(scenario, config, seed, &mut scores)?;
+        }
     }
     Ok(PredictEvalReport::new(
-        scenario,
+        name,
         config,
         seeds,
         &scores.rmse_by_time,

@@ -5,12 +5,12 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::TABLE_STEPS;
-use crate::{Percentiles, PredictorConfig, scenario::Scenario, settings_loader::variant_name};
+use crate::{Percentiles, PredictorConfig, settings_loader::variant_name};
 
 /// What `leapo-sim predict-eval --json` prints.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PredictEvalReport {
-    /// Scenario name.
+    /// Scenario name (of a pooled evaluation, the name it was given).
     pub scenario: String,
     /// Predictor name.
     pub predictor: String,
@@ -98,7 +98,7 @@ fn mean(values: &[f64]) -> Option<f64> {
 
 impl PredictEvalReport {
     pub(super) fn new(
-        scenario: &Scenario,
+        scenario: &str,
         config: &PredictorConfig,
         seeds: u64,
         rmse_by_time: &[Vec<f64>],
@@ -140,7 +140,7 @@ impl PredictEvalReport {
             .copied()
             .collect();
         Self {
-            scenario: scenario.name.clone(),
+            scenario: scenario.to_string(),
             predictor: config.kind.name().to_string(),
             propagation: variant_name(&config.propagation).to_string(),
             calibration: variant_name(&config.calibration).to_string(),

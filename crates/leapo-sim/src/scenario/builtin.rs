@@ -69,4 +69,33 @@ impl Scenario {
             Self::builtin(name_or_path)
         }
     }
+
+    /// As [`Self::load`], and a directory is every `.toml` file in it, by file name.
+    ///
+    /// # Errors
+    /// As [`Self::load`]; [`ScenarioError::Read`] for a directory that cannot be listed or
+    /// holds no scenario.
+    pub fn load_all(name_or_path: &str) -> Result<Vec<Self>, ScenarioError> {
+        let path = std::path::Path::new(name_or_path);
+        if !path.is_dir() {
+            return Ok(vec![Self::load(name_or_path)?]);
+        }
+        let unreadable = |message: String| ScenarioError::Read {
+            path: name_or_path.to_string(),
+            message,
+        };
+        let mut files: Vec<String> = std::fs::read_dir(path)
+            .map_err(|e| unreadable(e.to_string()))?
+            .filter_map(|entry| entry.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .map(|p| p.to_string_lossy().into_owned())
+            .collect();
+        if files.is_empty() {
+            return Err(unreadable(
+                "a directory without .toml scenario files".into(),
+            ));
+        }
+        files.sort();
+        files.iter().map(|f| Self::load(f)).collect()
+    }
 }

@@ -33,6 +33,30 @@ pub enum Motion {
         /// Velocities, m/s: one more than `switch_times`.
         velocities: Vec<[f64; 2]>,
     },
+    /// Segments of steady turn rate and linearly ramping speed: from `heading` and `speed` at
+    /// t = 0, segment k turns at `turn_rate` for `duration` while the speed ramps linearly
+    /// to its `end_speed` (turns either way, speed ramps, stops and starts). After the last
+    /// segment the velocity holds.
+    Segments {
+        /// Heading at t = 0, rad (0 along +x).
+        heading: f64,
+        /// Speed at t = 0, m/s.
+        speed: f64,
+        /// The segments, in order.
+        segments: Vec<Segment>,
+    },
+}
+
+/// One part of [`Motion::Segments`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Segment {
+    /// How long it lasts, s (> 0).
+    pub duration: f64,
+    /// Turn rate, rad/s (positive turns left).
+    pub turn_rate: f64,
+    /// The speed at its end, m/s (>= 0), reached by a linear ramp from the previous one's.
+    pub end_speed: f64,
 }
 
 impl Motion {
@@ -58,6 +82,26 @@ impl Motion {
                     .or(velocities.last())
                     .map_or_else(Vector2::zeros, |v| Vector2::new(v[0], v[1]))
             }
+            Self::Segments {
+                heading,
+                speed,
+                segments,
+            } => {
+                let (mut heading, mut speed, mut start) = (*heading, *speed, 0.0);
+                for segment in segments {
+                    let elapsed = t - start;
+                    if elapsed < segment.duration {
+                        let into = elapsed.max(0.0);
+                        let s = speed + (segment.end_speed - speed) * into / segment.duration;
+                        let h = heading + segment.turn_rate * into;
+                        return Vector2::new(h.cos(), h.sin()) * s;
+                    }
+                    heading += segment.turn_rate * segment.duration;
+                    speed = segment.end_speed;
+                    start += segment.duration;
+                }
+                Vector2::new(heading.cos(), heading.sin()) * speed
+            }
         }
     }
 
@@ -80,6 +124,20 @@ impl Motion {
             }
             if switch_times.windows(2).any(|w| w[1] <= w[0]) {
                 return Some(("switch_times", "must be increasing"));
+            }
+        }
+        if let Self::Segments {
+            speed, segments, ..
+        } = self
+        {
+            if *speed < 0.0 {
+                return Some(("speed", "must be >= 0"));
+            }
+            if segments.iter().any(|s| s.duration <= 0.0) {
+                return Some(("segments.duration", "must be > 0"));
+            }
+            if segments.iter().any(|s| s.end_speed < 0.0) {
+                return Some(("segments.end_speed", "must be >= 0"));
             }
         }
         None
@@ -112,6 +170,15 @@ impl Motion {
                     "velocities"
                 }
             }
+            Self::Segments { heading, speed, .. } => {
+                if !heading.is_finite() {
+                    "heading"
+                } else if !speed.is_finite() {
+                    "speed"
+                } else {
+                    "segments"
+                }
+            }
         }
     }
 
@@ -137,6 +204,18 @@ impl Motion {
                 .iter()
                 .chain(velocities.iter().flatten())
                 .all(|v| v.is_finite()),
+            Self::Segments {
+                heading,
+                speed,
+                segments,
+            } => [*heading, *speed]
+                .into_iter()
+                .chain(
+                    segments
+                        .iter()
+                        .flat_map(|s| [s.duration, s.turn_rate, s.end_speed]),
+                )
+                .all(f64::is_finite),
         }
     }
 }

@@ -12,14 +12,18 @@ use leapo_sim::{
 
 use crate::cli::{
     args::LoopArgs,
+    commands::scenario::FamilyArgs,
     printing::{print_batch, print_json},
 };
 
 #[derive(clap::Args)]
 pub struct BatchArgs {
-    /// Comma-separated scenarios: built-in names or TOML files.
+    /// Comma-separated scenarios: built-in names, TOML files or directories of them. Ignored
+    /// with `--family`.
     #[arg(long, value_delimiter = ',', default_value = "circle,sine,two")]
     scenario: Vec<String>,
+    #[command(flatten)]
+    family: FamilyArgs,
     /// Number of seeds (0..N) per scenario.
     #[arg(long, default_value_t = 100)]
     seeds: u64,
@@ -38,11 +42,12 @@ pub struct BatchArgs {
 }
 
 pub fn execute(args: BatchArgs) -> Result<(), SimError> {
-    let scenarios: Vec<Scenario> = args
-        .scenario
-        .iter()
-        .map(|s| Scenario::load(s))
-        .collect::<Result<_, _>>()?;
+    let mut scenarios = args.family.scenarios()?;
+    if scenarios.is_empty() {
+        for s in &args.scenario {
+            scenarios.extend(Scenario::load_all(s)?);
+        }
+    }
     let bar = indicatif::ProgressBar::new(args.seeds * scenarios.len() as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template(

@@ -6,19 +6,23 @@ use leapo_core::{
     predictor::{Calibration, Propagation},
 };
 use leapo_sim::{
-    PredictorConfig, PredictorKind, SimError, predict_eval::predict_eval, scenario::Scenario,
+    PredictorConfig, PredictorKind, SimError, predict_eval::predict_eval_pooled, scenario::Scenario,
 };
 
 use crate::cli::{
     args::ByName,
+    commands::scenario::FamilyArgs,
     printing::{print_json, print_predict_eval},
 };
 
 #[derive(clap::Args)]
 pub struct PredictEvalArgs {
-    /// A built-in scenario (circle, sine, two) or a scenario TOML file.
+    /// A built-in scenario (circle, sine, two), a scenario TOML file, or a directory of them
+    /// (scored together, as one). Ignored with `--family`.
     #[arg(long, default_value = "circle")]
     scenario: String,
+    #[command(flatten)]
+    family: FamilyArgs,
     /// The predictor.
     #[arg(long, value_parser = ByName::<PredictorKind>::new(), default_value = "lds")]
     predictor: PredictorKind,
@@ -51,17 +55,42 @@ pub fn execute(args: PredictEvalArgs) -> Result<(), SimError> {
             reason: "must be at least 1".into(),
         });
     }
-    let scenario = Scenario::load(&args.scenario)?;
+    let mut scenarios = args.family.scenarios()?;
+    let name = match args.family.family {
+        Some(family) => format!(
+            "{}:{}:{}",
+            leapo_sim::settings_loader::variant_name(&family),
+            args.family.count,
+            args.family.family_seed
+        ),
+        None => {
+            scenarios = Scenario::load_all(&args.scenario)?;
+            match scenarios.as_slice() {
+                [one] => one.name.clone(),
+                _ => args.scenario.clone(),
+            }
+        }
+    };
+    let dt = scenarios[0].dt;
+    if let Some(other) = scenarios.iter().find(|s| s.dt != dt) {
+        return Err(SimError::InvalidOption {
+            option: "--scenario",
+            reason: format!(
+                "scenarios of one evaluation share dt: {} has {}, not {dt}",
+                other.name, other.dt
+            ),
+        });
+    }
     let config = PredictorConfig {
         kind: args.predictor,
         horizon: args.horizon,
-        dt: scenario.dt,
+        dt,
         propagation: args.propagation,
         confidence: ConfidenceSchedule::Constant(args.confidence),
         calibration: args.calibration,
         seed: 0,
     };
-    let report = predict_eval(&scenario, &config, args.seeds)?;
+    let report = predict_eval_pooled(&scenarios, &name, &config, args.seeds)?;
     if args.json {
         print_json(&report);
     } else {
