@@ -6,7 +6,8 @@ use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
         ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
-        CoordinatedTurnSettings, ObstaclePredictor, Predictor, PredictorError, PredictorSettings,
+        CoordinatedTurnSettings, ObstaclePredictor, Predictor, PredictorBank,
+        PredictorBankSettings, PredictorError, PredictorSettings,
     },
 };
 
@@ -21,6 +22,8 @@ pub enum AnyPredictorSettings {
     Cv(ConstantVelocitySettings),
     /// Coordinated turn.
     Ct(CoordinatedTurnSettings),
+    /// The bank of `lds`, `ct` and `cv`.
+    Bank(Box<PredictorBankSettings>),
     /// The oracle, which also needs the obstacle's true motion.
     Oracle {
         /// Horizon H.
@@ -43,6 +46,7 @@ impl AnyPredictorSettings {
             Built::Gp(p) => p,
             Built::Cv(p) => Box::new(p),
             Built::Ct(p) => Box::new(p),
+            Built::Bank(p) => p,
             Built::Oracle(p) => Box::new(p),
         })
     }
@@ -59,6 +63,7 @@ impl AnyPredictorSettings {
             Built::Gp(p) => p,
             Built::Cv(p) => Box::new(p),
             Built::Ct(p) => Box::new(p),
+            Built::Bank(p) => p,
             Built::Oracle(p) => Box::new(p),
         })
     }
@@ -70,6 +75,9 @@ impl AnyPredictorSettings {
             ))?)),
             Self::Cv(s) => Built::Cv(ConstantVelocityPredictor::new(s.clone())?),
             Self::Ct(s) => Built::Ct(CoordinatedTurnPredictor::new(s.clone())?),
+            Self::Bank(s) => Built::Bank(Box::new(PredictorBank::new(
+                PredictorBankSettings::clone(s),
+            )?)),
             Self::Oracle {
                 horizon,
                 dt,
@@ -99,5 +107,6 @@ enum Built {
     Gp(Box<ObstaclePredictor>),
     Cv(ConstantVelocityPredictor),
     Ct(CoordinatedTurnPredictor),
+    Bank(Box<PredictorBank>),
     Oracle(OraclePredictor),
 }

@@ -4,8 +4,8 @@ use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
         Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
-        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorError,
-        PredictorSettings, PredictorStats, Propagation,
+        CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorBank,
+        PredictorBankSettings, PredictorError, PredictorSettings, PredictorStats, Propagation,
     },
 };
 use serde::{Deserialize, Serialize};
@@ -28,17 +28,20 @@ pub enum PredictorKind {
     Ct,
     /// Knows the noise-free motion (simulation only).
     Oracle,
+    /// `lds`, `ct` and `cv` mixed by their model probabilities ([`PredictorBank`]).
+    Bank,
 }
 
 impl PredictorKind {
     /// Every kind, in report order.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::Lds,
         Self::Gru,
         Self::Gp,
         Self::Cv,
         Self::Ct,
         Self::Oracle,
+        Self::Bank,
     ];
 
     /// Its name on the command line and in reports.
@@ -83,28 +86,45 @@ impl PredictorConfig {
             s.gru.seed = self.seed;
             AnyPredictorSettings::Gp(Box::new(s))
         };
+        let ct = CoordinatedTurnSettings {
+            horizon: self.horizon,
+            dt: self.dt,
+            confidence: self.confidence,
+            calibration: self.calibration,
+            ..CoordinatedTurnSettings::default()
+        };
+        let cv = ConstantVelocitySettings {
+            horizon: self.horizon,
+            dt: self.dt,
+            confidence: self.confidence,
+            ..ConstantVelocitySettings::default()
+        };
         match self.kind {
             PredictorKind::Lds => leapo(MeanFunction::LinearDynamics),
             PredictorKind::Gru => leapo(MeanFunction::Gru),
             PredictorKind::Gp => leapo(MeanFunction::Constant),
-            PredictorKind::Cv => AnyPredictorSettings::Cv(ConstantVelocitySettings {
-                horizon: self.horizon,
-                dt: self.dt,
-                confidence: self.confidence,
-                ..ConstantVelocitySettings::default()
-            }),
-            PredictorKind::Ct => AnyPredictorSettings::Ct(CoordinatedTurnSettings {
-                horizon: self.horizon,
-                dt: self.dt,
-                confidence: self.confidence,
-                calibration: self.calibration,
-                ..CoordinatedTurnSettings::default()
-            }),
+            PredictorKind::Cv => AnyPredictorSettings::Cv(cv),
+            PredictorKind::Ct => AnyPredictorSettings::Ct(ct),
             PredictorKind::Oracle => AnyPredictorSettings::Oracle {
                 horizon: self.horizon,
                 dt: self.dt,
                 confidence: self.confidence,
             },
+            PredictorKind::Bank => {
+                let AnyPredictorSettings::Gp(lds) = leapo(MeanFunction::LinearDynamics) else {
+                    unreachable!("leapo() makes GP-based settings")
+                };
+                AnyPredictorSettings::Bank(Box::new(PredictorBankSettings {
+                    horizon: self.horizon,
+                    dt: self.dt,
+                    confidence: self.confidence,
+                    calibration: self.calibration,
+                    lds: *lds,
+                    ct,
+                    cv,
+                    ..PredictorBankSettings::default()
+                }))
+            }
         }
     }
 
@@ -148,3 +168,5 @@ impl SimPredictor for ConstantVelocityPredictor {}
 impl SimPredictor for CoordinatedTurnPredictor {}
 
 impl SimPredictor for OraclePredictor {}
+
+impl SimPredictor for PredictorBank {}

@@ -2,7 +2,8 @@
 //!
 //! [`ObstaclePredictor`] is LEAP-O's predictor; [`ConstantVelocityPredictor`] and
 //! [`CoordinatedTurnPredictor`] are baselines behind the same [`Predictor`] trait (the GP with a constant mean is [`ObstaclePredictor`] with
-//! [`MeanFunction::Constant`]).
+//! [`MeanFunction::Constant`]); [`PredictorBank`] mixes the linear-dynamics predictor with
+//! both baselines by their model probabilities.
 
 mod calibration;
 mod constant_velocity;
@@ -16,6 +17,7 @@ mod observation_window;
 mod obstacle_predictor;
 mod pending_predictions;
 mod prediction;
+mod predictor_bank;
 mod predictor_trait;
 mod propagation;
 mod rotation_normal_equations;
@@ -29,6 +31,7 @@ pub use linear_dynamics::{LinearDynamics, LinearDynamicsSettings, Symmetry};
 pub use observation_window::{MAX_ABS_POSITION, ObservationWindow};
 pub use obstacle_predictor::{MeanSource, ObstaclePredictor, PredictorStats};
 pub use prediction::Prediction;
+pub use predictor_bank::{BankMember, PredictorBank, PredictorBankSettings};
 pub use predictor_trait::Predictor;
 pub use propagation::Propagation;
 pub use settings::{ConstantMean, MeanFunction, PredictorSettings, rotation_and_general_dynamics};

@@ -3,6 +3,7 @@ mod coordinated_turn;
 mod linear_dynamics;
 mod no_panic;
 mod obstacle_predictor;
+mod predictor_bank;
 mod propagation;
 
 use nalgebra::Vector2;

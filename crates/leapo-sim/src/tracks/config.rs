@@ -4,7 +4,7 @@ use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{
         Calibration, ConstantVelocitySettings, CoordinatedTurnSettings, MeanFunction,
-        PredictorSettings, Propagation,
+        PredictorBankSettings, PredictorSettings, Propagation,
     },
 };
 use serde::{Deserialize, Serialize};
@@ -319,6 +319,16 @@ impl TracksConfig {
             PredictorKind::Gp => gp(MeanFunction::Constant)?,
             PredictorKind::Cv => AnyPredictorSettings::Cv(self.cv_settings()?),
             PredictorKind::Ct => AnyPredictorSettings::Ct(self.ct_settings()),
+            PredictorKind::Bank => AnyPredictorSettings::Bank(Box::new(PredictorBankSettings {
+                horizon: self.pred,
+                dt: self.dt,
+                confidence: ConfidenceSchedule::Constant(self.confidence),
+                calibration: self.calibration.unwrap_or_default(),
+                lds: self.predictor_settings(MeanFunction::LinearDynamics)?,
+                ct: self.ct_settings(),
+                cv: self.cv_settings()?,
+                ..PredictorBankSettings::default()
+            })),
             PredictorKind::Oracle => AnyPredictorSettings::Oracle {
                 horizon: self.pred,
                 dt: self.dt,
