@@ -79,3 +79,34 @@ fn invalid_confidence_is_a_typed_error() {
     let err = predict_eval(&scenario, &c, 1).unwrap_err();
     assert!(matches!(err, SimError::Predictor(_)), "{err}");
 }
+
+/// Every predictor's boxes over a few generated manoeuvring scenarios, with the default
+/// calibration. The bank and the predictors calibrated as LEAP-O's cover near γ = 0.95; the
+/// GP + GRU and the turn filter under-cover on manoeuvres (docs/results/prediction.md) and are
+/// held to a looser floor that still catches boxes that stop growing with the misses.
+#[test]
+fn every_predictor_covers_a_small_generated_family() {
+    let family = leapo_sim::scenario::manoeuvre_family(8, 0);
+    for kind in PredictorKind::ALL {
+        if kind == PredictorKind::Oracle {
+            continue;
+        }
+        let report =
+            leapo_sim::predict_eval::predict_eval_pooled(&family, "manoeuvre", &config(kind), 1)
+                .unwrap();
+        let floor = match kind {
+            PredictorKind::Gru | PredictorKind::Ct => 0.80,
+            _ => 0.92,
+        };
+        assert!(
+            report.predictions > 500,
+            "{kind:?}: {} predictions",
+            report.predictions
+        );
+        assert!(
+            (floor..=0.995).contains(&report.coverage),
+            "{kind:?} covers {}",
+            report.coverage
+        );
+    }
+}

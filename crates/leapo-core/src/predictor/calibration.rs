@@ -5,6 +5,8 @@ use std::collections::VecDeque;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
+use crate::chance::{ConfidenceSchedule, box_half_width};
+
 /// How the γ-boxes are sized.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
@@ -47,6 +49,28 @@ pub enum Calibration {
         #[serde(default = "default_manoeuvre_significance")]
         manoeuvre_significance: f64,
     },
+    /// The variance of step i is the model's times the split-conformal factor of the
+    /// obstacle's last `window` realised i-step predictions, once there are 5 of them: each
+    /// scores max_a |e_a| / √v_a (its miss per axis over the model's claimed standard
+    /// deviation, the box's own criterion), and the factor is (q / z)², q the
+    /// ⌈(n + 1) γ_i⌉-th smallest of the n scores (the largest while n < 1/(1 − γ_i) − 1) and
+    /// z = Φ⁻¹((1 + √γ_i)/2), so that a box holds the share γ_i of the recent misses
+    /// (coverage ≥ γ_i for exchangeable misses, whatever their distribution). Unlike
+    /// [`MissRatio`](Self::MissRatio) it also narrows a model that claims more than it
+    /// misses, and a model whose variance says little about its misses is judged by the
+    /// misses' quantile, not their mean square.
+    ///
+    /// Early in a track and after a manoeuvre it does as [`MissRatio`](Self::MissRatio): a
+    /// step without 5 scores borrows the nearest nearer step's factor and keeps the miss
+    /// floor, and the one-step χ² test widens every step at once.
+    Conformal {
+        /// Scores kept per horizon step (25 when not given).
+        #[serde(default = "default_miss_window")]
+        window: usize,
+        /// As for [`MissRatio`](Self::MissRatio) (0.001 when not given).
+        #[serde(default = "default_manoeuvre_significance")]
+        manoeuvre_significance: f64,
+    },
 }
 
 impl Calibration {
@@ -54,7 +78,9 @@ impl Calibration {
     pub(crate) fn window(&self) -> Option<usize> {
         match *self {
             Self::Model => None,
-            Self::MissFloor { window } | Self::MissRatio { window, .. } => Some(window),
+            Self::MissFloor { window }
+            | Self::MissRatio { window, .. }
+            | Self::Conformal { window, .. } => Some(window),
         }
     }
 }
@@ -172,8 +198,14 @@ impl MissStatistics {
         }
     }
 
-    /// Applies `calibration` to the model's variances of steps 1..H.
-    pub(crate) fn apply(&self, calibration: &Calibration, variance: &mut [Vector2<f64>]) {
+    /// Applies `calibration` to the model's variances of steps 1..H, whose boxes are for
+    /// `confidence`.
+    pub(crate) fn apply(
+        &self,
+        calibration: &Calibration,
+        confidence: &ConfidenceSchedule,
+        variance: &mut [Vector2<f64>],
+    ) {
         match calibration {
             Calibration::Model => {}
             Calibration::MissFloor { .. } => self.floor(variance),
@@ -181,6 +213,56 @@ impl MissStatistics {
                 manoeuvre_significance,
                 ..
             } => self.scale(variance, *manoeuvre_significance),
+            Calibration::Conformal {
+                manoeuvre_significance,
+                ..
+            } => self.conformal(variance, confidence, *manoeuvre_significance),
+        }
+    }
+
+    /// The model's variances of steps 1..H multiplied, in place, by the
+    /// [`Calibration::Conformal`] factor.
+    pub(crate) fn conformal(
+        &self,
+        variance: &mut [Vector2<f64>],
+        confidence: &ConfidenceSchedule,
+        manoeuvre_significance: f64,
+    ) {
+        let h = variance.len();
+        let calm = Vector2::repeat(1.0);
+        let manoeuvre = Some(self.manoeuvre(manoeuvre_significance)).filter(|e| *e != calm);
+        let factor_of = |i: usize| {
+            let buffer = &self.normalised[i - 1];
+            if buffer.len() < MIN_MISSES {
+                return None;
+            }
+            let mut scores: Vec<f64> = buffer.iter().map(|e| e.x.max(e.y)).collect();
+            scores.sort_by(f64::total_cmp);
+            let gamma = confidence.at(i, h);
+            let n = scores.len();
+            let rank = (((n + 1) as f64 * gamma).ceil() as usize).clamp(1, n);
+            // z² for a unit variance: the box's half-width is z √v.
+            let z = box_half_width(1.0, gamma);
+            Some(scores[rank - 1] / (z * z))
+        };
+        // Step i reads the model variance of steps j <= i, so going down leaves those unscaled.
+        for i in (1..=h).rev() {
+            let own = factor_of(i);
+            let factor = own
+                .or_else(|| (1..i).rev().find_map(factor_of))
+                .unwrap_or(1.0);
+            // Calm, the test leaves the factor alone (it may narrow); failed, it widens.
+            let scaled = Vector2::from_fn(|a, _| {
+                let widened = match manoeuvre {
+                    Some(e) => factor.max(e[a]),
+                    None => factor,
+                };
+                variance[i - 1][a] * widened
+            });
+            variance[i - 1] = match own {
+                None => scaled.sup(&self.floor_of(i, variance).unwrap_or(scaled)),
+                _ => scaled,
+            };
         }
     }
 
@@ -355,5 +437,31 @@ mod tests {
         let off = scaled(&m, 0.0);
         assert!((off[0].y - 0.25 * 41.0 / 6.0).abs() < 1e-12);
         assert_eq!(off[1], model[1]);
+    }
+
+    #[test]
+    fn conformal_narrows_a_model_that_over_claims_and_widens_one_that_under_claims() {
+        let confidence = ConfidenceSchedule::Constant(0.95);
+        let z = box_half_width(1.0, 0.95);
+        let calibrated = |claimed: f64| {
+            let mut m = MissStatistics::new(1, 25);
+            // Misses of 0 .. 0.24 m on x and none on y, each claimed with variance `claimed`.
+            for k in 0..25 {
+                m.record(
+                    1,
+                    Vector2::new(0.01 * k as f64, 0.0),
+                    Some(Vector2::repeat(claimed)),
+                );
+            }
+            let mut v = [Vector2::repeat(claimed)];
+            m.conformal(&mut v, &confidence, 0.0);
+            v[0]
+        };
+        // The box must just hold the largest miss (rank ⌈26 · 0.95⌉ = 25 of 25): z √v = 0.24.
+        for claimed in [1.0, 1e-4] {
+            let v = calibrated(claimed);
+            assert!((z * v.x.sqrt() - 0.24).abs() < 1e-12, "{claimed}: {v}");
+            assert_eq!(v.x, v.y, "one factor for the box");
+        }
     }
 }

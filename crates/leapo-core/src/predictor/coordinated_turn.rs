@@ -311,7 +311,11 @@ impl Predictor for CoordinatedTurnPredictor {
                 misses.record(i, miss, claimed);
             });
             self.claimed.clone_from(&prediction.variance);
-            misses.apply(&self.settings.calibration, &mut prediction.variance);
+            misses.apply(
+                &self.settings.calibration,
+                &self.settings.confidence,
+                &mut prediction.variance,
+            );
             prediction.inflate_variance(&self.settings.confidence);
             // No NaN reaches the calibration or predict().
             prediction.check_finite()?;

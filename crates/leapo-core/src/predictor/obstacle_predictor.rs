@@ -426,7 +426,11 @@ impl Predictor for ObstaclePredictor {
         }
         if let Some((_, misses)) = &self.calibration {
             self.claimed.clone_from(&prediction.variance);
-            misses.apply(&self.settings.calibration, &mut prediction.variance);
+            misses.apply(
+                &self.settings.calibration,
+                &self.settings.confidence,
+                &mut prediction.variance,
+            );
         }
         prediction.inflate_variance(&self.settings.confidence);
         // A degenerate fit must not hand out NaN (nor feed it to the calibration): no model

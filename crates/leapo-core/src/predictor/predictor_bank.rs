@@ -136,6 +136,10 @@ impl PredictorBankSettings {
         if let Calibration::MissRatio {
             manoeuvre_significance,
             ..
+        }
+        | Calibration::Conformal {
+            manoeuvre_significance,
+            ..
         } = self.calibration
             && !(0.0..1.0).contains(&manoeuvre_significance)
         {
@@ -427,7 +431,11 @@ impl Predictor for PredictorBank {
                 misses.record(i, miss, claimed);
             });
             self.claimed.clone_from(&prediction.variance);
-            misses.apply(&self.settings.calibration, &mut prediction.variance);
+            misses.apply(
+                &self.settings.calibration,
+                &self.settings.confidence,
+                &mut prediction.variance,
+            );
         }
         prediction.inflate_variance(&self.settings.confidence);
         prediction.check_finite()?;

@@ -169,6 +169,10 @@ impl PredictorSettings {
         if let Calibration::MissRatio {
             manoeuvre_significance,
             ..
+        }
+        | Calibration::Conformal {
+            manoeuvre_significance,
+            ..
         } = self.calibration
             && !(0.0..1.0).contains(&manoeuvre_significance)
         {

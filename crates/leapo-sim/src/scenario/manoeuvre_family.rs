@@ -39,7 +39,8 @@ const MANOEUVRE_SECONDS: f64 = 8.0;
 /// - it heads for a meeting point on the robot's path, the robot's position at a time
 ///   U(2, 6) s plus U(-3, 3) m on each axis, from the left or the right (equally likely) along
 ///   a line within ±π/2 of the perpendicular to the path, starting at the distance its
-///   initial speed covers by then; its heading is off that line by U(-0.4, 0.4) rad;
+///   initial speed covers by then; its heading is off that line by U(-0.4, 0.4) rad; an
+///   obstacle that would start within 8 m of the robot is drawn again;
 /// - its motion is, with probability 1/3, piecewise-constant velocities switching after
 ///   U(0.8, 3) s each, each a speed U(0, 5) m/s (0 with probability 0.15: a stop) and a
 ///   heading turned by U(-π/2, π/2) from the last; otherwise segments of U(0.5, 2.5) s each
@@ -73,7 +74,20 @@ pub fn manoeuvre_family(count: usize, seed: u64) -> Vec<Scenario> {
         .collect()
 }
 
+/// Least distance of an obstacle's start from the robot's, m: it must not start on the robot.
+const MIN_START_DISTANCE: f64 = 8.0;
+
 fn manoeuvring_obstacle(rng: &mut impl Rng, reference: &Reference) -> ObstacleSpec {
+    loop {
+        let obstacle = draw_obstacle(rng, reference);
+        let start = nalgebra::Vector2::new(obstacle.start[0], obstacle.start[1]);
+        if (start - reference.at(0.0)).norm() >= MIN_START_DISTANCE {
+            return obstacle;
+        }
+    }
+}
+
+fn draw_obstacle(rng: &mut impl Rng, reference: &Reference) -> ObstacleSpec {
     let meet_time = rng.random_range(2.0..6.0);
     let meet = reference.at(meet_time)
         + nalgebra::Vector2::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
