@@ -5,7 +5,11 @@ use std::collections::VecDeque;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::chance::{ConfidenceSchedule, box_half_width};
+use super::PredictorError;
+use crate::{
+    InvalidSetting,
+    chance::{ConfidenceSchedule, box_half_width},
+};
 
 /// How the γ-boxes are sized.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -63,6 +67,10 @@ pub enum Calibration {
     /// Early in a track and after a manoeuvre it does as [`MissRatio`](Self::MissRatio): a
     /// step without 5 scores borrows the nearest nearer step's factor and keeps the miss
     /// floor, and the one-step χ² test widens every step at once.
+    ///
+    /// Measured (docs/results/prediction.md, 50 seeds and the manoeuvre family): it narrows
+    /// `lds` to 0.90-0.91 coverage, below γ (the scores of one track are not exchangeable), so
+    /// it is an option, not the default.
     Conformal {
         /// Scores kept per horizon step (25 when not given).
         #[serde(default = "default_miss_window")]
@@ -74,6 +82,42 @@ pub enum Calibration {
 }
 
 impl Calibration {
+    /// Checks the window and the significance, naming them under `calibration.`.
+    ///
+    /// # Errors
+    /// [`PredictorError::InvalidSetting`] for a window under 5 misses or a significance
+    /// outside [0, 1).
+    pub fn validate(&self) -> Result<(), PredictorError> {
+        if let Some(window) = self.window()
+            && window < 5
+        {
+            return Err(InvalidSetting::new(
+                "calibration.window",
+                window,
+                "must keep at least 5 misses",
+            )
+            .into());
+        }
+        if let Self::MissRatio {
+            manoeuvre_significance,
+            ..
+        }
+        | Self::Conformal {
+            manoeuvre_significance,
+            ..
+        } = *self
+            && !(0.0..1.0).contains(&manoeuvre_significance)
+        {
+            return Err(InvalidSetting::new(
+                "calibration.manoeuvre_significance",
+                manoeuvre_significance,
+                "must be in [0, 1): a probability, 0 for no test",
+            )
+            .into());
+        }
+        Ok(())
+    }
+
     /// The misses kept per step, for the calibrations that keep them.
     pub(crate) fn window(&self) -> Option<usize> {
         match *self {

@@ -128,27 +128,7 @@ impl PredictorBankSettings {
                 "must keep at least 5 misses",
             );
         }
-        if let Some(window) = self.calibration.window()
-            && window < 5
-        {
-            return bad("calibration.window", &window, "must keep at least 5 misses");
-        }
-        if let Calibration::MissRatio {
-            manoeuvre_significance,
-            ..
-        }
-        | Calibration::Conformal {
-            manoeuvre_significance,
-            ..
-        } = self.calibration
-            && !(0.0..1.0).contains(&manoeuvre_significance)
-        {
-            return bad(
-                "calibration.manoeuvre_significance",
-                &manoeuvre_significance,
-                "must be in [0, 1): a probability, 0 for no test",
-            );
-        }
+        self.calibration.validate()?;
         let (lds, ct, cv) = self.members();
         lds.validate()
             .map_err(nested("lds", PredictorError::InvalidSetting))?;

@@ -157,31 +157,7 @@ impl PredictorSettings {
                 ));
             }
         }
-        if let Some(window) = self.calibration.window()
-            && window < 5
-        {
-            return Err(invalid(
-                "calibration.window",
-                window,
-                "must keep at least 5 misses",
-            ));
-        }
-        if let Calibration::MissRatio {
-            manoeuvre_significance,
-            ..
-        }
-        | Calibration::Conformal {
-            manoeuvre_significance,
-            ..
-        } = self.calibration
-            && !(0.0..1.0).contains(&manoeuvre_significance)
-        {
-            return Err(invalid(
-                "calibration.manoeuvre_significance",
-                manoeuvre_significance,
-                "must be in [0, 1): a probability, 0 for no test",
-            ));
-        }
+        self.calibration.validate()?;
         if self.model_window < 5 {
             return Err(invalid(
                 "model_window",
