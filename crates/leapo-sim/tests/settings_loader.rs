@@ -120,7 +120,7 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
     assert!(e.contains("`model`") && e.contains("`miss_floor`"), "{e}");
     assert_eq!(
         variant_names::<Calibration>(),
-        ["model", "miss_floor", "miss_ratio"]
+        ["model", "miss_floor", "miss_ratio", "conformal"]
     );
     assert_eq!(
         enum_from_name("miss_ratio"),
@@ -184,7 +184,7 @@ fn the_command_line_lists_the_rust_types_names() {
     );
     let help = String::from_utf8(super::run_cli(["eval-tracks", "--help"])).unwrap();
     for names in [
-        "[possible values: model, miss_floor, miss_ratio]",
+        "[possible values: model, miss_floor, miss_ratio, conformal]",
         "[possible values: none, with_cv]",
         "[possible values: none, fitted]",
         "[possible values: none, conformal]",
