@@ -5,7 +5,7 @@ use std::collections::VecDeque;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::PredictorError;
+use super::{Prediction, PredictorError, pending_predictions::PendingPredictions};
 use crate::{
     InvalidSetting,
     chance::{ConfidenceSchedule, box_half_width},
@@ -353,6 +353,33 @@ impl MissStatistics {
             .chain(&mut self.normalised)
             .for_each(VecDeque::clear);
     }
+}
+
+/// Calibrates `prediction` (made at `time`) in place as `calibration` says from the misses
+/// kept in `kept`, inflates it into boxes for `confidence` and checks it is finite; then keeps
+/// it, with the model's variance before calibration (`claimed`), to be scored. A prediction
+/// that is not finite is not kept.
+///
+/// # Errors
+/// [`PredictorError::NonFinitePrediction`].
+pub(crate) fn calibrate_and_keep(
+    kept: &mut Option<(PendingPredictions, MissStatistics)>,
+    calibration: &Calibration,
+    confidence: &ConfidenceSchedule,
+    time: f64,
+    prediction: &mut Prediction,
+    claimed: &mut Vec<Vector2<f64>>,
+) -> Result<(), PredictorError> {
+    if let Some((_, misses)) = kept {
+        claimed.clone_from(&prediction.variance);
+        misses.apply(calibration, confidence, &mut prediction.variance);
+    }
+    prediction.inflate_variance(confidence);
+    prediction.check_finite()?;
+    if let Some((pending, _)) = kept {
+        pending.push(time, &prediction.mean, claimed);
+    }
+    Ok(())
 }
 
 /// The mean of `buffer`, once it holds [`MIN_MISSES`].

@@ -5,8 +5,11 @@ use serde::{Deserialize, Serialize};
 
 use super::{
     ConstantMean, MeanFunction, ObservationWindow, Prediction, Predictor, PredictorError,
-    PredictorSettings, calibration::MissStatistics, dynamics_average::DynamicsAverage,
-    model_average::ModelAverage, pending_predictions::PendingPredictions,
+    PredictorSettings,
+    calibration::{MissStatistics, calibrate_and_keep},
+    dynamics_average::DynamicsAverage,
+    model_average::ModelAverage,
+    pending_predictions::PendingPredictions,
 };
 use crate::{
     gp::{GpFitReport, GpFitter, GpHyperparameters, PriorMean},
@@ -424,21 +427,16 @@ impl Predictor for ObstaclePredictor {
         if fitted.mean == FittedMean::Dynamics {
             self.average_with_constant(&fitted, time, position, &mut prediction);
         }
-        if let Some((_, misses)) = &self.calibration {
-            self.claimed.clone_from(&prediction.variance);
-            misses.apply(
-                &self.settings.calibration,
-                &self.settings.confidence,
-                &mut prediction.variance,
-            );
-        }
-        prediction.inflate_variance(&self.settings.confidence);
         // A degenerate fit must not hand out NaN (nor feed it to the calibration): no model
         // until the next good observation.
-        prediction.check_finite()?;
-        if let Some((pending, _)) = &mut self.calibration {
-            pending.push(time, &prediction.mean, &self.claimed);
-        }
+        calibrate_and_keep(
+            &mut self.calibration,
+            &self.settings.calibration,
+            &self.settings.confidence,
+            time,
+            &mut prediction,
+            &mut self.claimed,
+        )?;
         self.fitted = Some(fitted);
         self.current = Some(prediction);
         Ok(())

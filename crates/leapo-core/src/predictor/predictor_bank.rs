@@ -8,7 +8,9 @@ use super::observation_window::check_observation;
 use super::{
     Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
     CoordinatedTurnSettings, ObstaclePredictor, Prediction, Predictor, PredictorError,
-    PredictorSettings, calibration::MissStatistics, pending_predictions::PendingPredictions,
+    PredictorSettings,
+    calibration::{MissStatistics, calibrate_and_keep},
+    pending_predictions::PendingPredictions,
 };
 use crate::{InvalidSetting, chance::ConfidenceSchedule, nested};
 
@@ -410,18 +412,15 @@ impl Predictor for PredictorBank {
             pending.realize(time, position, |i, miss, claimed| {
                 misses.record(i, miss, claimed);
             });
-            self.claimed.clone_from(&prediction.variance);
-            misses.apply(
-                &self.settings.calibration,
-                &self.settings.confidence,
-                &mut prediction.variance,
-            );
         }
-        prediction.inflate_variance(&self.settings.confidence);
-        prediction.check_finite()?;
-        if let Some((pending, _)) = &mut self.calibration {
-            pending.push(time, &prediction.mean, &self.claimed);
-        }
+        calibrate_and_keep(
+            &mut self.calibration,
+            &self.settings.calibration,
+            &self.settings.confidence,
+            time,
+            &mut prediction,
+            &mut self.claimed,
+        )?;
         self.current = Some(prediction);
         Ok(())
     }
