@@ -23,18 +23,21 @@ pub enum PredictorKind {
     Cv,
     /// [`predictor::PredictorKind::Ct`].
     Ct,
+    /// [`predictor::PredictorKind::Bank`].
+    Bank,
     /// Knows the noise-free motion (simulation only).
     Oracle,
 }
 
 impl PredictorKind {
     /// Every kind, in report order.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::Lds,
         Self::Gru,
         Self::Gp,
         Self::Cv,
         Self::Ct,
+        Self::Bank,
         Self::Oracle,
     ];
 
@@ -59,6 +62,7 @@ impl From<predictor::PredictorKind> for PredictorKind {
             predictor::PredictorKind::Gp => Self::Gp,
             predictor::PredictorKind::Cv => Self::Cv,
             predictor::PredictorKind::Ct => Self::Ct,
+            predictor::PredictorKind::Bank => Self::Bank,
         }
     }
 }

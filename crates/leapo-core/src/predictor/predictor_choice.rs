@@ -4,9 +4,9 @@ use serde::{Deserialize, Serialize};
 
 use super::{
     Calibration, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
-    CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorError,
-    PredictorPreset, PredictorSettings, Propagation, pedestrian_ct_settings,
-    pedestrian_cv_settings, pedestrian_settings,
+    CoordinatedTurnSettings, MeanFunction, ObstaclePredictor, Predictor, PredictorBank,
+    PredictorBankSettings, PredictorError, PredictorPreset, PredictorSettings, Propagation,
+    pedestrian_ct_settings, pedestrian_cv_settings, pedestrian_settings,
 };
 use crate::{chance::ConfidenceSchedule, nested};
 
@@ -26,11 +26,20 @@ pub enum PredictorKind {
     Cv,
     /// The coordinated-turn extended Kalman filter (a steady turn rate in its state).
     Ct,
+    /// `lds`, `ct` and `cv` mixed by their model probabilities ([`PredictorBank`]).
+    Bank,
 }
 
 impl PredictorKind {
     /// Every kind, in report order.
-    pub const ALL: [Self; 5] = [Self::Lds, Self::Gru, Self::Gp, Self::Cv, Self::Ct];
+    pub const ALL: [Self; 6] = [
+        Self::Lds,
+        Self::Gru,
+        Self::Gp,
+        Self::Cv,
+        Self::Ct,
+        Self::Bank,
+    ];
 
     /// The GP's mean function of a GP-based kind.
     fn mean(self) -> Option<MeanFunction> {
@@ -38,7 +47,7 @@ impl PredictorKind {
             Self::Lds => Some(MeanFunction::LinearDynamics),
             Self::Gru => Some(MeanFunction::Gru),
             Self::Gp => Some(MeanFunction::Constant),
-            Self::Cv | Self::Ct => None,
+            Self::Cv | Self::Ct | Self::Bank => None,
         }
     }
 }
@@ -46,6 +55,7 @@ impl PredictorKind {
 /// The predictor of every track, with its complete settings: the catalogue's members' settings
 /// side by side and the `kind` that picks one, so that a settings file says `kind = "ct"` and
 /// tunes any member (`[predictor.ct]`, `[predictor.leapo.gp.initial]`) by its full path.
+/// [`PredictorChoice::preset`] gives the bank's members the same settings as the others.
 ///
 /// For the GP-based kinds (`lds`, `gru`, `gp`) the kind decides the mean function. Horizon H and
 /// step τ are not file fields: a [`Navigator`](crate::runtime::Navigator) sets its planner's
@@ -75,6 +85,8 @@ pub struct PredictorChoice {
     pub cv: ConstantVelocitySettings,
     /// The coordinated-turn filter, for `ct`.
     pub ct: CoordinatedTurnSettings,
+    /// The bank, for `bank`, with its own members' settings (`[predictor.bank.lds]`, ...).
+    pub bank: PredictorBankSettings,
 }
 
 impl Default for PredictorChoice {
@@ -114,11 +126,18 @@ impl PredictorChoice {
                 pedestrian_ct_settings(dt, horizon, confidence),
             ),
         };
+        let bank = PredictorBankSettings {
+            lds: leapo.clone(),
+            ct: ct.clone(),
+            cv: cv.clone(),
+            ..PredictorBankSettings::default()
+        };
         Self {
             kind,
             leapo,
             cv,
             ct,
+            bank,
         }
         .with_timing(horizon, dt)
         .with_confidence(confidence)
@@ -149,6 +168,7 @@ impl PredictorChoice {
             PredictorKind::Lds | PredictorKind::Gru | PredictorKind::Gp => self.leapo.confidence,
             PredictorKind::Cv => self.cv.confidence,
             PredictorKind::Ct => self.ct.confidence,
+            PredictorKind::Bank => self.bank.confidence,
         }
     }
 
@@ -157,6 +177,7 @@ impl PredictorChoice {
         (self.leapo.horizon, self.leapo.dt) = (horizon, dt);
         (self.cv.horizon, self.cv.dt) = (horizon, dt);
         (self.ct.horizon, self.ct.dt) = (horizon, dt);
+        (self.bank.horizon, self.bank.dt) = (horizon, dt);
         self
     }
 
@@ -165,6 +186,7 @@ impl PredictorChoice {
         self.leapo.confidence = confidence;
         self.cv.confidence = confidence;
         self.ct.confidence = confidence;
+        self.bank.confidence = confidence;
         self
     }
 
@@ -173,18 +195,21 @@ impl PredictorChoice {
     pub fn with_calibration(mut self, calibration: Calibration) -> Self {
         self.leapo.calibration = calibration;
         self.ct.calibration = calibration;
+        self.bank.calibration = calibration;
         self
     }
 
     /// The same predictors with variance propagation `propagation` (GP-based kinds).
     pub fn with_propagation(mut self, propagation: Propagation) -> Self {
         self.leapo.propagation = propagation;
+        self.bank.lds.propagation = propagation;
         self
     }
 
     /// The same predictors with the GRU's initial weights drawn from `seed` (GP-based kinds).
     pub fn with_seed(mut self, seed: u64) -> Self {
         self.leapo.gru.seed = seed;
+        self.bank.lds.gru.seed = seed;
         self
     }
 
@@ -222,6 +247,10 @@ impl PredictorChoice {
             PredictorKind::Ct => Ok(Box::new(
                 CoordinatedTurnPredictor::new(self.ct.clone())
                     .map_err(nested("ct", PredictorError::InvalidSetting))?,
+            )),
+            PredictorKind::Bank => Ok(Box::new(
+                PredictorBank::new(self.bank.clone())
+                    .map_err(nested("bank", PredictorError::InvalidSetting))?,
             )),
         }
     }

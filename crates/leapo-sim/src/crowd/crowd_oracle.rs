@@ -109,4 +109,3 @@ impl Predictor for CrowdOracle {
         self.horizon
     }
 }
-

@@ -29,9 +29,7 @@ use super::{
     CollisionKind, CrowdOracle, CrowdScenario, EpisodeSetup, People, Person, RobotDisc,
     SharedFutures, Task,
 };
-use crate::{
-    Percentiles, SimError, SimPredictorChoice, closed_loop::LoopConfig,
-};
+use crate::{Percentiles, SimError, SimPredictorChoice, closed_loop::LoopConfig};
 
 /// The recovery mode's look-ahead \[s\]: the navigator's default (20 steps of 0.1 s), kept in
 /// seconds whatever the plan's step.
