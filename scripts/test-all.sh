@@ -5,6 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
+# The proptests draw from a fixed seed, so that a run can be repeated; scripts/proptest-random.sh
+# runs them from fresh seeds with more cases (before a stop; a case it finds becomes a test).
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261221}"
 jobs="${CARGO_BUILD_JOBS:-2}"
 
 echo "== cargo fmt"

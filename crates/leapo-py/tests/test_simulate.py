@@ -136,7 +136,7 @@ def test_numpy_values_in_the_dict():
     [
         ({"scenario": "nowhere"}, "unknown scenario `nowhere`"),
         ({"scenario": "missing.toml"}, "cannot read scenario file missing.toml"),
-        ({"predictor": "lstm"}, r'predictor "lstm" is not valid: unknown variant `lstm`, expected one of `lds`, `gru`, `gp`, `cv`, `ct`, `oracle`'),
+        ({"predictor": "lstm"}, r'predictor "lstm" is not valid: unknown variant `lstm`, expected one of `lds`, `gru`, `gp`, `cv`, `ct`, `bank`, `oracle`'),
         ({"planner": "fast"}, r'planner \(a preset name, or a dict\) "fast" is not valid: unknown variant `fast`, expected `default` or `reference`'),
         ({"planner": {"scp": {"max_iter": 3}}}, r"planner: invalid setting `scp.max_iter`: unknown field"),
         ({"planner": {"horizon": "eight"}}, r"planner: invalid setting `horizon`: invalid type"),
@@ -215,7 +215,7 @@ def test_predict_eval_report():
     "kwargs, message",
     [
         ({"scenario": "nowhere"}, "unknown scenario"),
-        ({"predictor": "lstm"}, r'predictor "lstm" is not valid: unknown variant `lstm`, expected one of `lds`, `gru`, `gp`, `cv`, `ct`, `oracle`'),
+        ({"predictor": "lstm"}, r'predictor "lstm" is not valid: unknown variant `lstm`, expected one of `lds`, `gru`, `gp`, `cv`, `ct`, `bank`, `oracle`'),
         ({"seeds": 0}, "seeds must be >= 1"),
         ({"horizon": -1}, "horizon must be >= 1"),
         ({"propagation": "exact"}, "propagation"),

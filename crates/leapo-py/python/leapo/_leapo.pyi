@@ -40,7 +40,7 @@ class SolverError(LeapoError):
 
 _Position = Union[Sequence[float], npt.NDArray[np.float64]]
 _Scenario = Union[str, "os.PathLike[str]", Mapping[str, Any]]
-_PredictorName = Literal["lds", "gru", "gp", "cv", "ct", "oracle"]
+_PredictorName = Literal["lds", "gru", "gp", "cv", "ct", "bank", "oracle"]
 
 @final
 class Prediction:
@@ -192,7 +192,7 @@ class Navigator:
         settings: Optional[Mapping[str, Any]] = None,
         *,
         preset: Literal["car", "pedestrian"] = "car",
-        predictor: Optional[Literal["lds", "gru", "gp", "cv", "ct"]] = None,
+        predictor: Optional[Literal["lds", "gru", "gp", "cv", "ct", "bank"]] = None,
         confidence: Optional[float] = None,
         horizon: Optional[int] = None,
         dt: Optional[float] = None,
