@@ -12,7 +12,7 @@ PUBLIC = {
     "InvalidInputError", "LeapoError", "SolverError",
     "Obstacle", "ObstaclePredictor", "Plan", "Planner", "Prediction", "SimulationResult",
     "Navigator", "TrackedObject", "Decision",
-    "batch", "predict_eval", "scenarios", "simulate", "__version__",
+    "batch", "crowd", "predict_eval", "scenarios", "simulate", "__version__",
 }
 
 

@@ -219,7 +219,7 @@ def test_predict_eval_report():
         ({"seeds": 0}, "seeds must be >= 1"),
         ({"horizon": -1}, "horizon must be >= 1"),
         ({"propagation": "exact"}, "propagation"),
-        ({"calibration": "conformal"}, "calibration"),
+        ({"calibration": "isotonic"}, "calibration"),
         ({"confidence": 0.0}, "confidence"),
     ],
 )

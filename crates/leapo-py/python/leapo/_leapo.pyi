@@ -25,6 +25,8 @@ __all__ = [
     "scenario_dict",
     "run_outcome",
     "summarise",
+    "crowd_episode",
+    "crowd_summary",
 ]
 
 __version__: str
