@@ -43,11 +43,9 @@ pub struct RecoverySettings {
     /// (default 1: above the default planner's required margin of 0.5 m).
     pub clearance_cap: f64,
     /// Whether a plan that keeps the margin is also scored over the look-ahead, with its best
-    /// continuation after H, and replaced by a manoeuvre that beats it (default true). Measured
-    /// on 7 scenarios x 500 seeds: collision runs with the miss-ratio boxes 12 without the check
-    /// and 0 with it, with the miss-floor boxes 0 either way; with either, less tracking error
-    /// on 6 of the 7 scenarios (more on head_on) and a third of the infeasible plans, but about
-    /// 4 times the fallback plans.
+    /// continuation after H, and replaced by a manoeuvre that beats it (default true): a plan
+    /// safe for its H steps can still lead into a trap just past them; without the check the
+    /// default boxes collide in the built-in scenarios (figures in `docs/results/closed-loop.md`).
     pub check_ok_plans: bool,
 }
 
