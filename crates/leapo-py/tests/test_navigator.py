@@ -78,7 +78,9 @@ BAD = {
 
 @pytest.mark.parametrize("what", sorted(BAD))
 def test_bad_input_raises_and_changes_nothing(what):
-    clean, hit = leapo.Navigator(), leapo.Navigator()
+    # No deadline: the two must plan the same problem to the digit, whatever the load.
+    no_deadline = {"step_budget": "none", "planner": {"scp": {"time_budget_ms": 1e9}}}
+    clean, hit = leapo.Navigator(settings=no_deadline), leapo.Navigator(settings=no_deadline)
     state = [0.0, 2.0, 0.0, 6.0]
     for k in range(3):
         for nav in (clean, hit):

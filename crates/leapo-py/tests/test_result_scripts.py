@@ -3,7 +3,8 @@ smoke mode (2 seeds or episodes, reduced scenarios) against the release `leapo-s
 must print a markdown table whose header row is the one its results file shows.
 
 Left out, and why: scripts/latency-table.py builds and runs the criterion benches (minutes),
-scripts/compare-peer.py needs the CasADi peer, scripts/gamma-sweep.py a Dask cluster."""
+scripts/compare-peer.py needs the CasADi peer, scripts/gamma-sweep.py a Dask cluster, and
+scripts/planner-table.py two builds to compare (its --smoke takes BASE and NEW binaries)."""
 
 import importlib.util
 import subprocess
@@ -27,7 +28,14 @@ SCRIPTS = [
      "| scene | protocol | predictor | ADE / FDE [m] |"),
     ("peer-table.py", "peer.md",
      "| scenario | who | runs with a collision / "),
+    ("prediction-bank-table.py", "prediction.md",
+     "| predictor | RMSE [m] | coverage | step-8 half-width [m] |"),
+    ("crowds-table.py", "crowds.md",
+     "| planner | success | collision | time to goal [s] |"),
 ]
+
+# Scripts that read the ETH/UCY scenes of ../shared.
+NEEDS_ETHUCY = {"tracks-table.py", "crowds-table.py"}
 
 
 def sim_binary():
@@ -65,8 +73,8 @@ def smoke_output():
 
 @pytest.mark.parametrize("script, results, header", SCRIPTS, ids=[s[1] for s in SCRIPTS])
 def test_script_prints_the_table_of_its_results_file(smoke_output, script, results, header):
-    if script == "tracks-table.py" and not ETHUCY.is_dir():
-        pytest.skip(f"{ETHUCY} is absent: tracks-table.py needs the ETH/UCY data")
+    if script in NEEDS_ETHUCY and not ETHUCY.is_dir():
+        pytest.skip(f"{ETHUCY} is absent: {script} needs the ETH/UCY data")
     printed = [h for h in header_rows(smoke_output(script)) if h.startswith(header)]
     assert printed, f"{script} --smoke printed no table starting {header!r}"
     documented = [h for h in header_rows((ROOT / "docs" / "results" / results).read_text())

@@ -46,8 +46,10 @@ pub struct NavigatorSettings {
     /// Wall-time budget of one [`step`](super::Navigator::step), as a share of the period τ
     /// (default 0.5: half the period). No planner subproblem begins after it, and the recovery
     /// search is skipped once it is spent ([`Decision::deadline_hit`](super::Decision::deadline_hit)).
-    /// `None` turns it off: a simulation that must not depend on the machine's load sets it off
-    /// (and lifts [`time_budget_ms`](crate::planner::ScpSettings::time_budget_ms) too).
+    /// `None` (`step_budget = "none"` in a settings file) turns it off: a simulation that must
+    /// not depend on the machine's load sets it off (and lifts
+    /// [`time_budget_ms`](crate::planner::ScpSettings::time_budget_ms) too).
+    #[serde(with = "crate::explicit_none")]
     pub step_budget: Option<f64>,
     /// For a track whose model failed: the speed \[m/s\] it may have beyond its constant-velocity
     /// estimate, so its box half width grows by this much per second ahead (default 3, three

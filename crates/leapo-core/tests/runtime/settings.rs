@@ -52,3 +52,19 @@ fn an_invalid_predictor_or_planner_setting_is_named_by_its_full_path() {
     s.planner.scp.trust_min = -1.0;
     assert_eq!(rejected(s), "planner.scp.trust_min");
 }
+
+#[test]
+fn a_step_budget_turned_off_survives_a_settings_file() {
+    let off = NavigatorSettings {
+        step_budget: None,
+        ..NavigatorSettings::default()
+    };
+    let text = toml::to_string(&off).unwrap();
+    assert!(text.contains("step_budget = \"none\""), "{text}");
+    assert_eq!(toml::from_str::<NavigatorSettings>(&text).unwrap(), off);
+    let on: NavigatorSettings = toml::from_str("step_budget = 0.25").unwrap();
+    assert_eq!(on.step_budget, Some(0.25));
+    let whole: NavigatorSettings = toml::from_str("step_budget = 1").unwrap();
+    assert_eq!(whole.step_budget, Some(1.0));
+    assert!(toml::from_str::<NavigatorSettings>("step_budget = \"off\"").is_err());
+}
