@@ -77,7 +77,7 @@ def main():
         print(f"skipped the scenes: {ETHUCY} is absent", file=sys.stderr)
     print("# Crowd benchmarks: CrowdNav's circle crossing and ETH/UCY with reacting people\n")
     flags = " ".join(sys.argv[1:])
-    print("Regenerate with `cargo build --release -p leapo-sim && python3 scripts/crowds-table.py "
+    print("**Regenerate:** `cargo build --release -p leapo-sim && python3 scripts/crowds-table.py "
           f"{flags} > docs/results/crowds.md` (seed 0, H = 8, 2 threads, predictors "
           f"`{PREDICTORS}`, the default settings).\n".replace("  ", " "))
     print("Ours is a kinematic car-like (non-holonomic) robot: a 0.3 m disc planned as its "
