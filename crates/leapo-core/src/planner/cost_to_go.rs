@@ -15,12 +15,24 @@
 //! rest. A robot already moving at the reference's speed has its heading priced by the tracking
 //! cost within H (its heading moves its positions), so the price is scaled by how much slower
 //! than the reference it starts, max(0, 1 − |v_0| / v_r). The cost-to-go is then
-//! w q̄ v_r τ Σ_i i² max(0, 1 − |v_0| / v_r) e(s_H), with w the configured weight.
+//! w q̄ v_r τ Σ_i i² max(0, 1 − |v_0| / v_r) e(s_H), with w the configured weight, v_r the
+//! speed of the reference's last step.
+//!
+//! When the reference ends at the look-ahead point (a goal within H), its last steps stand
+//! still, and v_r is the speed of its fastest step instead. The distance d from s_H to the
+//! point is then priced too, as its pseudo-Huber length √(d² + ε²) − ε, ε = [`SETTLE`]. The
+//! tracking cost alone is quadratic in the distance, so its pull fades near the goal: a robot
+//! at rest beside it would stay there, since a turn costs more in inputs than a few tenths of a
+//! metre of tracking error, and personal space keeps it off a goal where people stand.
 
-use nalgebra::{Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 use super::PlannerConfig;
 use crate::robot::RobotState;
+
+/// Below this distance \[m\] the pull towards a goal that ends the reference fades
+/// quadratically, so that the robot settles on it.
+pub(crate) const SETTLE: f64 = 0.1;
 
 /// The cost-to-go of one planning call.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,6 +45,8 @@ pub(crate) struct CostToGo {
     turn_radius: f64,
     /// Whether the robot may reverse.
     reverses: bool,
+    /// Whether the reference ends at the point: the remaining distance is priced too.
+    ends_at_point: bool,
 }
 
 /// A local model of the cost-to-go in (x, y, θ) of s_H: value, gradient, and a positive
@@ -67,12 +81,19 @@ impl CostToGo {
         if weight == 0.0 || h == 0 || !point.iter().all(|v| v.is_finite()) {
             return None;
         }
-        let before = if h >= 2 {
-            reference[h - 2]
+        let ends_at_point = (reference[h - 1] - point).norm() <= 1e-9 * (1.0 + point.norm());
+        let steps = std::iter::once(state0.position())
+            .chain(reference.iter().copied())
+            .zip(reference)
+            .map(|(a, b)| (b - a).norm());
+        // A reference that ends at the point has stopped there: its speed is that of its
+        // fastest step (the one from the robot, unless the goal is within a step).
+        let step = if ends_at_point {
+            steps.fold(0.0, f64::max)
         } else {
-            state0.position()
+            steps.last().unwrap_or(0.0)
         };
-        let speed = (reference[h - 1] - before).norm() / cfg.dt;
+        let speed = step / cfg.dt;
         let tracking = 0.5 * (cfg.tracking_weight[0] + cfg.tracking_weight[1]);
         let squares: f64 = (1..=h).map(|i| (i * i) as f64).sum();
         let slowness = if speed > 0.0 {
@@ -88,6 +109,7 @@ impl CostToGo {
             price,
             turn_radius,
             reverses: m.v_min < 0.0,
+            ends_at_point,
         })
     }
 
@@ -142,10 +164,25 @@ impl CostToGo {
         // ∂Δ/∂(x, y, θ): the bearing turns by 1/d per metre across the line of sight.
         let grad_delta = Vector3::new(to_point.y / (d * d), -to_point.x / (d * d), -1.0);
         let scale = self.price * length;
-        LocalModel {
+        let mut local = LocalModel {
             value: scale * f,
             gradient: grad_delta * (scale * df),
             curvature: grad_delta * grad_delta.transpose() * (scale * ddf),
+        };
+        if self.ends_at_point {
+            // price (√(d² + ε²) − ε): gradient −price u d / √(d² + ε²) along the position, u
+            // the unit vector to the point; Hessian price (I − u uᵀ d²/(d² + ε²)) / √(d² + ε²).
+            let root = d.hypot(SETTLE);
+            let u = to_point / d;
+            local.value += self.price * (root - SETTLE);
+            let pull = u * (-self.price * d / root);
+            local.gradient[0] += pull.x;
+            local.gradient[1] += pull.y;
+            let outer = u * u.transpose() * (d * d / (root * root));
+            let hessian = (Matrix2::identity() - outer) * (self.price / root);
+            let mut block = local.curvature.fixed_view_mut::<2, 2>(0, 0);
+            block += hessian;
         }
+        local
     }
 }

@@ -66,3 +66,52 @@ fn a_path_is_followed_through_its_way_points_to_the_goal() {
     assert!(closest_to_corner < 0.5, "{closest_to_corner}");
     assert!((state.position() - goal.position).norm() < 0.3, "{state:?}");
 }
+
+/// The pedestrian robot at rest beside its goal, or just past it: the tracking cost's pull
+/// fades near the goal, so without the cost-to-go's pull it stays where it stopped.
+#[test]
+fn a_robot_at_rest_beside_its_goal_reaches_it() {
+    let planner = PlannerConfig::pedestrian();
+    let settings = NavigatorSettings {
+        planner,
+        ..NavigatorSettings::default()
+    };
+    let goal = Goal::new(Vector2::new(0.0, 4.0), 1.0);
+    // (x, y, heading): beside the goal, just past it and just short of it, as a robot that gave way
+    // to people near its goal stops.
+    let starts = [
+        (0.32, 4.05, std::f64::consts::FRAC_PI_2),
+        (-0.45, 4.0, std::f64::consts::FRAC_PI_2),
+        (0.4, 3.9, 1.7),
+        (-0.3, 3.7, std::f64::consts::FRAC_PI_2),
+    ];
+    for (reanchored, (x, y, heading)) in [false, true]
+        .into_iter()
+        .flat_map(|r| starts.map(|s| (r, s)))
+    {
+        let mut nav = Navigator::new(settings.clone()).unwrap();
+        let dt = nav.dt();
+        let h = nav.settings().planner.horizon;
+        let mut state = RobotState::new(x, y, heading, 0.0);
+        let mut closest = f64::INFINITY;
+        for k in 0..100 {
+            let t = k as f64 * dt;
+            let d = if reanchored {
+                let to_goal = goal.position - state.position();
+                let (length, dir) = (to_goal.norm(), to_goal.normalize());
+                let reference: Vec<_> = (1..=h)
+                    .map(|i| state.position() + dir * (goal.speed * dt * i as f64).min(length))
+                    .collect();
+                nav.step(t, &state, &reference, &[]).unwrap()
+            } else {
+                nav.step_to_goal(t, &state, &goal, &[]).unwrap()
+            };
+            state = planner.model.step_euler(&state, &d.input, dt);
+            closest = closest.min((state.position() - goal.position).norm());
+        }
+        assert!(
+            closest < 0.15,
+            "from ({x}, {y}, {heading}), reference form {reanchored}: {closest}"
+        );
+    }
+}
