@@ -4,7 +4,7 @@
 //! that catches `ValueError` for bad arguments keeps working.
 
 use leapo_core::{gp::GpError, predictor::PredictorError};
-use leapo_sim::SimError;
+use leapo_sim::{closed_loop::RunError, predict_eval::PredictEvalError};
 use pyo3::{
     create_exception,
     exceptions::{PyException, PyValueError},
@@ -81,11 +81,19 @@ pub fn predictor_error(py: Python<'_>, e: PredictorError) -> PyErr {
     }
 }
 
-/// A simulator error as the right exception class: the predictor's own classes, otherwise
-/// `InvalidInputError` (the scenario, a setting or the start state is bad).
-pub fn sim_error(py: Python<'_>, e: SimError) -> PyErr {
+/// A closed-loop run's error as the right exception class: the predictor's own classes,
+/// otherwise `InvalidInputError` (the scenario, a setting or the start state is bad).
+pub fn run_error(py: Python<'_>, e: RunError) -> PyErr {
     match e {
-        SimError::Predictor(p) => predictor_error(py, p),
+        RunError::Predictor(p) => predictor_error(py, p),
+        other => invalid_input(py, other.to_string()),
+    }
+}
+
+/// A prediction evaluation's error as the right exception class, as [`run_error`].
+pub fn predict_eval_error(py: Python<'_>, e: PredictEvalError) -> PyErr {
+    match e {
+        PredictEvalError::Predictor(p) => predictor_error(py, p),
         other => invalid_input(py, other.to_string()),
     }
 }

@@ -19,7 +19,7 @@ use pyo3::{
 
 use crate::{
     convert::{by_name, to_json, to_python, type_name},
-    errors::{LeapoError, SolverError, invalid_input, sim_error},
+    errors::{LeapoError, SolverError, invalid_input, predict_eval_error, run_error},
     planner_py::PlanPy,
     predictor_py::PredictionPy,
 };
@@ -28,14 +28,17 @@ use crate::{
 /// `os.PathLike`) or a mapping with the TOML file's fields.
 pub(crate) fn scenario_from(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Scenario> {
     if let Ok(name) = scenario.cast::<PyString>() {
-        return Scenario::load(&name.extract::<String>()?).map_err(|e| sim_error(py, e.into()));
+        return Scenario::load(&name.extract::<String>()?)
+            .map_err(|e| invalid_input(py, e.to_string()));
     }
     if let Ok(mapping) = scenario.cast::<PyMapping>() {
         let value = to_json(mapping.as_any(), "scenario")?;
         let parsed: Scenario = serde_json::from_value(value).map_err(|e| {
             invalid_input(py, format!("scenario dict is not a valid scenario: {e}"))
         })?;
-        parsed.validate().map_err(|e| sim_error(py, e.into()))?;
+        parsed
+            .validate()
+            .map_err(|e| invalid_input(py, e.to_string()))?;
         return Ok(parsed);
     }
     let os = py.import("os")?;
@@ -43,7 +46,7 @@ pub(crate) fn scenario_from(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyRe
         let path: String = os.call_method1("fspath", (scenario,))?.extract()?;
         let text = std::fs::read_to_string(&path)
             .map_err(|e| invalid_input(py, format!("cannot read scenario file {path}: {e}")))?;
-        return Scenario::from_toml(&text, &path).map_err(|e| sim_error(py, e.into()));
+        return Scenario::from_toml(&text, &path).map_err(|e| invalid_input(py, e.to_string()));
     }
     Err(PyTypeError::new_err(format!(
         "scenario must be a built-in name, a path to a TOML file or a dict, got {}",
@@ -180,7 +183,7 @@ pub fn simulate(
             let record = run_closed_loop(&scenario, &config);
             record.map(|r| (r, (start, monotonic_seconds())))
         })
-        .map_err(|e| sim_error(py, e))?;
+        .map_err(|e| run_error(py, e))?;
     if let Some(path) = mcap {
         let shape = config.settings.planner.shape;
         py.detach(|| leapo_sim::mcap_log::write_run_file(&path, &record, &shape))
@@ -216,7 +219,7 @@ pub fn predict_eval<'py>(
     };
     let report = py
         .detach(|| rust_predict_eval(&scenario, &config, seeds))
-        .map_err(|e| sim_error(py, e))?;
+        .map_err(|e| predict_eval_error(py, e))?;
     to_python(py, &report)
 }
 

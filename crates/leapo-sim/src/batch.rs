@@ -11,8 +11,8 @@ use std::{
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Percentiles, SimError,
-    closed_loop::{LoopConfig, RunRecord, run_closed_loop},
+    Percentiles,
+    closed_loop::{LoopConfig, RunError, RunRecord, run_closed_loop},
     scenario::Scenario,
 };
 
@@ -124,7 +124,7 @@ fn run_one(
     config: &LoopConfig,
     seed: u64,
     on_record: &(dyn Fn(&RunRecord) + Sync),
-) -> Result<RunOutcome, SimError> {
+) -> Result<RunOutcome, RunError> {
     let record = run_closed_loop(scenario, &config.with_seed(seed))?;
     on_record(&record);
     Ok(RunOutcome::of(&record))
@@ -177,14 +177,14 @@ impl ScenarioSummary {
 /// the timings, and, should a plan hit the planner's wall-time budget, its status.
 ///
 /// # Errors
-/// [`SimError::InvalidOption`] for zero seeds or threads; otherwise the first run's error.
+/// [`RunError::InvalidOption`] for zero seeds or threads; otherwise the first run's error.
 pub fn run_batch(
     scenarios: &[Scenario],
     config: &LoopConfig,
     seeds: u64,
     threads: usize,
     on_run_done: &(dyn Fn() + Sync),
-) -> Result<BatchReport, SimError> {
+) -> Result<BatchReport, RunError> {
     run_batch_observed(scenarios, config, seeds, threads, on_run_done, &|_| {})
 }
 
@@ -200,15 +200,15 @@ pub fn run_batch_observed(
     threads: usize,
     on_run_done: &(dyn Fn() + Sync),
     on_record: &(dyn Fn(&RunRecord) + Sync),
-) -> Result<BatchReport, SimError> {
+) -> Result<BatchReport, RunError> {
     if seeds == 0 {
-        return Err(SimError::InvalidOption {
+        return Err(RunError::InvalidOption {
             option: "--seeds",
             reason: "must be at least 1".into(),
         });
     }
     if threads == 0 {
-        return Err(SimError::InvalidOption {
+        return Err(RunError::InvalidOption {
             option: "--threads",
             reason: "must be at least 1".into(),
         });
@@ -220,7 +220,7 @@ pub fn run_batch_observed(
         .flat_map(|i| (0..seeds).map(move |seed| (i, seed)))
         .collect();
     let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<RunOutcome, SimError>>>> =
+    let results: Mutex<Vec<Option<Result<RunOutcome, RunError>>>> =
         Mutex::new((0..jobs.len()).map(|_| None).collect());
     std::thread::scope(|scope| {
         for _ in 0..threads.min(jobs.len()) {

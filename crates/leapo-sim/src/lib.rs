@@ -8,7 +8,6 @@ pub mod closed_loop;
 pub mod collision;
 pub mod crowd;
 pub mod detection;
-mod error;
 pub mod mcap_log;
 mod oracle;
 mod percentiles;
@@ -20,7 +19,6 @@ pub mod settings_loader;
 mod sim_predictor_choice;
 pub mod tracks;
 
-pub use error::SimError;
 pub use oracle::OraclePredictor;
 pub use percentiles::Percentiles;
 pub use predictor_kind::{PredictorConfig, PredictorKind};

@@ -1,7 +1,7 @@
 use leapo_core::{planner::ScpStatus, predictor::Calibration, runtime::RuntimeError};
 use leapo_sim::{
-    PredictorKind, SimError,
-    closed_loop::{LoopConfig, PlannerPreset, RunMetrics, RunRecord, run_closed_loop},
+    PredictorKind,
+    closed_loop::{LoopConfig, PlannerPreset, RunError, RunMetrics, RunRecord, run_closed_loop},
     scenario::Scenario,
 };
 
@@ -123,7 +123,7 @@ fn an_obstacle_overlapping_the_start_is_a_typed_error() {
     scenario.obstacles[0].start = [1.0, 2.5];
     let err = run_closed_loop(&scenario, &LoopConfig::default()).unwrap_err();
     assert!(
-        matches!(err, SimError::StartsInCollision { obstacle: 0, clearance } if clearance < 0.0),
+        matches!(err, RunError::StartsInCollision { obstacle: 0, clearance } if clearance < 0.0),
         "{err}"
     );
     assert!(err.to_string().contains("obstacle 0"), "{err}");
@@ -136,14 +136,14 @@ fn bad_loop_settings_are_typed_errors() {
     config.settings.planner.horizon = 0;
     assert!(matches!(
         run_closed_loop(&scenario, &config),
-        Err(SimError::InvalidOption { .. })
+        Err(RunError::InvalidOption { .. })
     ));
     let mut config = LoopConfig::default();
     config.settings.planner.tracking_weight = [f64::NAN, 1.0];
     // The loop's navigator names the field from its settings' root.
     let err = run_closed_loop(&scenario, &config).unwrap_err();
     assert!(
-        matches!(&err, SimError::Core(leapo_core::Error::Runtime(RuntimeError::InvalidSetting(s)))
+        matches!(&err, RunError::Core(leapo_core::Error::Runtime(RuntimeError::InvalidSetting(s)))
             if s.field == "planner.tracking_weight"),
         "{err}"
     );

@@ -1,7 +1,7 @@
 use leapo_core::{chance::ConfidenceSchedule, predictor::Propagation};
 use leapo_sim::{
-    PredictorConfig, PredictorKind, SimError,
-    predict_eval::{OBSERVATION_BAND, TABLE_STEPS, predict_eval},
+    PredictorConfig, PredictorKind,
+    predict_eval::{OBSERVATION_BAND, PredictEvalError, TABLE_STEPS, predict_eval},
     scenario::Scenario,
 };
 
@@ -77,7 +77,7 @@ fn invalid_confidence_is_a_typed_error() {
     let mut c = config(PredictorKind::Cv);
     c.confidence = ConfidenceSchedule::Constant(1.0);
     let err = predict_eval(&scenario, &c, 1).unwrap_err();
-    assert!(matches!(err, SimError::Predictor(_)), "{err}");
+    assert!(matches!(err, PredictEvalError::Predictor(_)), "{err}");
 }
 
 /// Every predictor's boxes over a few generated manoeuvring scenarios, with the default

@@ -8,10 +8,12 @@ use clap::{
 };
 use leapo_core::predictor::Calibration;
 use leapo_sim::{
-    PredictorKind, SimError,
+    PredictorKind,
     closed_loop::{LoopConfig, LoopOptions, PlannerPreset, PlannerSource, SettingsSource},
     settings_loader::{enum_from_name, variant_names},
 };
+
+use super::CliError;
 use serde::de::DeserializeOwned;
 
 /// Options shared by `run` and `batch`: each one given overrides `--settings`, which overrides
@@ -73,7 +75,7 @@ impl LoopArgs {
     }
 
     /// The loop's configuration for `seed`.
-    pub fn config(&self, seed: u64) -> Result<LoopConfig, SimError> {
+    pub fn config(&self, seed: u64) -> Result<LoopConfig, CliError> {
         Ok(self.options().config(seed)?)
     }
 }

@@ -4,10 +4,11 @@
 
 mod args;
 mod commands;
+mod error;
 mod printing;
 
 use clap::{Parser, Subcommand};
-use leapo_sim::SimError;
+pub use error::CliError;
 
 use commands::{
     batch::BatchArgs, crowd::CrowdArgs, eval_tracks::EvalTracksArgs, predict_eval::PredictEvalArgs,
@@ -54,8 +55,8 @@ enum Command {
 /// Runs the parsed command.
 ///
 /// # Errors
-/// The command's [`SimError`], printed by `main`.
-pub fn execute(cli: Cli) -> Result<(), SimError> {
+/// The command's [`CliError`], printed by `main`.
+pub fn execute(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Run(args) => commands::run::execute(args),
         Command::Batch(args) => commands::batch::execute(args),

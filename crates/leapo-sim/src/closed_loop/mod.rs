@@ -11,6 +11,7 @@
 mod loop_options;
 mod metrics;
 mod record;
+mod run_error;
 
 use leapo_core::{
     InvalidSetting,
@@ -25,9 +26,10 @@ use serde::{Deserialize, Serialize};
 pub use loop_options::{LoopOptions, PlannerSource, SettingsSource};
 pub use metrics::RunMetrics;
 pub use record::{ObstacleStep, RunRecord, StepRecord};
+pub use run_error::RunError;
 
 use crate::{
-    PredictorKind, SimError, SimPredictorChoice,
+    PredictorKind, SimPredictorChoice,
     collision::robot_disc_clearance,
     detection::detect,
     scenario::{Scenario, obstacle_trajectories},
@@ -176,7 +178,7 @@ impl LoopConfig {
 ///
 /// # Errors
 /// As [`run_closed_loop_observed`].
-pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRecord, SimError> {
+pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRecord, RunError> {
     run_closed_loop_observed(scenario, config, &mut |_| {})
 }
 
@@ -185,18 +187,18 @@ pub fn run_closed_loop(scenario: &Scenario, config: &LoopConfig) -> Result<RunRe
 /// runs.
 ///
 /// # Errors
-/// [`SimError`] for an invalid scenario or setting ([`SimError::InvalidOption`] for a zero
+/// [`RunError`] for an invalid scenario or setting ([`RunError::InvalidOption`] for a zero
 /// horizon or sub-step count), a predictor or planner rejecting its input (a non-finite state,
-/// say), or [`SimError::StartsInCollision`] when an obstacle overlaps the robot at t = 0.
+/// say), or [`RunError::StartsInCollision`] when an obstacle overlaps the robot at t = 0.
 /// Solver trouble is never an error: it is the plan's status, and the run goes on.
 pub fn run_closed_loop_observed(
     scenario: &Scenario,
     config: &LoopConfig,
     on_step: &mut dyn FnMut(&StepRecord),
-) -> Result<RunRecord, SimError> {
+) -> Result<RunRecord, RunError> {
     scenario.validate()?;
     if config.horizon() == 0 {
-        return Err(SimError::InvalidOption {
+        return Err(RunError::InvalidOption {
             option: "horizon",
             reason: "must be at least 1".into(),
         });
@@ -231,7 +233,7 @@ pub fn run_closed_loop_observed(
     for (j, o) in scenario.obstacles.iter().enumerate() {
         let clearance = robot_disc_clearance(&shape, &state, &truth[j][0], o.radius);
         if clearance.is_nan() || clearance < 0.0 {
-            return Err(SimError::StartsInCollision {
+            return Err(RunError::StartsInCollision {
                 obstacle: j,
                 clearance,
             });

@@ -29,7 +29,10 @@ use super::{
     CollisionKind, CrowdOracle, CrowdScenario, EpisodeSetup, People, Person, RobotDisc,
     SharedFutures, Task,
 };
-use crate::{Percentiles, SimError, SimPredictorChoice, closed_loop::LoopConfig};
+use crate::{
+    Percentiles, SimPredictorChoice,
+    closed_loop::{LoopConfig, RunError},
+};
 
 /// The recovery mode's look-ahead \[s\]: the navigator's default (20 steps of 0.1 s), kept in
 /// seconds whatever the plan's step.
@@ -234,14 +237,14 @@ pub struct EpisodeRecord {
 /// period with the robot at its present velocity: exact for an invisible robot).
 ///
 /// # Errors
-/// [`SimError`] for invalid settings, or a navigator rejecting its input.
+/// [`RunError`] for invalid settings, or a navigator rejecting its input.
 pub fn run_episode(
     scenario: &CrowdScenario,
     setup: &EpisodeSetup<'_>,
     config: &LoopConfig,
-) -> Result<EpisodeRecord, SimError> {
+) -> Result<EpisodeRecord, RunError> {
     let task: &Task = &setup.task;
-    scenario.validate().map_err(|e| SimError::InvalidOption {
+    scenario.validate().map_err(|e| RunError::InvalidOption {
         option: "scenario",
         reason: e.to_string(),
     })?;

@@ -1,7 +1,10 @@
 //! Many episodes of one scenario in parallel.
 
 use super::{CrowdScenario, EpisodeMetrics, EpisodeSetup, run_episode};
-use crate::{SimError, closed_loop::LoopConfig, tracks::parallel_map};
+use crate::{
+    closed_loop::{LoopConfig, RunError},
+    tracks::parallel_map,
+};
 
 /// Runs every episode on `threads` workers, episode e with `config`'s seed + e; `on_done` is
 /// called after each. The result is in episode order and does not depend on `threads`.
@@ -14,7 +17,7 @@ pub fn run_episodes(
     config: &LoopConfig,
     threads: usize,
     on_done: &(dyn Fn() + Sync),
-) -> Result<Vec<EpisodeMetrics>, SimError> {
+) -> Result<Vec<EpisodeMetrics>, RunError> {
     // Longest time limits first, for balance.
     let mut order: Vec<usize> = (0..setups.len()).collect();
     order.sort_by(|&a, &b| {

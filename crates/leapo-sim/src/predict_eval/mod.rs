@@ -1,6 +1,7 @@
 //! Prediction evaluation: the robot follows its reference exactly (no planner), every obstacle is
 //! observed from its detection on, and at every step each predictor predicts H steps ahead.
 
+mod error;
 mod report;
 
 use std::time::Instant;
@@ -8,10 +9,11 @@ use std::time::Instant;
 use leapo_core::predictor::Predictor;
 use nalgebra::Vector2;
 
+pub use error::PredictEvalError;
 pub use report::{OBSERVATION_BAND, PredictEvalReport, UpdateBand};
 
 use crate::{
-    PredictorConfig, SimError,
+    PredictorConfig,
     detection::in_range,
     scenario::{Scenario, obstacle_trajectories},
 };
@@ -36,12 +38,12 @@ struct Scores {
 /// Runs `seeds` seeds (0..seeds) of `scenario` with predictors built from `config`.
 ///
 /// # Errors
-/// [`SimError`] from an invalid scenario or predictor setting, or a predictor failure.
+/// [`PredictEvalError`] from an invalid scenario or predictor setting, or a predictor failure.
 pub fn predict_eval(
     scenario: &Scenario,
     config: &PredictorConfig,
     seeds: u64,
-) -> Result<PredictEvalReport, SimError> {
+) -> Result<PredictEvalReport, PredictEvalError> {
     predict_eval_pooled(
         std::slice::from_ref(scenario),
         &scenario.name,
@@ -55,15 +57,15 @@ pub fn predict_eval(
 /// predictions made at step k).
 ///
 /// # Errors
-/// As [`predict_eval`]; [`SimError::InvalidOption`] for no scenarios.
+/// As [`predict_eval`]; [`PredictEvalError::InvalidOption`] for no scenarios.
 pub fn predict_eval_pooled(
     scenarios: &[Scenario],
     name: &str,
     config: &PredictorConfig,
     seeds: u64,
-) -> Result<PredictEvalReport, SimError> {
+) -> Result<PredictEvalReport, PredictEvalError> {
     if scenarios.is_empty() {
-        return Err(SimError::InvalidOption {
+        return Err(PredictEvalError::InvalidOption {
             option: "--scenario",
             reason: "no scenarios to evaluate".into(),
         });
@@ -102,7 +104,7 @@ fn evaluate_seed(
     config: &PredictorConfig,
     seed: u64,
     scores: &mut Scores,
-) -> Result<(), SimError> {
+) -> Result<(), PredictEvalError> {
     let h = config.horizon;
     let truth = obstacle_trajectories(scenario, seed, scenario.steps + h);
     let config = PredictorConfig {

@@ -3,12 +3,13 @@
 use std::{path::PathBuf, sync::Mutex};
 
 use leapo_sim::{
-    SimError,
     batch::run_batch_observed,
     closed_loop::RunRecord,
     plot::{BatchPlotData, write_batch_plots},
     scenario::Scenario,
 };
+
+use crate::cli::CliError;
 
 use crate::cli::{
     args::LoopArgs,
@@ -41,7 +42,7 @@ pub struct BatchArgs {
     plots: Option<PathBuf>,
 }
 
-pub fn execute(args: BatchArgs) -> Result<(), SimError> {
+pub fn execute(args: BatchArgs) -> Result<(), CliError> {
     let mut scenarios = args.family.scenarios()?;
     if scenarios.is_empty() {
         for s in &args.scenario {

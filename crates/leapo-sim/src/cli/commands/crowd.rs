@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use leapo_sim::{
-    PredictorKind, SimError,
+    PredictorKind,
     closed_loop::LoopOptions,
     crowd::{
         CrowdError, CrowdReport, CrowdScenario, PeopleMotion, Recording, run_episode, run_episodes,
@@ -12,6 +12,8 @@ use leapo_sim::{
     mcap_log::write_episode_file,
     plot::write_crowd_svg,
 };
+
+use crate::cli::CliError;
 
 use crate::cli::{args::ByName, printing::print_json};
 
@@ -71,15 +73,15 @@ pub struct CrowdArgs {
 /// and prints the table or the JSON.
 ///
 /// # Errors
-/// [`SimError`] for a bad scenario or recording (naming file and line), or a bad option.
-pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
+/// [`CliError`] for a bad scenario or recording (naming file and line), or a bad option.
+pub fn execute(args: CrowdArgs) -> Result<(), CliError> {
     if args.horizon == 0 {
-        return Err(SimError::InvalidOption {
+        return Err(CliError::InvalidOption {
             option: "--horizon",
             reason: "must be at least 1".into(),
         });
     }
-    let invalid = |e: CrowdError| SimError::InvalidOption {
+    let invalid = |e: CrowdError| CliError::InvalidOption {
         option: "--input",
         reason: e.to_string(),
     };
@@ -124,7 +126,7 @@ pub fn execute(args: CrowdArgs) -> Result<(), SimError> {
             Ok(e) => e,
             Err(e) => {
                 bar.finish_and_clear();
-                return Err(e);
+                return Err(e.into());
             }
         };
         let report = CrowdReport::of(&scenario.name, kind.name(), &episodes);

@@ -4,12 +4,14 @@ use std::path::PathBuf;
 
 use leapo_core::predictor::{Calibration, PredictorPreset, Propagation};
 use leapo_sim::{
-    PredictorKind, SimError,
+    PredictorKind,
     tracks::{
         Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
         TracksConfig, TracksError, eval_tracks,
     },
 };
+
+use crate::cli::CliError;
 
 use crate::cli::{args::ByName, printing::print_json};
 
@@ -88,7 +90,7 @@ pub struct EvalTracksArgs {
     json: bool,
 }
 
-pub fn execute(args: EvalTracksArgs) -> Result<(), SimError> {
+pub fn execute(args: EvalTracksArgs) -> Result<(), CliError> {
     let overrides = match &args.settings {
         None => SettingsOverrides::default(),
         Some(path) => {

@@ -6,8 +6,10 @@ use leapo_core::{
     predictor::{Calibration, Propagation},
 };
 use leapo_sim::{
-    PredictorConfig, PredictorKind, SimError, predict_eval::predict_eval_pooled, scenario::Scenario,
+    PredictorConfig, PredictorKind, predict_eval::predict_eval_pooled, scenario::Scenario,
 };
+
+use crate::cli::CliError;
 
 use crate::cli::{
     args::ByName,
@@ -48,9 +50,9 @@ pub struct PredictEvalArgs {
     json: bool,
 }
 
-pub fn execute(args: PredictEvalArgs) -> Result<(), SimError> {
+pub fn execute(args: PredictEvalArgs) -> Result<(), CliError> {
     if args.seeds == 0 {
-        return Err(SimError::InvalidOption {
+        return Err(CliError::InvalidOption {
             option: "--seeds",
             reason: "must be at least 1".into(),
         });
@@ -73,7 +75,7 @@ pub fn execute(args: PredictEvalArgs) -> Result<(), SimError> {
     };
     let dt = scenarios[0].dt;
     if let Some(other) = scenarios.iter().find(|s| s.dt != dt) {
-        return Err(SimError::InvalidOption {
+        return Err(CliError::InvalidOption {
             option: "--scenario",
             reason: format!(
                 "scenarios of one evaluation share dt: {} has {}, not {dt}",

@@ -8,12 +8,13 @@ use std::{
 #[cfg(feature = "live")]
 use leapo_sim::mcap_log::{LiveSettings, LiveView};
 use leapo_sim::{
-    SimError,
     closed_loop::{StepRecord, run_closed_loop_observed},
     mcap_log::{LogError, LogMessage, step_messages, write_run_file},
     plot::{ScenarioPlotOptions, write_scenario_svg},
     scenario::Scenario,
 };
+
+use crate::cli::CliError;
 
 use crate::cli::{
     args::LoopArgs,
@@ -64,7 +65,7 @@ pub struct RunArgs {
     speed: f64,
 }
 
-pub fn execute(args: RunArgs) -> Result<(), SimError> {
+pub fn execute(args: RunArgs) -> Result<(), CliError> {
     let scenario = Scenario::load(args.config.as_deref().unwrap_or(&args.scenario))?;
     let loop_config = args.options.config(args.seed)?;
     let shape = loop_config.settings.planner.shape;
@@ -131,7 +132,7 @@ pub fn execute(args: RunArgs) -> Result<(), SimError> {
     };
     if let Some(path) = args.record {
         let text = serde_json::to_string(&run).expect("run record serialises");
-        std::fs::write(&path, text).map_err(|e| SimError::InvalidOption {
+        std::fs::write(&path, text).map_err(|e| CliError::InvalidOption {
             option: "--record",
             reason: format!("cannot write {path}: {e}"),
         })?;
@@ -161,7 +162,7 @@ type Live = LiveView;
 enum Live {}
 
 #[cfg(feature = "live")]
-fn start_live(port: u16, speed: f64, say: &dyn Fn(String)) -> Result<Live, SimError> {
+fn start_live(port: u16, speed: f64, say: &dyn Fn(String)) -> Result<Live, CliError> {
     Ok(LiveView::start(&LiveSettings { port, speed }, |port| {
         say(format!(
             "  live: ws://127.0.0.1:{port} (Foxglove: Open connection, Foxglove WebSocket); \
@@ -186,8 +187,8 @@ fn finish_live(view: Live, speed: f64, say: &dyn Fn(String)) {
 }
 
 #[cfg(not(feature = "live"))]
-fn start_live(_: u16, _: f64, _: &dyn Fn(String)) -> Result<Live, SimError> {
-    Err(SimError::InvalidOption {
+fn start_live(_: u16, _: f64, _: &dyn Fn(String)) -> Result<Live, CliError> {
+    Err(CliError::InvalidOption {
         option: "--live",
         reason: "this leapo-sim was built without the `live` feature".into(),
     })

@@ -3,10 +3,9 @@
 use std::path::PathBuf;
 
 use clap::Subcommand;
-use leapo_sim::{
-    SimError,
-    scenario::{Scenario, ScenarioFamily, builtin_names, builtin_toml},
-};
+use leapo_sim::scenario::{Scenario, ScenarioFamily, builtin_names, builtin_toml};
+
+use crate::cli::CliError;
 
 use crate::cli::args::ByName;
 
@@ -49,13 +48,13 @@ impl FamilyArgs {
     /// The family's scenarios, or none when no family is asked for.
     ///
     /// # Errors
-    /// [`SimError::InvalidOption`] for a count of zero.
-    pub fn scenarios(&self) -> Result<Vec<Scenario>, SimError> {
+    /// [`CliError::InvalidOption`] for a count of zero.
+    pub fn scenarios(&self) -> Result<Vec<Scenario>, CliError> {
         let Some(family) = self.family else {
             return Ok(Vec::new());
         };
         if self.count == 0 {
-            return Err(SimError::InvalidOption {
+            return Err(CliError::InvalidOption {
                 option: "--count",
                 reason: "must be at least 1".into(),
             });
@@ -64,7 +63,7 @@ impl FamilyArgs {
     }
 }
 
-pub fn execute(command: ScenarioCommand) -> Result<(), SimError> {
+pub fn execute(command: ScenarioCommand) -> Result<(), CliError> {
     match command {
         ScenarioCommand::List => {
             for name in builtin_names() {
@@ -79,18 +78,18 @@ pub fn execute(command: ScenarioCommand) -> Result<(), SimError> {
         ScenarioCommand::Generate { family, out } => {
             let scenarios = family.scenarios()?;
             if scenarios.is_empty() {
-                return Err(SimError::InvalidOption {
+                return Err(CliError::InvalidOption {
                     option: "--family",
                     reason: "is needed to generate".into(),
                 });
             }
-            let unwritable = |e: std::io::Error| SimError::InvalidOption {
+            let unwritable = |e: std::io::Error| CliError::InvalidOption {
                 option: "--out",
                 reason: format!("cannot write {}: {e}", out.display()),
             };
             std::fs::create_dir_all(&out).map_err(unwritable)?;
             for scenario in &scenarios {
-                let text = toml::to_string(scenario).map_err(|e| SimError::InvalidOption {
+                let text = toml::to_string(scenario).map_err(|e| CliError::InvalidOption {
                     option: "--family",
                     reason: format!("scenario {} does not serialise: {e}", scenario.name),
                 })?;

@@ -4,7 +4,9 @@ use std::path::PathBuf;
 
 use clap::Subcommand;
 use leapo_core::{predictor::PredictorKind, runtime::NavigatorPreset};
-use leapo_sim::{SimError, settings_loader::settings_file};
+use leapo_sim::settings_loader::settings_file;
+
+use crate::cli::CliError;
 
 use crate::cli::args::ByName;
 
@@ -26,7 +28,7 @@ pub enum SettingsCommand {
     },
 }
 
-pub fn execute(command: SettingsCommand) -> Result<(), SimError> {
+pub fn execute(command: SettingsCommand) -> Result<(), CliError> {
     match command {
         SettingsCommand::Show {
             preset,
@@ -37,7 +39,7 @@ pub fn execute(command: SettingsCommand) -> Result<(), SimError> {
             if let Some(path) = settings {
                 resolved = settings_file(&resolved, &path)?;
             }
-            let text = toml::to_string(&resolved).map_err(|e| SimError::InvalidOption {
+            let text = toml::to_string(&resolved).map_err(|e| CliError::InvalidOption {
                 option: "settings show",
                 reason: format!("the settings do not serialise as TOML: {e}"),
             })?;

@@ -1,30 +1,21 @@
-//! Simulator errors.
+//! Errors of a closed-loop run: what stops a simulation of the robot among its obstacles.
 
 use leapo_core::{planner::PlannerError, predictor::PredictorError};
 
-use crate::{mcap_log::LogError, plot::PlotError, scenario::ScenarioError, tracks::TracksError};
+use crate::scenario::ScenarioError;
 
-/// Anything that stops a simulation.
+/// Anything that stops a closed-loop run (one seed, a batch of them, or a crowd episode).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum SimError {
+pub enum RunError {
     /// The scenario.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
     /// A predictor.
     #[error(transparent)]
     Predictor(#[from] PredictorError),
-    /// A track evaluation (bad file, line, option).
-    #[error(transparent)]
-    Tracks(#[from] TracksError),
     /// The planner (bad configuration or input; solver trouble is a plan status instead).
     #[error(transparent)]
     Planner(#[from] PlannerError),
-    /// Writing the MCAP log.
-    #[error(transparent)]
-    Log(#[from] LogError),
-    /// Drawing a picture.
-    #[error(transparent)]
-    Plot(#[from] PlotError),
     /// An obstacle overlaps the robot at t = 0: the run would start in a collision.
     #[error(
         "obstacle {obstacle} overlaps the robot at the start (clearance {clearance:.3} m): move its `start` or the robot's"
@@ -35,13 +26,10 @@ pub enum SimError {
         /// Exact signed clearance at t = 0 \[m\] (< 0, or NaN for non-finite input).
         clearance: f64,
     },
-    /// Settings that could not be loaded (a file, a key, a value).
-    #[error(transparent)]
-    Settings(#[from] crate::settings_loader::SettingsError),
     /// Anything else leapo-core rejects (the navigator's input or settings, a robot model).
     #[error(transparent)]
     Core(leapo_core::Error),
-    /// A command-line option out of range.
+    /// An option out of range (a count of zero, a bad crowd setting).
     #[error("invalid option `{option}`: {reason}")]
     InvalidOption {
         /// The option.
@@ -51,7 +39,7 @@ pub enum SimError {
     },
 }
 
-impl From<leapo_core::Error> for SimError {
+impl From<leapo_core::Error> for RunError {
     /// The predictor's and planner's errors keep their own variants.
     fn from(e: leapo_core::Error) -> Self {
         match e {
