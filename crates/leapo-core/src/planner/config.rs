@@ -364,6 +364,18 @@ impl PlannerConfig {
     /// e ∈ [−2, 1] m/s², and a hinge risk cost that wants 0.5 m of clearance (personal
     /// space) beyond a person's disc and box, with at least 0.1 m. The rest is
     /// [`PlannerConfig::default`].
+    ///
+    /// ```
+    /// use leapo_core::planner::{PlannerConfig, PlannerError};
+    ///
+    /// let robot = PlannerConfig::pedestrian();
+    /// assert!(robot.validate().is_ok());
+    /// assert_eq!(robot.model.v_max, 1.5);
+    /// // A bad field is named by its path.
+    /// let bad = PlannerConfig { dt: -0.1, ..robot };
+    /// let Err(PlannerError::InvalidSetting(e)) = bad.validate() else { panic!() };
+    /// assert_eq!(e.field, "dt");
+    /// ```
     pub fn pedestrian() -> Self {
         Self {
             model: BicycleModel {

@@ -112,6 +112,20 @@ pub(crate) fn separation(
 /// Positive when apart, negative (minus the penetration depth) when overlapping. Growing a convex
 /// set by a disc adds its radius to every support value, so the result is the box's signed distance
 /// minus the radius, also when overlapping.
+///
+/// ```
+/// use leapo_core::{planner::box_clearance, robot::{RobotShape, RobotState}};
+/// use nalgebra::Vector2;
+///
+/// // The default 5 m x 2 m robot at the origin, heading along x: its front is at x = 2.5.
+/// let shape = RobotShape::default();
+/// let state = RobotState::new(0.0, 0.0, 0.0, 0.0);
+/// let half_width = Vector2::new(0.5, 0.5);
+/// let ahead = box_clearance(&shape, &state, &Vector2::new(6.0, 0.0), &half_width, 0.5);
+/// assert!((ahead - 2.5).abs() < 1e-9); // 6 − 0.5 − 0.5 − 2.5
+/// let overlapping = box_clearance(&shape, &state, &Vector2::new(2.5, 0.0), &half_width, 0.0);
+/// assert!((overlapping + 0.5).abs() < 1e-9);
+/// ```
 pub fn box_clearance(
     shape: &RobotShape,
     state: &RobotState,

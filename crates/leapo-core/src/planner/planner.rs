@@ -22,6 +22,28 @@ struct WarmStart {
 ///
 /// It keeps, between calls, one Clarabel instance per count of (obstacle, step) pairs (built on
 /// first use, updated in place, rebuilt when the steps of the pairs change), the last plan for warm starting and for the fallback, and the trust radius.
+///
+/// ```
+/// use leapo_core::{
+///     chance::InflatedObstacle,
+///     planner::{Planner, PlannerConfig},
+///     robot::RobotState,
+/// };
+/// use nalgebra::Vector2;
+///
+/// let config = PlannerConfig::default();
+/// let (h, dt) = (config.horizon, config.dt);
+/// let mut planner = Planner::new(config)?;
+/// // At 5 m/s along y = 0, a still obstacle 30 m ahead at y = 3.
+/// let state = RobotState::new(0.0, 0.0, 0.0, 5.0);
+/// let reference: Vec<_> = (1..=h).map(|i| Vector2::new(5.0 * i as f64 * dt, 0.0)).collect();
+/// let obstacle = InflatedObstacle::stationary(Vector2::new(30.0, 3.0), 0.5, h);
+/// let plan = planner.plan(&state, &reference, &[obstacle])?;
+/// assert_eq!(plan.states.len(), h);
+/// assert!(plan.ok() && !plan.is_fallback());
+/// assert!(plan.min_clearance() > 0.0);
+/// # Ok::<(), leapo_core::planner::PlannerError>(())
+/// ```
 pub struct Planner {
     config: PlannerConfig,
     solvers: Vec<Option<Subproblem>>,

@@ -93,6 +93,23 @@ impl ConstantVelocitySettings {
 /// p̄_i = p_t + i v̂, v̂ the mean of the latest displacements; the variance of step i is the mean
 /// squared miss of its own past i-step predictions.
 #[derive(Debug, Clone)]
+///
+/// ```
+/// use leapo_core::predictor::{ConstantVelocityPredictor, ConstantVelocitySettings, Predictor};
+/// use nalgebra::Vector2;
+///
+/// let mut cv = ConstantVelocityPredictor::new(ConstantVelocitySettings::default())?;
+/// for k in 0..5 {
+///     let t = k as f64 * 0.1;
+///     cv.observe(t, Vector2::new(1.5 * t, 2.0))?; // 1.5 m/s along x
+/// }
+/// let prediction = cv.predict()?;
+/// assert_eq!(prediction.len(), cv.horizon());
+/// // p̄_i = p_t + i v̂ τ: 8 steps of 0.1 s from x = 0.6.
+/// assert!((prediction.mean()[7].x - (0.6 + 8.0 * 0.15)).abs() < 1e-9);
+/// assert!((prediction.mean()[7].y - 2.0).abs() < 1e-12);
+/// # Ok::<(), leapo_core::predictor::PredictorError>(())
+/// ```
 pub struct ConstantVelocityPredictor {
     settings: ConstantVelocitySettings,
     window: ObservationWindow,

@@ -77,6 +77,23 @@ impl ObservationWindow {
     /// [`PredictorError::NonIncreasingTime`], [`PredictorError::UnrepresentableDisplacement`],
     /// or [`PredictorError::InvalidSetting`] for a window made with a `dt` that is not finite
     /// and > 0; the window is unchanged then.
+    ///
+    /// ```
+    /// use leapo_core::predictor::{ObservationWindow, PredictorError};
+    /// use nalgebra::Vector2;
+    ///
+    /// let mut window = ObservationWindow::new(0.1, 2);
+    /// window.push(0.0, Vector2::new(0.0, 0.0))?;
+    /// // A late observation (0.2 s after the last) is rescaled to one 0.1 s step.
+    /// window.push(0.2, Vector2::new(0.4, 0.0))?;
+    /// assert!((window.displacements()[0].x - 0.2).abs() < 1e-12);
+    /// assert!(matches!(
+    ///     window.push(0.1, Vector2::new(0.5, 0.0)),
+    ///     Err(PredictorError::NonIncreasingTime { .. })
+    /// ));
+    /// assert_eq!(window.observations(), 2);
+    /// # Ok::<(), PredictorError>(())
+    /// ```
     pub fn push(&mut self, time: f64, position: Vector2<f64>) -> Result<(), PredictorError> {
         if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(InvalidSetting::new("dt", self.dt, "must be finite and > 0").into());

@@ -93,6 +93,25 @@ struct Workspace {
 /// fit. [`predict`](Predictor::predict) evaluates the posterior at the H future step times and
 /// propagates it into positions (11) with the chosen [`super::Propagation`].
 #[derive(Debug, Clone)]
+///
+/// ```
+/// use leapo_core::predictor::{ObstaclePredictor, Predictor, PredictorError, PredictorSettings};
+/// use nalgebra::Vector2;
+///
+/// let mut predictor = ObstaclePredictor::new(PredictorSettings::default())?;
+/// assert!(matches!(predictor.predict(), Err(PredictorError::NoObservations)));
+/// for k in 0..20 {
+///     let t = k as f64 * 0.1;
+///     predictor.observe(t, Vector2::new(3.0 * t, 1.0))?;
+/// }
+/// let prediction = predictor.predict()?;
+/// assert_eq!(prediction.len(), 8);
+/// // Ahead of the last position (x = 5.7), along the motion.
+/// assert!(prediction.mean()[7].x > 5.7);
+/// predictor.reset();
+/// assert_eq!(predictor.n_observations(), 0);
+/// # Ok::<(), PredictorError>(())
+/// ```
 pub struct ObstaclePredictor {
     settings: PredictorSettings,
     window: ObservationWindow,

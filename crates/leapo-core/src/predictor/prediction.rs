@@ -27,6 +27,24 @@ impl Prediction {
     /// # Errors
     /// [`PredictorError::InvalidPrediction`] when the lengths differ or a variance is negative,
     /// [`PredictorError::NonFinitePrediction`] when a value (or a half-width) is not finite.
+    ///
+    /// ```
+    /// use leapo_core::{chance::ConfidenceSchedule, predictor::{Prediction, PredictorError}};
+    /// use nalgebra::Vector2;
+    ///
+    /// let gamma = ConfidenceSchedule::Constant(0.95);
+    /// let mean = vec![Vector2::new(1.0, 0.0), Vector2::new(2.0, 0.0)];
+    /// let variance = vec![Vector2::repeat(0.01); 2];
+    /// let p = Prediction::new(vec![0.1, 0.2], mean.clone(), variance, &gamma)?;
+    /// assert_eq!(p.len(), 2);
+    /// assert_eq!(p.box_contains(1, &mean[0]), Some(true));
+    /// assert_eq!(p.box_contains(2, &Vector2::new(2.0, 5.0)), Some(false));
+    /// assert_eq!(p.box_contains(3, &mean[1]), None);
+    /// // A negative variance is refused.
+    /// let bad = Prediction::new(vec![0.1], vec![mean[0]], vec![Vector2::new(-1.0, 0.0)], &gamma);
+    /// assert!(matches!(bad, Err(PredictorError::InvalidPrediction { .. })));
+    /// # Ok::<(), PredictorError>(())
+    /// ```
     pub fn new(
         times: Vec<f64>,
         mean: Vec<Vector2<f64>>,

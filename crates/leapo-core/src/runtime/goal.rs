@@ -33,6 +33,16 @@ impl Goal {
     ///
     /// # Errors
     /// [`RuntimeError::InvalidGoal`] naming the first bad field.
+    ///
+    /// ```
+    /// use leapo_core::runtime::{Goal, RuntimeError};
+    /// use nalgebra::Vector2;
+    ///
+    /// assert!(Goal::new(Vector2::new(10.0, 0.0), 1.2).validate().is_ok());
+    /// let stopped = Goal::new(Vector2::new(10.0, 0.0), 0.0);
+    /// let Err(RuntimeError::InvalidGoal { what, .. }) = stopped.validate() else { panic!() };
+    /// assert_eq!(what, "speed");
+    /// ```
     pub fn validate(&self) -> Result<(), RuntimeError> {
         let invalid = |what: String, value| RuntimeError::InvalidGoal { what, value };
         if !(self.speed.is_finite() && self.speed > 0.0) {

@@ -64,6 +64,15 @@ impl RecoverySettings {
     ///
     /// # Errors
     /// [`RuntimeError::InvalidSetting`] for a clearance cap that is not finite.
+    ///
+    /// ```
+    /// use leapo_core::runtime::{RecoverySettings, RuntimeError};
+    ///
+    /// assert!(RecoverySettings::default().validate().is_ok());
+    /// let bad = RecoverySettings { clearance_cap: f64::NAN, ..RecoverySettings::default() };
+    /// let Err(RuntimeError::InvalidSetting(e)) = bad.validate() else { panic!() };
+    /// assert_eq!(e.field, "clearance_cap");
+    /// ```
     pub fn validate(&self) -> Result<(), RuntimeError> {
         if !self.clearance_cap.is_finite() {
             return Err(
