@@ -11,8 +11,8 @@ use std::{
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Percentiles,
     closed_loop::{LoopConfig, RunError, RunRecord, run_closed_loop},
+    percentiles::Percentiles,
     scenario::Scenario,
 };
 

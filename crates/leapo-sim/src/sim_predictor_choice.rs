@@ -8,7 +8,7 @@ use leapo_core::{
     },
 };
 
-use crate::{OraclePredictor, PredictorKind, scenario::ObstacleSpec};
+use crate::{oracle::OraclePredictor, predictor_kind::PredictorKind, scenario::ObstacleSpec};
 
 /// The complete settings of one simulated obstacle's predictor.
 #[derive(Debug, Clone, PartialEq)]

@@ -12,6 +12,7 @@ mod predict_eval;
 mod scenario;
 mod settings_loader;
 mod sim_predictor_choice;
+mod track_file;
 mod tracks;
 
 /// Runs the `leapo-sim` binary with `args`, asserts that it succeeded (showing its stderr if not)

@@ -8,7 +8,7 @@ use toml::Table;
 
 use super::{LoopConfig, PlannerPreset};
 use crate::{
-    PredictorKind,
+    predictor_kind::PredictorKind,
     settings_loader::{SettingsError, settings_file, settings_over},
 };
 

@@ -29,10 +29,11 @@ pub use record::{ObstacleStep, RunRecord, StepRecord};
 pub use run_error::RunError;
 
 use crate::{
-    PredictorKind, SimPredictorChoice,
     collision::robot_disc_clearance,
     detection::detect,
+    predictor_kind::PredictorKind,
     scenario::{Scenario, obstacle_trajectories},
+    sim_predictor_choice::SimPredictorChoice,
 };
 
 /// The planner settings a run can be given by name.

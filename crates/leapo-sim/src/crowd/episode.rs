@@ -30,8 +30,9 @@ use super::{
     SharedFutures, Task,
 };
 use crate::{
-    Percentiles, SimPredictorChoice,
     closed_loop::{LoopConfig, RunError},
+    percentiles::Percentiles,
+    sim_predictor_choice::SimPredictorChoice,
 };
 
 /// The recovery mode's look-ahead \[s\]: the navigator's default (20 steps of 0.1 s), kept in

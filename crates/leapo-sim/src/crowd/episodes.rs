@@ -3,7 +3,7 @@
 use super::{CrowdScenario, EpisodeMetrics, EpisodeSetup, run_episode};
 use crate::{
     closed_loop::{LoopConfig, RunError},
-    tracks::parallel_map,
+    parallel::parallel_map,
 };
 
 /// Runs every episode on `threads` workers, episode e with `config`'s seed + e; `on_done` is

@@ -1,13 +1,13 @@
 //! Errors of a crowd scenario: every data error names the file and the line.
 
-use crate::tracks::TracksError;
+use crate::track_file::TrackFileError;
 
 /// A crowd scenario or recording that cannot be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CrowdError {
     /// The recording is unreadable or malformed (names the file and line).
     #[error(transparent)]
-    Recording(#[from] TracksError),
+    Recording(#[from] TrackFileError),
     /// A recorded position outside the scenario's scene bounds.
     #[error(
         "{path}:{line}: pedestrian {id} at ({x}, {y}) is outside the scene \

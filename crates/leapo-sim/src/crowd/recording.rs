@@ -8,7 +8,7 @@ use std::path::Path;
 use nalgebra::Vector2;
 
 use super::CrowdError;
-use crate::tracks::{read_rows, split_tracks};
+use crate::track_file::{read_rows, split_tracks};
 
 /// One person's recorded track on the recording's clock.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::{CollisionKind, EpisodeMetrics};
-use crate::Percentiles;
+use crate::percentiles::Percentiles;
 
 /// What `leapo-sim crowd --json` prints per predictor.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -13,8 +13,8 @@ pub use error::PredictEvalError;
 pub use report::{OBSERVATION_BAND, PredictEvalReport, UpdateBand};
 
 use crate::{
-    PredictorConfig,
     detection::in_range,
+    predictor_config::PredictorConfig,
     scenario::{Scenario, obstacle_trajectories},
 };
 

@@ -5,7 +5,9 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::TABLE_STEPS;
-use crate::{Percentiles, PredictorConfig, settings_loader::variant_name};
+use crate::{
+    percentiles::Percentiles, predictor_config::PredictorConfig, settings_loader::variant_name,
+};
 
 /// What `leapo-sim predict-eval --json` prints.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

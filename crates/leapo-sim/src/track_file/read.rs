@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use super::TracksError;
+use super::TrackFileError;
 
 /// One observation: a line of the file.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,10 +22,10 @@ pub struct Row {
 /// Reads the file at `path`; see [`parse_rows`] for the format.
 ///
 /// # Errors
-/// [`TracksError::Io`] if it cannot be read, else as [`parse_rows`].
-pub fn read_rows(path: &Path) -> Result<Vec<Row>, TracksError> {
+/// [`TrackFileError::Io`] if it cannot be read, else as [`parse_rows`].
+pub fn read_rows(path: &Path) -> Result<Vec<Row>, TrackFileError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| TracksError::Io {
+    let text = std::fs::read_to_string(path).map_err(|e| TrackFileError::Io {
         path: name.clone(),
         reason: e.to_string(),
     })?;
@@ -38,9 +38,9 @@ pub fn read_rows(path: &Path) -> Result<Vec<Row>, TracksError> {
 /// exactly four finite numbers.
 ///
 /// # Errors
-/// [`TracksError::Malformed`] naming `path` and the line: too few or too many columns, a field
+/// [`TrackFileError::Malformed`] naming `path` and the line: too few or too many columns, a field
 /// that is not a number, or a number that is not finite.
-pub fn parse_rows(path: &str, text: &str) -> Result<Vec<Row>, TracksError> {
+pub fn parse_rows(path: &str, text: &str) -> Result<Vec<Row>, TrackFileError> {
     let mut rows = Vec::new();
     for (index, content) in text.lines().enumerate() {
         let line = index + 1;
@@ -48,7 +48,7 @@ pub fn parse_rows(path: &str, text: &str) -> Result<Vec<Row>, TracksError> {
         if fields.is_empty() {
             continue;
         }
-        let malformed = |reason: String| TracksError::Malformed {
+        let malformed = |reason: String| TrackFileError::Malformed {
             path: path.to_string(),
             line,
             reason,

@@ -1,10 +1,10 @@
-//! From rows to tracks (one per pedestrian) and from tracks to evaluation windows.
+//! From rows to tracks: one per pedestrian, one frame step apart.
 
 use std::collections::HashMap;
 
 use nalgebra::Vector2;
 
-use super::{Row, TracksError};
+use super::{Row, TrackFileError};
 
 /// One pedestrian's observations, in frame order, one frame step apart.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,10 +51,10 @@ pub struct SceneTracks {
 /// its last, once per frame.
 ///
 /// # Errors
-/// The error with the smallest line number among: [`TracksError::DuplicateObservation`] (a
-/// (frame, id) pair seen twice), [`TracksError::NonUniformStep`] (a track that skips frames or
+/// The error with the smallest line number among: [`TrackFileError::DuplicateObservation`] (a
+/// (frame, id) pair seen twice), [`TrackFileError::NonUniformStep`] (a track that skips frames or
 /// steps by a different amount).
-pub fn split_tracks(path: &str, rows: &[Row], dt: f64) -> Result<SceneTracks, TracksError> {
+pub fn split_tracks(path: &str, rows: &[Row], dt: f64) -> Result<SceneTracks, TrackFileError> {
     let mut index: HashMap<u64, usize> = HashMap::new();
     let mut grouped: Vec<Vec<Row>> = Vec::new();
     for row in rows {
@@ -74,7 +74,7 @@ pub fn split_tracks(path: &str, rows: &[Row], dt: f64) -> Result<SceneTracks, Tr
         .filter(|w| w[0].frame == w[1].frame)
         .min_by_key(|w| w[1].line);
     if let Some(w) = duplicate {
-        return Err(TracksError::DuplicateObservation {
+        return Err(TrackFileError::DuplicateObservation {
             path: path.to_string(),
             line: w[1].line,
             first_line: w[0].line,
@@ -103,7 +103,7 @@ pub fn split_tracks(path: &str, rows: &[Row], dt: f64) -> Result<SceneTracks, Tr
         .filter(|w| (w[1].frame - w[0].frame - step).abs() > tolerance)
         .min_by_key(|w| w[1].line);
     if let Some(w) = jump {
-        return Err(TracksError::NonUniformStep {
+        return Err(TrackFileError::NonUniformStep {
             path: path.to_string(),
             line: w[1].line,
             previous_line: w[0].line,
@@ -128,13 +128,4 @@ fn track(rows: &[Row], time: impl Fn(f64) -> f64) -> Track {
         positions: rows.iter().map(|r| Vector2::new(r.x, r.y)).collect(),
         lines: rows.iter().map(|r| r.line).collect(),
     }
-}
-
-/// The indices k of the last observed point of every window of a track of `len` points with
-/// `obs` observed points (k − obs + 1 ..= k) and `pred` future points (k + 1 ..= k + pred).
-pub fn window_ends(len: usize, obs: usize, pred: usize) -> std::ops::Range<usize> {
-    if obs == 0 || len < obs + pred {
-        return 0..0;
-    }
-    obs - 1..len - pred
 }

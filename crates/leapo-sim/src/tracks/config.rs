@@ -8,8 +8,9 @@ use serde::{Deserialize, Serialize};
 
 use super::{SceneCalibration, SceneCombination, SceneDamping, TracksError};
 use crate::{
-    PredictorKind, SimPredictorChoice,
+    predictor_kind::PredictorKind,
     settings_loader::{SettingsError, settings_over},
+    sim_predictor_choice::SimPredictorChoice,
 };
 
 /// What the predictor is allowed to see at a window.

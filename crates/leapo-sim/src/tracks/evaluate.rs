@@ -1,15 +1,12 @@
-//! Running a predictor over tracks under a protocol, in parallel over tracks.
+//! Running a predictor over a track's windows under a protocol.
 
-use std::{
-    sync::atomic::{AtomicUsize, Ordering},
-    time::Instant,
-};
+use std::time::Instant;
 
 use leapo_core::predictor::{Prediction, PredictorError};
 use nalgebra::Vector2;
 
-use super::{Protocol, Track, TracksConfig, window_ends};
-use crate::SimPredictorChoice;
+use super::{Protocol, TracksConfig};
+use crate::{sim_predictor_choice::SimPredictorChoice, track_file::Track};
 
 /// One scored prediction: made after observing point `end` of a track, for the next `pred`.
 #[derive(Debug, Clone, PartialEq)]
@@ -107,36 +104,11 @@ pub fn evaluate_track(
     Ok(records)
 }
 
-/// Runs `job(i)` for i in 0..n on `threads` workers; results in index order, whatever the
-/// scheduling. Jobs are started in the order of `order` (a permutation of 0..n), e.g. longest
-/// first.
-pub fn parallel_map<T: Send>(
-    order: &[usize],
-    threads: usize,
-    job: impl Fn(usize) -> T + Sync,
-) -> Vec<T> {
-    let n = order.len();
-    let next = AtomicUsize::new(0);
-    let mut done: Vec<(usize, T)> = std::thread::scope(|scope| {
-        let workers: Vec<_> = (0..threads.clamp(1, n.max(1)))
-            .map(|_| {
-                scope.spawn(|| {
-                    let mut out = Vec::new();
-                    loop {
-                        let k = next.fetch_add(1, Ordering::Relaxed);
-                        if k >= n {
-                            break out;
-                        }
-                        out.push((order[k], job(order[k])));
-                    }
-                })
-            })
-            .collect();
-        workers
-            .into_iter()
-            .flat_map(|w| w.join().expect("a worker panicked"))
-            .collect()
-    });
-    done.sort_by_key(|(i, _)| *i);
-    done.into_iter().map(|(_, t)| t).collect()
+/// The indices k of the last observed point of every window of a track of `len` points with
+/// `obs` observed points (k − obs + 1 ..= k) and `pred` future points (k + 1 ..= k + pred).
+pub fn window_ends(len: usize, obs: usize, pred: usize) -> std::ops::Range<usize> {
+    if obs == 0 || len < obs + pred {
+        return 0..0;
+    }
+    obs - 1..len - pred
 }

@@ -2,8 +2,7 @@
 //! benchmarks): every window of `obs` observed and `pred` future points of every track is
 //! predicted and scored, by the chosen predictor and by constant velocity on the same windows.
 //!
-//! The pieces, one per file: [`read_rows`] parses a file, [`split_tracks`] groups it into tracks
-//! and reads the frame step from the data, [`evaluate_track`] runs a predictor over a track's
+//! The pieces, one per file: the files are read by [`crate::track_file`], [`evaluate_track`] runs a predictor over a track's
 //! windows under a [`Protocol`], the scene learners ([`combine_scene`], [`damp_scene`],
 //! [`calibrate_scene`]) revise a scene's predictions from its realised ones, causally,
 //! [`TrackScores`] scores the predictions, and [`TracksReport`] gathers them per file and overall.
@@ -16,10 +15,8 @@ mod error;
 mod evaluate;
 mod leader;
 mod order;
-mod read;
 mod report;
 mod score;
-mod split;
 
 use std::path::PathBuf;
 
@@ -28,13 +25,17 @@ pub use combine::{SceneCombination, combine_scene};
 pub use config::{Protocol, SettingsOverrides, TracksConfig};
 pub use damp::{SceneDamping, damp_scene};
 pub use error::TracksError;
-pub use evaluate::{WindowRecord, evaluate_track, parallel_map};
-pub use read::{Row, parse_rows, read_rows};
+pub use evaluate::{WindowRecord, evaluate_track, window_ends};
 pub use report::{FileScores, PredictorScores, TracksReport};
 pub use score::{NLL_MIN_VARIANCE, TrackScores};
-pub use split::{SceneTracks, Track, split_tracks, window_ends};
 
-use crate::{PredictorKind, SimPredictorChoice, settings_loader::variant_name};
+use crate::{
+    parallel::parallel_map,
+    predictor_kind::PredictorKind,
+    settings_loader::variant_name,
+    sim_predictor_choice::SimPredictorChoice,
+    track_file::{SceneTracks, read_rows, split_tracks},
+};
 
 /// The predictions of one file's windows, per track, for the evaluated predictor and for
 /// constant velocity.

@@ -1,8 +1,10 @@
-use leapo_sim::tracks::{TracksError, parse_rows, read_rows};
+//! Tests of reading `frame ped_id x y` files: formats accepted, errors naming file, line, column.
 
-use super::temp_file;
+use leapo_sim::track_file::{TrackFileError, parse_rows, read_rows};
 
-fn error(text: &str) -> TracksError {
+use crate::tracks::temp_file;
+
+fn error(text: &str) -> TrackFileError {
     parse_rows("scene.txt", text).unwrap_err()
 }
 
@@ -22,7 +24,10 @@ fn plain_and_scientific_notation_tabs_or_spaces_blank_lines_skipped() {
 #[test]
 fn missing_or_extra_columns_name_file_and_line() {
     let e = error("0 1 2 3\n10 1 2\n");
-    assert!(matches!(e, TracksError::Malformed { line: 2, .. }), "{e:?}");
+    assert!(
+        matches!(e, TrackFileError::Malformed { line: 2, .. }),
+        "{e:?}"
+    );
     assert!(e.to_string().starts_with("scene.txt:2:"), "{e}");
     assert!(e.to_string().contains("found 3"), "{e}");
     let e = error("0 1 2 3 4\n");
@@ -52,5 +57,8 @@ fn reading_a_file_names_it() {
     let e = read_rows(&path).unwrap_err().to_string();
     assert!(e.starts_with(&format!("{}:2:", path.display())), "{e}");
     let missing = path.with_file_name("does_not_exist.txt");
-    assert!(matches!(read_rows(&missing), Err(TracksError::Io { .. })));
+    assert!(matches!(
+        read_rows(&missing),
+        Err(TrackFileError::Io { .. })
+    ));
 }

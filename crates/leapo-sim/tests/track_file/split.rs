@@ -1,6 +1,8 @@
-use leapo_sim::tracks::{TracksError, parse_rows, split_tracks, window_ends};
+//! Tests of splitting rows into tracks: the frame step from the data, duplicates, gaps.
 
-fn split(text: &str, dt: f64) -> Result<leapo_sim::tracks::SceneTracks, TracksError> {
+use leapo_sim::track_file::{TrackFileError, parse_rows, split_tracks};
+
+fn split(text: &str, dt: f64) -> Result<leapo_sim::track_file::SceneTracks, TrackFileError> {
     split_tracks("scene.txt", &parse_rows("scene.txt", text).unwrap(), dt)
 }
 
@@ -28,7 +30,7 @@ fn duplicated_frame_and_id_names_both_lines() {
     assert!(
         matches!(
             e,
-            TracksError::DuplicateObservation {
+            TrackFileError::DuplicateObservation {
                 line: 4,
                 first_line: 2,
                 ..
@@ -49,7 +51,7 @@ fn non_uniform_steps_name_the_line() {
     assert!(
         matches!(
             e,
-            TracksError::NonUniformStep {
+            TrackFileError::NonUniformStep {
                 line: 5,
                 previous_line: 2,
                 ..
@@ -62,11 +64,4 @@ fn non_uniform_steps_name_the_line() {
     // A step that is not a multiple either.
     let e = split("0 1 0 0\n10 1 1 0\n25 1 2 0\n", 0.4).unwrap_err();
     assert!(e.to_string().starts_with("scene.txt:3:"), "{e}");
-}
-
-#[test]
-fn windows_need_obs_past_and_pred_future_points() {
-    assert_eq!(window_ends(20, 8, 12), 7..8);
-    assert_eq!(window_ends(19, 8, 12), 0..0);
-    assert_eq!(window_ends(25, 8, 12).len(), 6);
 }

@@ -1,6 +1,8 @@
+//! Tests of the track evaluation: exact cases, step lengths, JSON, bad options, windows.
+
 use leapo_sim::{
     PredictorKind,
-    tracks::{Protocol, TracksConfig, eval_tracks},
+    tracks::{Protocol, TracksConfig, eval_tracks, window_ends},
 };
 
 use super::{lines, temp_file};
@@ -256,4 +258,11 @@ fn eval_tracks_without_flags_is_the_recommended_predictor() {
         scores(&library(&TracksConfig::new(PredictorKind::Gru)))
     );
     assert_ne!(scores(&old), scores(&recommended));
+}
+
+#[test]
+fn windows_need_obs_past_and_pred_future_points() {
+    assert_eq!(window_ends(20, 8, 12), 7..8);
+    assert_eq!(window_ends(19, 8, 12), 0..0);
+    assert_eq!(window_ends(25, 8, 12).len(), 6);
 }

@@ -5,8 +5,6 @@ mod combine;
 mod damp;
 mod ethucy;
 mod evaluate;
-mod read;
-mod split;
 
 use std::path::PathBuf;
 

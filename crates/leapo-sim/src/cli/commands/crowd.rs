@@ -13,9 +13,7 @@ use leapo_sim::{
     plot::write_crowd_svg,
 };
 
-use crate::cli::CliError;
-
-use crate::cli::{args::ByName, printing::print_json};
+use crate::cli::{CliError, args::ByName, printing::print_json};
 
 /// `leapo-sim crowd`: episodes among a recorded crowd or CrowdNav's circle crossing.
 #[derive(Debug, Clone, clap::Args)]

@@ -5,15 +5,14 @@ use std::path::PathBuf;
 use leapo_core::predictor::{Calibration, PredictorPreset, Propagation};
 use leapo_sim::{
     PredictorKind,
+    track_file::TrackFileError,
     tracks::{
         Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
         TracksConfig, TracksError, eval_tracks,
     },
 };
 
-use crate::cli::CliError;
-
-use crate::cli::{args::ByName, printing::print_json};
+use crate::cli::{CliError, args::ByName, printing::print_json};
 
 #[derive(clap::Args)]
 pub struct EvalTracksArgs {
@@ -95,9 +94,11 @@ pub fn execute(args: EvalTracksArgs) -> Result<(), CliError> {
         None => SettingsOverrides::default(),
         Some(path) => {
             let name = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|e| TracksError::Io {
-                path: name.clone(),
-                reason: e.to_string(),
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                TracksError::from(TrackFileError::Io {
+                    path: name.clone(),
+                    reason: e.to_string(),
+                })
             })?;
             SettingsOverrides::parse(&name, &text)?
         }

@@ -1,0 +1,4 @@
+//! Reading `frame ped_id x y` files into tracks (mirrors `src/track_file/`).
+
+mod read;
+mod split;
