@@ -1,3 +1,5 @@
+//! Tests of the batch: reproducible whatever the threads, its JSON, zero seeds refused.
+
 use std::{process::Command, sync::atomic::AtomicUsize};
 
 use leapo_sim::{

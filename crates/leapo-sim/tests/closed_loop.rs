@@ -1,3 +1,5 @@
+//! Tests of the closed loop: collision-free runs, reproducibility, recovery, a start in collision.
+
 use leapo_core::{planner::ScpStatus, predictor::Calibration, runtime::RuntimeError};
 use leapo_sim::{
     PredictorKind,

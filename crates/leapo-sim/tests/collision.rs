@@ -1,3 +1,5 @@
+//! Tests of the exact robot-disc clearance against parry and on overlap.
+
 use std::f64::consts::FRAC_PI_2;
 
 use leapo_core::robot::{RobotShape, RobotState};

@@ -1,3 +1,5 @@
+//! Tests of detection: the obstacles within range, by index.
+
 use leapo_sim::detection::detect;
 use nalgebra::Vector2;
 

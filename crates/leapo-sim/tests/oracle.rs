@@ -1,3 +1,5 @@
+//! Tests of the oracle predictor: exact without noise, calibrated with it.
+
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{Predictor, Propagation},

@@ -1,3 +1,5 @@
+//! Tests of the prediction evaluation: the table steps, update-time bands, typed errors.
+
 use leapo_core::{chance::ConfidenceSchedule, predictor::Propagation};
 use leapo_sim::{
     PredictorConfig, PredictorKind,

@@ -1,3 +1,5 @@
+//! Tests of scenarios: the paper's built-ins, TOML round trips, seeded noise, the manoeuvre family.
+
 use leapo_sim::scenario::{
     Scenario, ScenarioError, builtin_names, builtin_toml, obstacle_trajectories,
 };

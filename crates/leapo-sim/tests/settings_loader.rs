@@ -1,3 +1,5 @@
+//! Tests of the settings loader: keys by path, merging, serde names, `settings show` round trips.
+
 use leapo_core::{planner::PlannerConfig, runtime::NavigatorSettings};
 use leapo_sim::settings_loader::settings_from_toml;
 

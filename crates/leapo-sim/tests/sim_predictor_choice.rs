@@ -1,3 +1,5 @@
+//! Tests of the simulator's predictor choice: core's catalogue and the oracle, bad settings.
+
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{self, PredictorError, PredictorPreset, Propagation},

@@ -1,3 +1,6 @@
+//! The planner's settings: the risk cost, the SCP loop, the look-ahead and the whole PlannerConfig
+//! with its presets (default, the reference NLP, a pedestrian-scale robot).
+
 use serde::{Deserialize, Serialize};
 
 use super::PlannerError;

@@ -1,3 +1,5 @@
+//! Errors of the planner: bad settings and bad input (solver trouble is a plan status instead).
+
 use thiserror::Error;
 
 use crate::robot::RobotState;

@@ -1,3 +1,5 @@
+//! A plan: the states and inputs over the horizon, its status, clearances and cost.
+
 use std::time::Duration;
 
 use serde::{Deserialize, Serialize};

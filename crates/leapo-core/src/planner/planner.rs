@@ -1,3 +1,6 @@
+//! The planner: one sequential convex program per control period, warm-started from the last
+//! plan, with its fallbacks.
+
 use std::fmt;
 use std::time::{Duration, Instant};
 

@@ -1,3 +1,6 @@
+//! How a planning call ended: converged, iteration or time limits, infeasible, or a fallback
+//! (and why).
+
 use serde::{Deserialize, Serialize};
 
 /// How a planning call ended. Every [`Plan`](super::Plan) carries one.

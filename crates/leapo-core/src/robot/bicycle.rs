@@ -1,3 +1,5 @@
+//! The kinematic bicycle model: its bounds, the Euler step (20), its derivatives and RK4.
+
 use nalgebra::{Matrix3, Matrix4, Matrix4x2, Vector4};
 use serde::{Deserialize, Serialize};
 

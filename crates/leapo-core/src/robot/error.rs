@@ -1,3 +1,5 @@
+//! Errors of the robot model: a setting out of range.
+
 use thiserror::Error;
 
 /// An invalid robot parameter.

@@ -1,3 +1,5 @@
+//! The robot's footprint: a rectangle about its reference point, as a polytope.
+
 use nalgebra::{Matrix4x2, Rotation2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 

@@ -1,3 +1,5 @@
+//! The robot's state (position, heading, speed) and input (steering, acceleration).
+
 use nalgebra::{Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 

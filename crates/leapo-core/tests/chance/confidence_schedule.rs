@@ -1,3 +1,5 @@
+//! Tests of the confidence schedule γ_i: constant and linear levels, bad levels refused.
+
 use leapo_core::chance::{ChanceError, ConfidenceSchedule};
 
 #[test]

@@ -1,3 +1,5 @@
+//! Tests of the box inflation: the normal quantile, NaN never hidden, box probability γ.
+
 use leapo_core::chance::{box_half_width, box_quantile, standard_normal_quantile};
 use proptest::prelude::*;
 use statrs::function::erf::erfc;

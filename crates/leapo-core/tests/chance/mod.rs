@@ -1,2 +1,4 @@
+//! Tests of `chance` (mirrors `src/chance/`).
+
 mod confidence_schedule;
 mod inflation;

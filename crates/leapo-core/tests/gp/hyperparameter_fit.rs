@@ -1,3 +1,5 @@
+//! Tests of the GP hyperparameter fit: NLL lowered within bounds, warm starts, bad settings named.
+
 use leapo_core::gp::{
     GpFitter, GpHyperparameters, GpPosterior, GpSettings, PriorMean,
     negative_log_marginal_likelihood,

@@ -1,3 +1,5 @@
+//! Tests of the hyperprior: bad priors named, its gradient, a MAP fit on a short window.
+
 use leapo_core::gp::{
     GpError, GpFitter, GpHyperparameters, GpHyperprior, GpSettings, PriorMean,
     negative_log_marginal_likelihood,

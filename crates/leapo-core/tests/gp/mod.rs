@@ -1,3 +1,5 @@
+//! Tests of `gp` (mirrors `src/gp/`).
+
 mod hyperparameter_fit;
 mod hyperprior;
 mod no_panic;

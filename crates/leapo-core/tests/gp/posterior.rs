@@ -1,3 +1,6 @@
+//! Tests of the GP posterior: the NLL and its gradient against finite differences and the dense
+//! formula.
+
 use leapo_core::gp::{
     GpHyperparameters, GpPosterior, PriorMean, SquaredExponential, negative_log_marginal_likelihood,
 };

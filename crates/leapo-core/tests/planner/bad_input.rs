@@ -1,3 +1,5 @@
+//! Tests of the planner on bad input: typed errors, flagged plans, speeds brought back in bounds.
+
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{Planner, PlannerConfig, PlannerError, ScpStatus},

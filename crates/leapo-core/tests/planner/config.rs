@@ -1,3 +1,5 @@
+//! Tests of the planner settings: defaults valid, bad fields named, the reference NLP, budgets.
+
 use leapo_core::{
     planner::{Planner, PlannerConfig, PlannerError, RiskCost},
     robot::RobotState,

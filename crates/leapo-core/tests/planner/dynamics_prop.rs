@@ -1,3 +1,5 @@
+//! Property tests: every plan satisfies the dynamics and the bounds.
+
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{Planner, PlannerConfig},

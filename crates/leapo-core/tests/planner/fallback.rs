@@ -1,3 +1,5 @@
+//! Tests of the planner's fallbacks: braking, then the shifted previous plan.
+
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{FallbackKind, FallbackReason, Planner, PlannerConfig, ScpStatus},

@@ -1,3 +1,5 @@
+//! Tests of the robot-box clearance against sampling and on overlap.
+
 use leapo_core::{
     planner::box_clearance,
     robot::{RobotShape, RobotState},

@@ -1,3 +1,5 @@
+//! Tests of the planner's restarts: converging obstacles give flagged least-violating plans.
+
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{Planner, PlannerConfig, ScpStatus},

@@ -1,3 +1,5 @@
+//! Tests of planning around a static obstacle with the hinge and the linear risk cost.
+
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{Planner, PlannerConfig, RiskCost, ScpStatus, box_clearance},

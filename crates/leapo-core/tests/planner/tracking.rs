@@ -1,3 +1,5 @@
+//! Tests of reference tracking with no obstacle, and of a reset planner.
+
 use leapo_core::{
     planner::{Planner, PlannerConfig, ScpStatus},
     robot::RobotState,

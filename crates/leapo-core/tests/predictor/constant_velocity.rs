@@ -1,3 +1,5 @@
+//! Tests of the constant-velocity predictor: extrapolation, variance from its misses, bad settings.
+
 use leapo_core::predictor::{ConstantVelocityPredictor, ConstantVelocitySettings, Predictor};
 use nalgebra::Vector2;
 

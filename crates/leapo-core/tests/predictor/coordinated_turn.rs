@@ -1,3 +1,5 @@
+//! Tests of the coordinated-turn filter: circles and straight lines, growing boxes, bad input.
+
 use leapo_core::predictor::{
     Calibration, CoordinatedTurnPredictor, CoordinatedTurnSettings, Predictor, PredictorError,
 };

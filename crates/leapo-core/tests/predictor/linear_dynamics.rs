@@ -1,3 +1,5 @@
+//! Tests of the learned linear dynamics: rotations and oscillations recovered, symmetries.
+
 use leapo_core::gp::GpSettings;
 use leapo_core::predictor::{
     LinearDynamics, LinearDynamicsSettings, MeanFunction, MeanSource, ObstaclePredictor, Predictor,

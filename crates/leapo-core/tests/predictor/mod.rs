@@ -1,3 +1,5 @@
+//! Tests of `predictor` (mirrors `src/predictor/`).
+
 mod constant_velocity;
 mod coordinated_turn;
 mod linear_dynamics;

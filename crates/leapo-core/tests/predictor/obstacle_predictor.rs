@@ -1,3 +1,5 @@
+//! Tests of LEAP-O's obstacle predictor: its first predictions, the GRU at n0, the window, reset.
+
 use leapo_core::{
     chance::{ChanceError, ConfidenceSchedule},
     predictor::{

@@ -1,3 +1,5 @@
+//! Tests of the predictor bank: it follows its best member, and its probabilities move.
+
 use leapo_core::predictor::{
     BankMember, ConstantVelocityPredictor, ConstantVelocitySettings, CoordinatedTurnPredictor,
     CoordinatedTurnSettings, Predictor, PredictorBank, PredictorBankSettings, PredictorError,

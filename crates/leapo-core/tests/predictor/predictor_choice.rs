@@ -1,3 +1,5 @@
+//! Tests of the predictor catalogue: every kind builds, settings files round-trip, presets.
+
 use leapo_core::{
     chance::ConfidenceSchedule,
     predictor::{

@@ -1,3 +1,5 @@
+//! Tests of the variance propagation: the joint variance is the variance of the sum.
+
 use leapo_core::predictor::Propagation;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;

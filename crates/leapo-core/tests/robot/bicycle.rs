@@ -1,3 +1,5 @@
+//! Tests of the bicycle model: the Euler step (20), its derivatives, RK4 on a circle.
+
 use leapo_core::robot::{BicycleModel, RobotError, RobotInput, RobotState};
 
 fn sample() -> (RobotState, RobotInput) {

@@ -1,3 +1,5 @@
+//! Tests of `robot` (mirrors `src/robot/`).
+
 mod bicycle;
 mod no_panic;
 mod shape;

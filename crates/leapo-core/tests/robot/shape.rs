@@ -1,3 +1,5 @@
+//! Tests of the robot footprint: the paper's polytope, rotated corners, bad sizes.
+
 use leapo_core::robot::{RobotShape, RobotState};
 
 #[test]

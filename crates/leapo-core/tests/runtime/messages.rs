@@ -1,3 +1,5 @@
+//! Tests of the navigator's messages: a sink receives every step's.
+
 use leapo_core::{
     predictor::Predictor,
     robot::RobotState,

@@ -1,3 +1,5 @@
+//! Tests of the navigator: tracks come and go, late observations, skipped periods, failed models.
+
 use leapo_core::{
     planner::Planner,
     predictor::{Predictor, PredictorError},

@@ -1,3 +1,5 @@
+//! Tests of the recovery mode's check of plans that keep the margin.
+
 use std::time::Duration;
 
 use leapo_core::{

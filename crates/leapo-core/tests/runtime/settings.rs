@@ -1,3 +1,5 @@
+//! Tests of the navigator settings: defaults, one horizon and step, bad fields by full path.
+
 use leapo_core::{
     Error,
     runtime::{Navigator, NavigatorSettings, RuntimeError},

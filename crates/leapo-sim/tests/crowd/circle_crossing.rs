@@ -1,3 +1,5 @@
+//! Tests of the built-in circle-crossing crowd: CrowdNav's parameters, placement, seeds.
+
 use leapo_sim::{
     PredictorKind,
     closed_loop::{LoopConfig, PlannerPreset},

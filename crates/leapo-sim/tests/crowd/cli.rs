@@ -1,3 +1,5 @@
+//! Tests of `leapo-sim crowd` from the command line: JSON, bad files, plots, logs, ORCA.
+
 use leapo_sim::crowd::CollisionKind;
 
 use super::{json_lines, two_walkers, write_recording};

@@ -1,3 +1,5 @@
+//! Tests of the crowd oracle: the recorded future, the last position past a track's end.
+
 use leapo_core::predictor::Predictor;
 use leapo_sim::crowd::{CrowdOracle, Recording};
 use nalgebra::Vector2;

@@ -1,3 +1,5 @@
+//! Tests of a crowd episode: people on and across the path avoided, collision kinds, the oracle.
+
 use leapo_sim::{
     PredictorKind,
     closed_loop::{LoopConfig, PlannerPreset},

@@ -1,3 +1,5 @@
+//! Tests of a crowd episode's MCAP log: every person present, and the plan.
+
 use std::collections::BTreeMap;
 
 use foxglove::messages::{SceneUpdate, scene_entity_deletion::Type as DeletionType};

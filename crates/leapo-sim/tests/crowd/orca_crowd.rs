@@ -1,3 +1,6 @@
+//! Tests of the ORCA crowd: people avoid each other and a visible robot, recorded people as
+//! walkers.
+
 use leapo_core::robot::BicycleModel;
 use leapo_sim::{
     PredictorKind,

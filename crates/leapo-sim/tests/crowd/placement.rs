@@ -1,3 +1,5 @@
+//! Tests of episode placement: deterministic, inside the scene, within the recording.
+
 use leapo_sim::crowd::{CrowdScenario, Recording, place_episodes};
 
 use super::{track_lines, write_recording};

@@ -1,3 +1,5 @@
+//! Tests of a recorded crowd: presence, interpolation, errors naming the file and line.
+
 use leapo_sim::crowd::{CrowdError, Recording};
 use nalgebra::Vector2;
 

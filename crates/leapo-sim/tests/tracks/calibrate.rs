@@ -1,3 +1,5 @@
+//! Tests of the scene calibration: conformal coverage near γ, settings overrides.
+
 use leapo_sim::{
     PredictorKind, SimPredictorChoice,
     tracks::{SceneCalibration, SettingsOverrides, TracksConfig, eval_tracks},

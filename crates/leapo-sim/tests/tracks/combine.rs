@@ -1,3 +1,5 @@
+//! Tests of the scene combination of the predictor with constant velocity, causally.
+
 use leapo_sim::{
     PredictorKind,
     tracks::{

@@ -1,3 +1,5 @@
+//! Tests of the scene damping of the predictor's displacements, causally.
+
 use leapo_sim::{
     PredictorKind,
     tracks::{SceneDamping, TracksConfig, damp_scene, eval_tracks},

@@ -1,3 +1,5 @@
+//! Tests on the ETH/UCY scenes (skipped without the data): published figures, calibration.
+
 use leapo_sim::{
     PredictorKind,
     tracks::{Protocol, TracksConfig, eval_tracks},
