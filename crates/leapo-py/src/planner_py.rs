@@ -7,7 +7,11 @@ use leapo_core::{
 use leapo_sim::settings_loader::settings_from_value;
 use nalgebra::Vector2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
-use pyo3::{prelude::*, types::PyMapping};
+use pyo3::{
+    prelude::*,
+    types::{PyDict, PyMapping},
+};
+use serde_json::{Map, Value};
 
 use crate::{
     convert::{robot_state, to_json},
@@ -28,6 +32,43 @@ pub(crate) fn settings_over<T: serde::Serialize + serde::de::DeserializeOwned>(
 ) -> PyResult<T> {
     let given = to_json(over.as_any(), path)?;
     settings_from_value(&base, &given, path).map_err(|e| invalid_input(py, e.to_string()))
+}
+
+/// The keyword arguments of a constructor, as the JSON map of the settings fields they name.
+///
+/// # Errors
+/// `InvalidInputError` for a value that is not plain data, or a non-finite number.
+pub(crate) fn overrides_of(overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Map<String, Value>> {
+    match overrides {
+        Some(kwargs) => match to_json(kwargs.as_any(), "keyword arguments")? {
+            Value::Object(map) => Ok(map),
+            _ => Ok(Map::new()),
+        },
+        None => Ok(Map::new()),
+    }
+}
+
+/// The constructors' one shape, `X(settings=None, **overrides)`: `base`, then the fields of
+/// `settings` (a mapping nested like the settings TOML), then `overrides` (top-level fields,
+/// from the keyword arguments), so that a keyword argument wins over the mapping.
+///
+/// # Errors
+/// `InvalidInputError` naming the full path of an unknown key or a bad value.
+pub(crate) fn resolve_settings<T: serde::Serialize + serde::de::DeserializeOwned>(
+    py: Python<'_>,
+    base: T,
+    settings: Option<&Bound<'_, PyMapping>>,
+    overrides: Map<String, Value>,
+) -> PyResult<T> {
+    let mut resolved = base;
+    if let Some(settings) = settings {
+        resolved = settings_over(py, resolved, settings, "settings")?;
+    }
+    if !overrides.is_empty() {
+        resolved = settings_from_value(&resolved, &Value::Object(overrides), "keyword arguments")
+            .map_err(|e| invalid_input(py, e.to_string()))?;
+    }
+    Ok(resolved)
 }
 
 /// H rows of 2 numbers from a float64 array of shape (H, 2).
@@ -227,17 +268,11 @@ fn planner_error(py: Python<'_>, e: PlannerError) -> PyErr {
 
 fn build(
     py: Python<'_>,
-    mut config: PlannerConfig,
-    horizon: i64,
-    dt: f64,
+    base: PlannerConfig,
     settings: Option<&Bound<'_, PyMapping>>,
+    overrides: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PlannerPy> {
-    if let Some(settings) = settings {
-        config = settings_over(py, config, settings, "settings")?;
-    }
-    config.horizon = usize::try_from(horizon)
-        .map_err(|_| invalid_input(py, format!("horizon must be >= 1, got {horizon}")))?;
-    config.dt = dt;
+    let config = resolve_settings(py, base, settings, overrides_of(overrides)?)?;
     let inner = Planner::new(config).map_err(|e| planner_error(py, e))?;
     Ok(PlannerPy { inner })
 }
@@ -245,29 +280,29 @@ fn build(
 #[pymethods]
 impl PlannerPy {
     /// The default planner (see the Rust `PlannerConfig::default`); `settings` replaces some
-    /// of its fields (a dict nested like the planner TOML, e.g. `{"scp": {"max_iterations": 5}}`).
+    /// of its fields (a dict nested like the planner TOML, e.g. `{"scp": {"max_iterations": 5}}`),
+    /// and each keyword argument one top-level field over that (`horizon=6`, `dt=0.2`).
     #[new]
-    #[pyo3(signature = (horizon=8, dt=0.1, settings=None))]
+    #[pyo3(signature = (settings=None, **overrides))]
     fn new(
         py: Python<'_>,
-        horizon: i64,
-        dt: f64,
         settings: Option<&Bound<'_, PyMapping>>,
+        overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        build(py, PlannerConfig::default(), horizon, dt, settings)
+        build(py, PlannerConfig::default(), settings, overrides)
     }
 
     /// The planner that solves the NLP of the paper's public code (cost Σ||p − r||² − 10 Σ α,
     /// α in [2, 10]): like for like with the Python peer.
+    /// `settings` and the keyword arguments as for the constructor.
     #[staticmethod]
-    #[pyo3(signature = (horizon=8, dt=0.1, settings=None))]
+    #[pyo3(signature = (settings=None, **overrides))]
     fn reference(
         py: Python<'_>,
-        horizon: i64,
-        dt: f64,
         settings: Option<&Bound<'_, PyMapping>>,
+        overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        build(py, PlannerConfig::reference(), horizon, dt, settings)
+        build(py, PlannerConfig::reference(), settings, overrides)
     }
 
     /// The planner's settings (the Rust `PlannerConfig`) as a dict, nested like its TOML.

@@ -1,19 +1,21 @@
 //! `leapo.ObstaclePredictor` and `leapo.Prediction`.
 
-use leapo_core::{
-    chance::ConfidenceSchedule,
-    predictor::{
-        Calibration, MeanFunction, ObstaclePredictor, Prediction, Predictor, PredictorSettings,
-        Propagation,
-    },
+use leapo_core::predictor::{
+    Calibration, MeanFunction, ObstaclePredictor, Prediction, Predictor, PredictorSettings,
+    Propagation,
 };
 use nalgebra::Vector2;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
-use pyo3::prelude::*;
+use pyo3::{
+    prelude::*,
+    types::{PyDict, PyMapping},
+};
+use serde_json::{Map, Value};
 
 use crate::{
     convert::by_name,
     errors::{invalid_input, predictor_error},
+    planner_py::{overrides_of, resolve_settings},
 };
 
 /// A (H, 2) float64 array from H vectors.
@@ -94,43 +96,111 @@ pub struct ObstaclePredictorPy {
     inner: ObstaclePredictor,
 }
 
+/// The keyword arguments that are no settings fields: H, τ and the GP's mean, which a navigator
+/// sets from its planner and its predictor's kind.
+#[derive(Default)]
+struct Unfiled {
+    horizon: Option<usize>,
+    dt: Option<f64>,
+    mean: Option<MeanFunction>,
+}
+
+impl Unfiled {
+    fn set(self, settings: &mut PredictorSettings) {
+        settings.horizon = self.horizon.unwrap_or(settings.horizon);
+        settings.dt = self.dt.unwrap_or(settings.dt);
+        settings.mean = self.mean.unwrap_or(settings.mean);
+    }
+}
+
+/// Takes `horizon`, `dt` and `mean` out of the keyword arguments.
+fn take_unfiled(py: Python<'_>, overrides: &mut Map<String, Value>) -> PyResult<Unfiled> {
+    let mut unfiled = Unfiled::default();
+    if let Some(h) = overrides.remove("horizon") {
+        let horizon = h.as_u64().and_then(|h| usize::try_from(h).ok());
+        unfiled.horizon = Some(
+            horizon.ok_or_else(|| invalid_input(py, format!("horizon must be >= 0, got {h}")))?,
+        );
+    }
+    if let Some(dt) = overrides.remove("dt") {
+        unfiled.dt = Some(
+            dt.as_f64()
+                .ok_or_else(|| invalid_input(py, format!("dt must be a number, got {dt}")))?,
+        );
+    }
+    if let Some(mean) = overrides.remove("mean") {
+        let Value::String(name) = &mean else {
+            return Err(invalid_input(
+                py,
+                format!("mean must be a name, got {mean}"),
+            ));
+        };
+        unfiled.mean = Some(by_name(py, "mean", name)?);
+    }
+    Ok(unfiled)
+}
+
+/// The predictor's keyword arguments as settings fields, with the shorthands its keyword
+/// arguments have always had: `seed` is the GRU's (`gru.seed`), a number `confidence` is the
+/// constant γ, and `propagation` and `calibration` are read by name as the command line
+/// reads them (`miss_floor` is the miss floor with its default window).
+fn predictor_overrides(
+    py: Python<'_>,
+    mut overrides: Map<String, Value>,
+) -> PyResult<Map<String, Value>> {
+    fn named<T: serde::Serialize + serde::de::DeserializeOwned>(
+        py: Python<'_>,
+        what: &str,
+        value: &mut Value,
+    ) -> PyResult<()> {
+        if let Value::String(name) = value {
+            let parsed: T = by_name(py, what, name)?;
+            *value = serde_json::to_value(parsed)
+                .map_err(|e| invalid_input(py, format!("{what}: {e}")))?;
+        }
+        Ok(())
+    }
+    if let Some(seed) = overrides.remove("seed") {
+        let gru = overrides
+            .entry("gru")
+            .or_insert_with(|| Value::Object(Map::new()));
+        if let Value::Object(gru) = gru {
+            gru.insert("seed".into(), seed);
+        }
+    }
+    if let Some(gamma) = overrides.get_mut("confidence")
+        && gamma.is_number()
+    {
+        *gamma = serde_json::json!({ "constant": gamma.take() });
+    }
+    for (key, value) in overrides.iter_mut() {
+        match key.as_str() {
+            "propagation" => named::<Propagation>(py, "propagation", value)?,
+            "calibration" => named::<Calibration>(py, "calibration", value)?,
+            _ => {}
+        }
+    }
+    Ok(overrides)
+}
+
 #[pymethods]
 impl ObstaclePredictorPy {
+    /// The default settings (see the Rust `PredictorSettings::default`); `settings` replaces
+    /// some of its fields (a dict nested like its TOML, e.g. `{"gp": {"min_points_to_fit": 4}}`),
+    /// and each keyword argument one top-level field over that (`window=30`), or H, τ and the
+    /// GP's mean, which are no settings-file fields (`horizon=8`, `dt=0.1`, `mean="gru"`).
     #[new]
-    #[pyo3(signature = (horizon=8, dt=0.1, mean="linear_dynamics", propagation="joint", confidence=0.95, window=60, gru_min_points=9, seed=0, calibration="miss_ratio"))]
+    #[pyo3(signature = (settings=None, **overrides))]
     fn new(
         py: Python<'_>,
-        horizon: i64,
-        dt: f64,
-        mean: &str,
-        propagation: &str,
-        confidence: f64,
-        window: i64,
-        gru_min_points: i64,
-        seed: i64,
-        calibration: &str,
+        settings: Option<&Bound<'_, PyMapping>>,
+        overrides: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let count = |name: &str, v: i64| {
-            usize::try_from(v)
-                .map_err(|_| invalid_input(py, format!("{name} must be >= 0, got {v}")))
-        };
-        let mean: MeanFunction = by_name(py, "mean", mean)?;
-        let propagation = propagation_of(py, propagation)?;
-        let calibration: Calibration = by_name(py, "calibration", calibration)?;
-        let seed = u64::try_from(seed)
-            .map_err(|_| invalid_input(py, format!("seed must be >= 0, got {seed}")))?;
-        let mut settings = PredictorSettings {
-            horizon: count("horizon", horizon)?,
-            dt,
-            window: count("window", window)?,
-            gru_min_points: count("gru_min_points", gru_min_points)?,
-            mean,
-            propagation,
-            confidence: ConfidenceSchedule::Constant(confidence),
-            calibration,
-            ..PredictorSettings::default()
-        };
-        settings.gru.seed = seed;
+        let mut overrides = overrides_of(overrides)?;
+        let unfiled = take_unfiled(py, &mut overrides)?;
+        let overrides = predictor_overrides(py, overrides)?;
+        let mut settings = resolve_settings(py, PredictorSettings::default(), settings, overrides)?;
+        unfiled.set(&mut settings);
         let inner = ObstaclePredictor::new(settings).map_err(|e| predictor_error(py, e))?;
         Ok(Self { inner })
     }

@@ -114,3 +114,19 @@ def test_settings_dict():
 def test_bad_settings_dict(settings, message):
     with pytest.raises(leapo.InvalidInputError, match=message):
         leapo.Planner(settings=settings)
+
+
+def test_settings_dict_then_keyword_overrides():
+    # A keyword argument wins over the dict; the rest of the dict stays.
+    planner = leapo.Planner({"horizon": 5, "scp": {"max_iterations": 3}}, horizon=6)
+    assert planner.horizon == 6 and planner.settings["scp"]["max_iterations"] == 3
+    assert leapo.Planner({"horizon": 5}).horizon == 5
+    reference = leapo.Planner.reference({"dt": 0.2}, horizon=4)
+    assert reference.horizon == 4 and reference.settings["dt"] == 0.2
+    assert reference.settings["risk"]["kind"] == "linear"
+
+
+@pytest.mark.parametrize("settings, overrides", [({"horizn": 5}, {}), ({}, {"horizn": 5})])
+def test_an_unknown_key_is_named(settings, overrides):
+    with pytest.raises(leapo.InvalidInputError, match="horizn"):
+        leapo.Planner(settings, **overrides)

@@ -80,3 +80,35 @@ def test_repr_names_the_settings():
     assert "horizon=8" in repr(leapo.ObstaclePredictor())
     assert "mean=\"linear_dynamics\", propagation=\"joint\"" in repr(leapo.ObstaclePredictor())
     assert "mean=\"gru\"" in repr(leapo.ObstaclePredictor(mean="gru"))
+
+
+def _fed(pred):
+    for k in range(15):
+        pred.observe(0.1 * k, [2.0 * math.cos(0.3 * k), 2.0 * math.sin(0.3 * k)])
+    return pred.predict()
+
+
+def test_settings_dict_then_keyword_overrides():
+    # A dict of PredictorSettings fields, nested like its TOML; a keyword argument wins over it.
+    few = {"gru_min_points": 20, "gp": {"min_points_to_fit": 4}}
+    dict_only = _fed(leapo.ObstaclePredictor(few, mean="gru"))
+    overridden = _fed(leapo.ObstaclePredictor(few, mean="gru", gru_min_points=5))
+    direct = _fed(leapo.ObstaclePredictor(mean="gru", gru_min_points=5, gp={"min_points_to_fit": 4}))
+    assert np.array_equal(overridden.mean, direct.mean)
+    assert not np.array_equal(dict_only.mean, overridden.mean)  # the GRU takes over at 5, not 20
+    # The keyword shorthands are the settings' own fields.
+    short = _fed(leapo.ObstaclePredictor(seed=3, confidence=0.9, mean="gru", gru_min_points=5))
+    full = _fed(leapo.ObstaclePredictor(
+        {"gru": {"seed": 3}, "confidence": {"constant": 0.9}, "gru_min_points": 5}, mean="gru"))
+    assert np.array_equal(short.mean, full.mean) and np.array_equal(short.half_widths, full.half_widths)
+    other_seed = _fed(leapo.ObstaclePredictor(seed=4, confidence=0.9, mean="gru", gru_min_points=5))
+    assert not np.array_equal(short.mean, other_seed.mean)
+
+
+@pytest.mark.parametrize(
+    "settings, overrides",
+    [({"windwo": 3}, {}), ({}, {"windwo": 3}), ({"gp": {"windwo": 3}}, {})],
+)
+def test_an_unknown_key_is_named(settings, overrides):
+    with pytest.raises(leapo.InvalidInputError, match="windwo"):
+        leapo.ObstaclePredictor(settings, **overrides)

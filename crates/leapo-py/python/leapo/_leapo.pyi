@@ -60,20 +60,16 @@ class Prediction:
 
 @final
 class ObstaclePredictor:
-    """LEAP-O's online predictor of one obstacle (GP whose prior mean is a GRU)."""
+    """LEAP-O's online predictor of one obstacle (GP whose prior mean is learned online:
+    linear dynamics by default, or the GRU)."""
 
     def __new__(
-        cls,
-        horizon: int = 8,
-        dt: float = 0.1,
-        mean: Literal["linear_dynamics", "gru", "constant"] = "linear_dynamics",
-        propagation: Literal["joint", "independent"] = "joint",
-        confidence: float = 0.95,
-        window: int = 60,
-        gru_min_points: int = 9,
-        seed: int = 0,
-        calibration: Literal["miss_ratio", "miss_floor", "model"] = "miss_ratio",
-    ) -> Self: ...
+        cls, settings: Optional[Mapping[str, Any]] = None, **overrides: Any
+    ) -> Self:
+        """The default ``PredictorSettings``, then ``settings`` (its fields, nested like its
+        TOML), then each keyword argument, one top-level field (``horizon``, ``dt``, ``window``,
+        ``gru_min_points``, ``mean``, ``propagation``, ``calibration``, a float
+        ``confidence``, and ``seed``, the GRU's)."""
     def observe(self, time: float, position: _Position) -> None: ...
     def predict(self) -> Prediction: ...
     def reset(self) -> None: ...
@@ -127,13 +123,14 @@ class Planner:
     """The chance-constrained trajectory planner."""
 
     def __new__(
-        cls, horizon: int = 8, dt: float = 0.1, settings: Optional[Mapping[str, Any]] = None
+        cls, settings: Optional[Mapping[str, Any]] = None, **overrides: Any
     ) -> Self:
         """The default planner; ``settings`` replaces some fields of the Rust ``PlannerConfig``
-        (a dict nested like the planner TOML, e.g. ``{"scp": {"time_budget_ms": 100.0}}``)."""
+        (a dict nested like the planner TOML, e.g. ``{"scp": {"time_budget_ms": 100.0}}``),
+        and each keyword argument one top-level field over that (``horizon=6``)."""
     @staticmethod
     def reference(
-        horizon: int = 8, dt: float = 0.1, settings: Optional[Mapping[str, Any]] = None
+        settings: Optional[Mapping[str, Any]] = None, **overrides: Any
     ) -> Planner:
         """The NLP of the paper's public code (like for like with the Python peer)."""
     def plan(
