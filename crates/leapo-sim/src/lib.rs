@@ -9,7 +9,7 @@ pub mod collision;
 pub mod crowd;
 pub mod detection;
 pub mod mcap_log;
-mod oracle;
+pub mod oracle;
 pub mod parallel;
 mod percentiles;
 pub mod plot;

@@ -2,7 +2,9 @@
 
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{Calibration, Predictor, PredictorError, PredictorPreset, Propagation},
+    predictor::{
+        Calibration, Predictor, PredictorChoice, PredictorError, PredictorPreset, Propagation,
+    },
 };
 
 use crate::{
@@ -32,16 +34,17 @@ impl PredictorConfig {
     /// The complete settings of the configured predictor: the core preset with the shared
     /// values set.
     pub fn settings(&self) -> SimPredictorChoice {
-        SimPredictorChoice::preset(
-            self.kind,
+        let catalogue = PredictorChoice::preset(
+            Default::default(),
             PredictorPreset::Core,
             self.horizon,
             self.dt,
             self.confidence,
-        )
-        .with_propagation(self.propagation)
-        .with_calibration(self.calibration)
-        .with_seed(self.seed)
+        );
+        SimPredictorChoice::new(self.kind, catalogue)
+            .with_propagation(self.propagation)
+            .with_calibration(self.calibration)
+            .with_seed(self.seed)
     }
 
     /// A fresh predictor for obstacle `spec`: its true motion, which only the oracle reads

@@ -3,9 +3,7 @@
 use leapo_core::{
     InvalidSetting,
     chance::ConfidenceSchedule,
-    predictor::{
-        Calibration, Predictor, PredictorChoice, PredictorError, PredictorPreset, Propagation,
-    },
+    predictor::{Calibration, Predictor, PredictorChoice, PredictorError, Propagation},
 };
 
 use crate::{oracle::OraclePredictor, predictor_kind::PredictorKind, scenario::ObstacleSpec};
@@ -27,23 +25,18 @@ pub enum SimPredictorChoice {
 }
 
 impl SimPredictorChoice {
-    /// Predictor `kind` with the settings of `preset` ([`PredictorChoice::preset`]), at horizon
-    /// `horizon`, step `dt` and confidence `confidence`.
-    pub fn preset(
-        kind: PredictorKind,
-        preset: PredictorPreset,
-        horizon: usize,
-        dt: f64,
-        confidence: ConfidenceSchedule,
-    ) -> Self {
+    /// Predictor `kind` with the members' settings of `catalogue` (whose own kind gives way to
+    /// `kind`); the oracle takes its horizon H, step τ and γ_i.
+    pub fn new(kind: PredictorKind, catalogue: PredictorChoice) -> Self {
         match kind.model() {
-            Some(model) => Self::Model(Box::new(PredictorChoice::preset(
-                model, preset, horizon, dt, confidence,
-            ))),
+            Some(model) => Self::Model(Box::new(PredictorChoice {
+                kind: model,
+                ..catalogue
+            })),
             None => Self::Oracle {
-                horizon,
-                dt,
-                confidence,
+                horizon: catalogue.horizon(),
+                dt: catalogue.dt(),
+                confidence: catalogue.confidence(),
             },
         }
     }

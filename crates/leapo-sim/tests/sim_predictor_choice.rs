@@ -2,7 +2,7 @@
 
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{self, PredictorError, PredictorPreset, Propagation},
+    predictor::{self, PredictorChoice, PredictorError, PredictorPreset, Propagation},
 };
 use leapo_sim::{PredictorConfig, PredictorKind, SimPredictorChoice, tracks::TracksConfig};
 
@@ -73,4 +73,31 @@ fn every_catalogue_name_is_a_simulator_name_and_back() {
         assert_eq!(sim.name(), leapo_sim::settings_loader::variant_name(&kind));
     }
     assert_eq!(PredictorKind::Oracle.model(), None);
+}
+
+#[test]
+fn a_kind_takes_the_catalogues_members_and_the_oracle_its_timing() {
+    let gamma = ConfidenceSchedule::Constant(0.9);
+    let catalogue = PredictorChoice::preset(
+        predictor::PredictorKind::Lds,
+        PredictorPreset::Pedestrian,
+        12,
+        0.4,
+        gamma,
+    );
+    let SimPredictorChoice::Model(ct) =
+        SimPredictorChoice::new(PredictorKind::Ct, catalogue.clone())
+    else {
+        panic!("ct is a catalogue predictor");
+    };
+    assert_eq!(ct.kind, predictor::PredictorKind::Ct);
+    assert_eq!((&ct.ct, &ct.leapo), (&catalogue.ct, &catalogue.leapo));
+    assert_eq!(
+        SimPredictorChoice::new(PredictorKind::Oracle, catalogue),
+        SimPredictorChoice::Oracle {
+            horizon: 12,
+            dt: 0.4,
+            confidence: gamma,
+        }
+    );
 }

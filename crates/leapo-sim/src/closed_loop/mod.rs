@@ -150,17 +150,12 @@ impl LoopConfig {
 
     /// The predictor of every obstacle for control period `dt`.
     pub(crate) fn predictor_choice(&self, dt: f64) -> SimPredictorChoice {
-        let h = self.horizon();
-        if self.oracle {
-            SimPredictorChoice::Oracle {
-                horizon: h,
-                dt,
-                confidence: self.confidence(),
-            }
-        } else {
-            let choice = self.settings.predictor.clone().with_timing(h, dt);
-            SimPredictorChoice::Model(Box::new(choice.with_seed(self.seed)))
-        }
+        let catalogue = self
+            .settings
+            .predictor
+            .clone()
+            .with_timing(self.horizon(), dt);
+        SimPredictorChoice::new(self.predictor(), catalogue.with_seed(self.seed))
     }
 
     /// The navigator's settings for control period `dt`. The step's budget is on (at its

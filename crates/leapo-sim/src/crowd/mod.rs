@@ -38,7 +38,7 @@ mod walker;
 
 pub use circle_crossing::CircleCrossing;
 pub use collision_kind::{AT_REST_SPEED, CollisionKind, MIN_WARNING};
-pub use crowd_oracle::{CrowdOracle, SharedFutures};
+pub use crowd_oracle::{CrowdFuture, CrowdOracle, SharedFutures};
 pub use crowd_scenario::{CIRCLE_CROSSING, CrowdScenario, RecordingSpec};
 pub use episode::{EpisodeMetrics, EpisodeRecord, EpisodeStep, run_episode};
 pub use episode_setup::{EpisodeSetup, setup_episode, setup_episodes};

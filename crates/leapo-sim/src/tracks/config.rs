@@ -2,7 +2,7 @@
 
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{Calibration, PredictorPreset, Propagation},
+    predictor::{Calibration, PredictorChoice, PredictorPreset, Propagation},
 };
 use serde::{Deserialize, Serialize};
 
@@ -221,7 +221,14 @@ impl TracksConfig {
     /// [`TracksError::Settings`] for an override that does not fit the settings.
     pub fn settings(&self, kind: PredictorKind) -> Result<SimPredictorChoice, TracksError> {
         let confidence = ConfidenceSchedule::Constant(self.confidence);
-        let choice = SimPredictorChoice::preset(kind, self.preset, self.pred, self.dt, confidence);
+        let catalogue = PredictorChoice::preset(
+            Default::default(),
+            self.preset,
+            self.pred,
+            self.dt,
+            confidence,
+        );
+        let choice = SimPredictorChoice::new(kind, catalogue);
         let SimPredictorChoice::Model(mut model) = choice else {
             return Ok(choice);
         };
