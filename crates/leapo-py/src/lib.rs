@@ -8,6 +8,7 @@ mod errors;
 mod navigator_py;
 mod planner_py;
 mod predictor_py;
+mod settings_args;
 mod sim_py;
 
 use pyo3::prelude::*;

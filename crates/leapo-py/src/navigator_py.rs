@@ -17,7 +17,8 @@ use pyo3::{prelude::*, types::PyMapping};
 use crate::{
     convert::{by_name, robot_state},
     errors::{invalid_input, predictor_error},
-    planner_py::{ObstaclePy, PlanPy, points, settings_over},
+    planner_py::{ObstaclePy, PlanPy, points},
+    settings_args::settings_over,
 };
 
 /// A core error as the right exception class: the predictor's own classes, otherwise

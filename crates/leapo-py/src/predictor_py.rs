@@ -15,7 +15,7 @@ use serde_json::{Map, Value};
 use crate::{
     convert::by_name,
     errors::{invalid_input, predictor_error},
-    planner_py::{overrides_of, resolve_settings},
+    settings_args::{overrides_of, resolve_settings},
 };
 
 /// A (H, 2) float64 array from H vectors.

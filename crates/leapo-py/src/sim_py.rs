@@ -79,7 +79,7 @@ fn planner_source(py: Python<'_>, planner: &PlannerArg<'_>) -> PyResult<PlannerS
             name,
         )?)),
         PlannerArg::Settings(mapping) => Ok(PlannerSource::Given(
-            Box::new(crate::planner_py::settings_over(
+            Box::new(crate::settings_args::settings_over(
                 py,
                 PlannerConfig::default(),
                 mapping,
