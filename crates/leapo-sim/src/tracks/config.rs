@@ -2,14 +2,15 @@
 
 use leapo_core::{
     chance::ConfidenceSchedule,
-    predictor::{Calibration, PredictorPreset, Propagation},
+    predictor::{Calibration, PredictorChoice, PredictorPreset, Propagation},
 };
 use serde::{Deserialize, Serialize};
 
 use super::{SceneCalibration, SceneCombination, SceneDamping, TracksError};
 use crate::{
-    PredictorKind, SimPredictorChoice,
+    predictor_kind::PredictorKind,
     settings_loader::{SettingsError, settings_over},
+    sim_predictor_choice::SimPredictorChoice,
 };
 
 /// What the predictor is allowed to see at a window.
@@ -220,7 +221,14 @@ impl TracksConfig {
     /// [`TracksError::Settings`] for an override that does not fit the settings.
     pub fn settings(&self, kind: PredictorKind) -> Result<SimPredictorChoice, TracksError> {
         let confidence = ConfidenceSchedule::Constant(self.confidence);
-        let choice = SimPredictorChoice::preset(kind, self.preset, self.pred, self.dt, confidence);
+        let catalogue = PredictorChoice::preset(
+            Default::default(),
+            self.preset,
+            self.pred,
+            self.dt,
+            confidence,
+        );
+        let choice = SimPredictorChoice::new(kind, catalogue);
         let SimPredictorChoice::Model(mut model) = choice else {
             return Ok(choice);
         };

@@ -4,14 +4,15 @@ use std::path::PathBuf;
 
 use leapo_core::predictor::{Calibration, PredictorPreset, Propagation};
 use leapo_sim::{
-    PredictorKind, SimError,
+    PredictorKind,
+    track_file::TrackFileError,
     tracks::{
         Protocol, SceneCalibration, SceneCombination, SceneDamping, SettingsOverrides,
         TracksConfig, TracksError, eval_tracks,
     },
 };
 
-use crate::cli::{args::ByName, printing::print_json};
+use crate::cli::{CliError, args::ByName, printing::print_json};
 
 #[derive(clap::Args)]
 pub struct EvalTracksArgs {
@@ -88,14 +89,16 @@ pub struct EvalTracksArgs {
     json: bool,
 }
 
-pub fn execute(args: EvalTracksArgs) -> Result<(), SimError> {
+pub fn execute(args: EvalTracksArgs) -> Result<(), CliError> {
     let overrides = match &args.settings {
         None => SettingsOverrides::default(),
         Some(path) => {
             let name = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|e| TracksError::Io {
-                path: name.clone(),
-                reason: e.to_string(),
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                TracksError::from(TrackFileError::Io {
+                    path: name.clone(),
+                    reason: e.to_string(),
+                })
             })?;
             SettingsOverrides::parse(&name, &text)?
         }
