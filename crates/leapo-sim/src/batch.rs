@@ -33,6 +33,10 @@ pub struct ScenarioSummary {
     pub tracking_error_max: f64,
     /// Mean detour (path length minus straight distance) \[m\].
     pub detour_mean: f64,
+    /// Mean over runs of the run's largest lateral deviation from the reference \[m\].
+    pub max_deviation_mean: f64,
+    /// Largest lateral deviation from the reference over all runs \[m\].
+    pub max_deviation_max: f64,
     /// Planner wall time over all periods of all runs \[ms\].
     pub plan_ms: Percentiles,
     /// Mean SCP iterations per period over all periods.
@@ -79,6 +83,8 @@ pub struct RunOutcome {
     pub tracking_error_mean: f64,
     /// Path length minus straight distance \[m\].
     pub detour: f64,
+    /// The run's largest lateral deviation from the reference \[m\].
+    pub max_deviation: f64,
     /// Planner wall time of each period \[ms\].
     pub plan_ms: Vec<f64>,
     /// SCP iterations summed over the periods.
@@ -107,6 +113,7 @@ impl RunOutcome {
             min_clearance: m.min_clearance,
             tracking_error_mean: m.tracking_error_mean,
             detour: m.detour,
+            max_deviation: m.max_deviation,
             plan_ms: plans
                 .clone()
                 .map(|p| p.solve_time.as_secs_f64() * 1e3)
@@ -161,6 +168,8 @@ impl ScenarioSummary {
                 .map(|o| o.tracking_error_mean)
                 .fold(0.0, f64::max),
             detour_mean: outcomes.iter().map(|o| o.detour).sum::<f64>() / n,
+            max_deviation_mean: outcomes.iter().map(|o| o.max_deviation).sum::<f64>() / n,
+            max_deviation_max: outcomes.iter().map(|o| o.max_deviation).fold(0.0, f64::max),
             plan_ms: Percentiles::of(outcomes.iter().flat_map(|o| o.plan_ms.clone()).collect()),
             scp_iterations_mean: iterations as f64 / periods.max(1) as f64,
             statuses,

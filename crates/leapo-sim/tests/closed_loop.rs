@@ -245,3 +245,40 @@ fn an_unknown_calibration_is_an_error_naming_the_accepted_ones() {
         "{stderr}"
     );
 }
+
+/// A run along a circular reference, the robot on the circle but a fixed arc behind, or a fixed
+/// distance outside it: only the second is a lateral deviation.
+#[test]
+fn max_deviation_is_across_the_reference_not_along_it() {
+    use leapo_sim::closed_loop::StepRecord;
+    use nalgebra::Vector2;
+    let on_circle =
+        |angle: f64, radius: f64| Vector2::new(radius * angle.cos(), radius * angle.sin());
+    let run = |lag: f64, outside: f64| {
+        let steps: Vec<StepRecord> = (0..60)
+            .map(|k| {
+                let angle = 0.05 * k as f64;
+                let p = on_circle(angle - lag, 20.0 + outside);
+                StepRecord {
+                    step: k,
+                    time: 0.1 * k as f64,
+                    state: leapo_core::robot::RobotState::new(p.x, p.y, angle, 10.0),
+                    reference: on_circle(angle, 20.0),
+                    obstacles: Vec::new(),
+                    planned_obstacles: Vec::new(),
+                    plan: None,
+                    input: None,
+                    recovery: false,
+                }
+            })
+            .collect();
+        RunMetrics::of(&steps)
+    };
+    let behind = run(0.1, 0.0);
+    assert!(behind.tracking_error_max > 1.9, "{behind:?}");
+    // The arc's sagitta, 20 (1 − cos 0.1) ≈ 0.1 m, plus at the ends, where the direction of
+    // travel is a one-sided difference half a step (0.025 rad) off, 2 m x 0.025.
+    assert!(behind.max_deviation < 0.16, "{behind:?}");
+    let outside = run(0.0, 0.7);
+    assert!((outside.max_deviation - 0.7).abs() < 1e-3, "{outside:?}");
+}

@@ -76,7 +76,7 @@ pub fn print_run(run: &RunRecord) {
     println!("  min clearance: {:.3} m", m.min_clearance);
     println!(
         "  tracking error: mean {:.3} m, max {:.3} m; detour {:.3} m, max lateral deviation {:.3} m",
-        m.tracking_error_mean, m.tracking_error_max, m.detour, m.max_lateral_deviation
+        m.tracking_error_mean, m.tracking_error_max, m.detour, m.max_deviation
     );
     println!(
         "  planner time: median {:.2} ms, p99 {:.2} ms, max {:.2} ms",

@@ -24,8 +24,9 @@ pub struct RunMetrics {
     pub path_length: f64,
     /// Detour: the driven path's length minus the straight distance from start to end \[m\].
     pub detour: f64,
-    /// Largest lateral deviation |y_k − r_y(t_k)| \[m\].
-    pub max_lateral_deviation: f64,
+    /// Largest lateral deviation from the reference \[m\]: the part of p_k − r(t_k) across the
+    /// reference's direction of travel at t_k (all of it where the reference stands still).
+    pub max_deviation: f64,
     /// Planner wall time per period \[ms\].
     pub plan_ms: Percentiles,
     /// Mean SCP iterations (convex subproblems) per period.
@@ -36,6 +37,24 @@ pub struct RunMetrics {
     pub fallbacks: usize,
     /// Periods in which the loop's recovery mode chose the input.
     pub recoveries: usize,
+}
+
+/// The largest lateral deviation of the run (see [`RunMetrics::max_deviation`]); the direction
+/// of travel at step k is that of the reference from step k − 1 to k + 1 (one-sided at the ends).
+fn max_deviation(steps: &[StepRecord]) -> f64 {
+    let n = steps.len();
+    (0..n)
+        .map(|k| {
+            let offset = steps[k].state.position() - steps[k].reference;
+            let along = steps[(k + 1).min(n - 1)].reference - steps[k.saturating_sub(1)].reference;
+            let length = along.norm();
+            if length > 1e-12 {
+                (along.x * offset.y - along.y * offset.x).abs() / length
+            } else {
+                offset.norm()
+            }
+        })
+        .fold(0.0, f64::max)
 }
 
 impl RunMetrics {
@@ -77,10 +96,7 @@ impl RunMetrics {
             tracking_error_max: errors.iter().copied().fold(0.0, f64::max),
             path_length,
             detour: path_length - straight,
-            max_lateral_deviation: steps
-                .iter()
-                .map(|s| (s.state.y - s.reference.y).abs())
-                .fold(0.0, f64::max),
+            max_deviation: max_deviation(steps),
             plan_ms: Percentiles::of(
                 plans
                     .iter()
