@@ -307,6 +307,13 @@ pub struct PlannerConfig {
     /// the optimum unchanged and is dropped from the subproblem. Its clearance is still
     /// reported in [`Plan::clearance`](super::Plan::clearance).
     pub screening: bool,
+    /// K: the obstacles whose kept (obstacle, step) pairs get the exact OBCA rows (default 5, as
+    /// the tud-amr/mpc_planner crowd MPC; at least 1). With more obstacles kept by the
+    /// screening, the K nearest to the warm start's roll-out (smallest clearance over the kept
+    /// steps) are exact, and every other kept pair is one linear half-plane on the position,
+    /// a conservative inner approximation of the same margin: the subproblem's size, and a
+    /// plan's cost, stop growing with the crowd. With at most K the subproblem is unchanged.
+    pub exact_obstacles: usize,
     /// SCP settings.
     pub scp: ScpSettings,
     /// The look-ahead beyond H (default: on).
@@ -330,6 +337,7 @@ impl Default for PlannerConfig {
                 alpha_min: 0.5,
             },
             screening: true,
+            exact_obstacles: 5,
             scp: ScpSettings::default(),
             look_ahead: LookAheadSettings::default(),
         }
@@ -426,6 +434,9 @@ impl PlannerConfig {
             for x in w {
                 finite_nonneg(field, x)?;
             }
+        }
+        if self.exact_obstacles == 0 {
+            return Err(bad("exact_obstacles", 0.0, "must be >= 1"));
         }
         self.risk.validate()?;
         self.look_ahead.validate()?;

@@ -20,8 +20,9 @@ struct WarmStart {
 
 /// The LEAP-O trajectory planner: one sequential convex program per control period.
 ///
-/// It keeps, between calls, one Clarabel instance per count of (obstacle, step) pairs (built on
-/// first use, updated in place, rebuilt when the steps of the pairs change), the last plan for warm starting and for the fallback, and the trust radius.
+/// It keeps, between calls, one Clarabel instance per count of exact (obstacle, step) pairs
+/// (built on first use, updated in place, rebuilt when the steps of the pairs or the half-plane
+/// pairs change), the last plan for warm starting and for the fallback, and the trust radius.
 pub struct Planner {
     config: PlannerConfig,
     solvers: Vec<Option<Subproblem>>,
@@ -138,11 +139,18 @@ impl Planner {
         }
         let cfg = self.config;
         let h = cfg.horizon;
-        let problem = Problem::new(&cfg, *state, reference, look_ahead, obstacles);
         let (start_inputs, mut duals) = match &self.warm {
             Some(w) => (shift(&w.inputs, periods), shift(&w.dyn_duals, periods)),
             None => (vec![RobotInput::default(); h], vec![Default::default(); h]),
         };
+        let problem = Problem::new(
+            &cfg,
+            *state,
+            reference,
+            look_ahead,
+            obstacles,
+            &start_inputs,
+        );
         let start = problem.iterate(start_inputs);
         let seeded = seeding::seed(&problem, &start);
         if seeded.is_some() {

@@ -5,7 +5,9 @@ use nalgebra::{Rotation2, Vector2, Vector4};
 
 use super::PlannerConfig;
 use super::cost_to_go::CostToGo;
+use super::exact_choice::split_pairs;
 use super::geometry::separation;
+use super::half_plane::HalfPlane;
 use super::layout::Layout;
 use super::screening::{PairIndex, active_pairs};
 use crate::chance::InflatedObstacle;
@@ -18,8 +20,10 @@ pub(crate) struct Problem<'a> {
     pub state0: RobotState,
     pub reference: &'a [Vector2<f64>],
     pub obstacles: &'a [InflatedObstacle],
-    /// The (obstacle, step) pairs of the subproblem, in subproblem order.
+    /// The exact (obstacle, step) pairs of the subproblem, in subproblem order.
     pub pairs: Vec<PairIndex>,
+    /// The half-plane pairs of the subproblem, in subproblem order.
+    pub half_planes: Vec<PairIndex>,
     /// Speed bounds of s_1..s_H. They are the model's, widened only when the current speed is
     /// outside them, to what full braking (or full acceleration) reaches by each step, so that
     /// every subproblem stays feasible.
@@ -28,7 +32,7 @@ pub(crate) struct Problem<'a> {
     pub cost_to_go: Option<CostToGo>,
 }
 
-/// Duals and margin of one (obstacle, step) pair at an iterate.
+/// Duals and margin of one (obstacle, step) pair at an iterate (a half-plane pair's duals are 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PairState {
     pub lam: [f64; 4],
@@ -36,13 +40,14 @@ pub(crate) struct PairState {
     pub alpha: f64,
     /// Margin shortfall below α's lower bound (the slack σ the iterate needs) \[m\].
     pub violation: f64,
-    /// Exact signed distance to the rounded box \[m\].
+    /// Signed distance to the rounded box \[m\]: exact, or a half-plane's (a lower bound).
     pub clearance: f64,
-    /// Separating direction w = Eᵀμ.
+    /// Separating direction w = Eᵀμ, or a half-plane's normal.
     pub normal: Vector2<f64>,
 }
 
-/// An iterate: inputs, their Euler roll-out, and its pair states.
+/// An iterate: inputs, their Euler roll-out, and its pair states (the exact pairs', then the
+/// half-plane pairs').
 #[derive(Debug, Clone)]
 pub(crate) struct Iterate {
     pub states: Vec<RobotState>,
@@ -61,13 +66,15 @@ fn split(w: Vector2<f64>) -> [f64; 4] {
 
 impl<'a> Problem<'a> {
     /// The problem from `state0` along `reference`, its end valued towards `look_ahead` (or,
-    /// without one, towards the reference continued beyond r_H).
+    /// without one, towards the reference continued beyond r_H); `warm` (u_0..u_{H−1}, the
+    /// SCP's start) chooses the exact pairs.
     pub fn new(
         cfg: &'a PlannerConfig,
         state0: RobotState,
         reference: &'a [Vector2<f64>],
         look_ahead: Option<Vector2<f64>>,
         obstacles: &'a [InflatedObstacle],
+        warm: &[RobotInput],
     ) -> Self {
         let m = &cfg.model;
         let v_bounds = (1..=cfg.horizon)
@@ -79,23 +86,34 @@ impl<'a> Problem<'a> {
                 )
             })
             .collect();
-        let pairs = active_pairs(cfg, &state0, obstacles);
         let cost_to_go = look_ahead
             .or_else(|| CostToGo::point_beyond(reference, &state0, cfg.look_ahead.extension))
             .and_then(|point| CostToGo::new(cfg, &state0, reference, point));
-        Self {
+        let mut problem = Self {
             cfg,
             layout: Layout {
                 h: cfg.horizon,
-                pairs: pairs.len(),
+                pairs: 0,
+                half_planes: 0,
             },
             state0,
             reference,
             obstacles,
-            pairs,
+            pairs: Vec::new(),
+            half_planes: Vec::new(),
             v_bounds,
             cost_to_go,
-        }
+        };
+        let mut inputs = warm.to_vec();
+        problem.project_inputs(&mut inputs);
+        let states = problem.rollout_states(&inputs);
+        let kept = active_pairs(cfg, &state0, obstacles);
+        let (pairs, half_planes) = split_pairs(cfg, &states, obstacles, kept);
+        problem.layout.pairs = pairs.len();
+        problem.layout.half_planes = half_planes.len();
+        problem.pairs = pairs;
+        problem.half_planes = half_planes;
+        problem
     }
 
     /// Clamps the inputs to their bounds, and the accelerations so that the speed stays within
@@ -127,12 +145,13 @@ impl<'a> Problem<'a> {
 
     /// The iterate of `inputs` (projected first): roll-out, then for every pair the exact
     /// separating direction as μ, λ in closed form from μ and θ, and α as large as the geometry
-    /// allows within its bounds. Only the collision inequality can then be violated.
+    /// allows within its bounds. Only the collision inequality can then be violated. A
+    /// half-plane pair's margin is its half-plane's value at the iterate.
     pub fn iterate(&self, mut inputs: Vec<RobotInput>) -> Iterate {
         self.project_inputs(&mut inputs);
         let states = self.rollout_states(&inputs);
         let (lo, hi) = self.cfg.risk.bounds();
-        let mut pairs = Vec::with_capacity(self.layout.n_pairs());
+        let mut pairs = Vec::with_capacity(self.layout.n_pairs() + self.layout.half_planes);
         for pair in &self.pairs {
             let obs = &self.obstacles[pair.obstacle];
             let k = pair.step - 1;
@@ -149,6 +168,18 @@ impl<'a> Problem<'a> {
                 normal: sep.normal,
             });
         }
+        for pair in &self.half_planes {
+            let hp = self.half_plane(pair, &states);
+            let g = hp.value(states[pair.step - 1].position());
+            pairs.push(PairState {
+                lam: [0.0; 4],
+                mu: [0.0; 4],
+                alpha: g.clamp(lo, hi),
+                violation: (lo - g).max(0.0),
+                clearance: g,
+                normal: hp.normal,
+            });
+        }
         let cost = self.cost(&states, &inputs, &pairs);
         let max_violation = pairs.iter().fold(0.0_f64, |a, p| a.max(p.violation));
         let total: f64 = pairs.iter().map(|p| p.violation).sum();
@@ -160,6 +191,19 @@ impl<'a> Problem<'a> {
             cost,
             max_violation,
         }
+    }
+
+    /// The half-plane of pair `pair` around the iterate's `states`.
+    pub fn half_plane(&self, pair: &PairIndex, states: &[RobotState]) -> HalfPlane {
+        let obs = &self.obstacles[pair.obstacle];
+        let k = pair.step - 1;
+        HalfPlane::new(
+            &self.cfg.shape,
+            states[k].position(),
+            obs.centers[k],
+            obs.half_widths[k],
+            obs.radius,
+        )
     }
 
     /// The NLP objective (19a), plus the cost-to-go of s_H, without the slack penalty.
@@ -199,13 +243,18 @@ impl<'a> Problem<'a> {
             x[l.u(k, 0)] = u.steer;
             x[l.u(k, 1)] = u.accel;
         }
-        for (p, ps) in it.pairs.iter().enumerate() {
+        let (exact, half_planes) = it.pairs.split_at(l.n_pairs());
+        for (p, ps) in exact.iter().enumerate() {
             for c in 0..4 {
                 x[l.lam(p, c)] = ps.lam[c];
                 x[l.mu(p, c)] = ps.mu[c];
             }
             x[l.alpha(p)] = ps.alpha;
             x[l.sigma(p)] = ps.violation;
+        }
+        for (q, ps) in half_planes.iter().enumerate() {
+            x[l.half_plane_alpha(q)] = ps.alpha;
+            x[l.half_plane_sigma(q)] = ps.violation;
         }
         x
     }

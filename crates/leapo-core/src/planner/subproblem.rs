@@ -31,6 +31,14 @@ fn settings(s: &ScpSettings) -> DefaultSettings<f64> {
     }
 }
 
+fn pair_steps<'p>(problem: &'p Problem<'_>) -> impl Iterator<Item = usize> + 'p {
+    problem
+        .pairs
+        .iter()
+        .chain(&problem.half_planes)
+        .map(|p| p.step)
+}
+
 /// A solved subproblem.
 pub(crate) struct Solution {
     pub x: Vec<f64>,
@@ -43,7 +51,8 @@ pub(crate) struct Solution {
 /// A subproblem with a fixed pattern and its Clarabel instance.
 pub(crate) struct Subproblem {
     layout: Layout,
-    /// The step of each pair: with the layout, what fixes the sparsity pattern.
+    /// The step of each exact pair, then of each half-plane pair: with the layout, what fixes
+    /// the sparsity pattern.
     pair_steps: Vec<usize>,
     a_pat: Pattern,
     p_pat: Pattern,
@@ -69,7 +78,7 @@ impl Subproblem {
             .map_err(|e| format!("setup: {e}"))?;
         Ok(Self {
             layout: l,
-            pair_steps: lin.problem.pairs.iter().map(|p| p.step).collect(),
+            pair_steps: pair_steps(lin.problem).collect(),
             a_pat,
             p_pat,
             solver,
@@ -80,12 +89,7 @@ impl Subproblem {
 
     /// Whether this instance's pattern serves `problem`.
     pub fn fits(&self, problem: &Problem<'_>) -> bool {
-        self.layout == problem.layout
-            && self
-                .pair_steps
-                .iter()
-                .copied()
-                .eq(problem.pairs.iter().map(|p| p.step))
+        self.layout == problem.layout && self.pair_steps.iter().copied().eq(pair_steps(problem))
     }
 
     /// Re-assembles around `lin` (same pattern) and updates the solver's data in place.

@@ -5,6 +5,7 @@ mod config;
 mod dynamics_prop;
 mod fallback;
 mod geometry;
+mod half_plane;
 mod recovery;
 mod screening;
 mod static_obstacle;

@@ -25,6 +25,7 @@ fn config() -> impl Strategy<Value = PlannerConfig> {
             6 => c.scp.trust_init = value,
             7 => c.scp.max_iterations = n,
             8 => c.scp.solver_tolerance = value,
+            9 => c.exact_obstacles = n,
             _ => {}
         }
         c
@@ -85,6 +86,52 @@ proptest! {
                     prop_assert!(within_bounds(&cfg, &plan, 1e-6));
                 }
                 prop_assert!(dynamics_error(&cfg, &state, &plan) < 1e-6 * (1.0 + x.abs()));
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+    /// Issue 23: any number of people from 0 to 60 around the pedestrian robot, any K: a plan
+    /// whose states are an exact roll-out, and a status that says whether it is safe.
+    #[test]
+    fn any_crowd_size_gives_a_marked_finite_plan(
+        people in prop::collection::vec((mostly(-6.0, 6.0), -6.0f64..6.0, 0.0f64..7.0), 0..60),
+        k in 1usize..8,
+    ) {
+        let cfg = PlannerConfig { exact_obstacles: k, ..PlannerConfig::pedestrian() };
+        let h = cfg.horizon;
+        let state = RobotState::new(0.0, 0.0, 0.0, 1.0);
+        let r: Vec<_> = (1..=h).map(|i| Vector2::new(0.12 * i as f64, 0.0)).collect();
+        let obstacles: Vec<_> = people
+            .iter()
+            .map(|&(x, y, a)| InflatedObstacle {
+                centers: (1..=h)
+                    .map(|i| Vector2::new(x, y) + 0.13 * i as f64 * Vector2::new(a.cos(), a.sin()))
+                    .collect(),
+                half_widths: vec![Vector2::repeat(0.2); h],
+                radius: 0.3,
+            })
+            .collect();
+        let mut planner = Planner::new(cfg).unwrap();
+        for _ in 0..2 {
+            match planner.plan(&state, &r, &obstacles) {
+                Ok(plan) => {
+                    prop_assert!(plan.states.iter().all(RobotState::is_finite));
+                    prop_assert_eq!(plan.clearance.len(), obstacles.len());
+                    prop_assert!(plan.clearance.iter().flatten().all(|c| !c.is_nan()));
+                    prop_assert!(dynamics_error(&cfg, &state, &plan) < 1e-6);
+                    if plan.ok() {
+                        let (alpha_min, _) = cfg.risk.bounds();
+                        prop_assert!(plan.min_clearance() >= alpha_min - 1e-3);
+                    }
+                }
+                // Only a wild (non-finite) centre is bad input.
+                Err(e) => prop_assert!(
+                    people.iter().any(|p| !p.0.is_finite()),
+                    "{}", e
+                ),
             }
         }
     }

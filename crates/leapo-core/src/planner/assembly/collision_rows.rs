@@ -2,14 +2,14 @@
 //! linearised with its slack, and the cone ||Eᵀμ|| <= 1.
 
 use super::super::layout::pair_rows;
-use super::{Data, Linearisation};
+use super::{Data, Linearisation, Margin};
 
 pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
     let pb = lin.problem;
     let cfg = pb.cfg;
     let l = pb.layout;
     let it = lin.iterate;
-    let (alpha_lo, alpha_hi) = cfg.risk.bounds();
+    let bounds = cfg.risk.bounds();
     let shape_b = cfg.shape.facet_offsets();
     for (p, pair) in pb.pairs.iter().enumerate() {
         let obs = &pb.obstacles[pair.obstacle];
@@ -44,11 +44,14 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
             d.a.push(l.pair_row(p, pair_rows::LAMBDA + k), l.lam(p, k), -1.0);
             d.a.push(l.pair_row(p, pair_rows::MU + k), l.mu(p, k), -1.0);
         }
-        d.a.push(l.pair_row(p, pair_rows::SIGMA), l.sigma(p), -1.0);
-        d.a.push(l.pair_row(p, pair_rows::ALPHA_UPPER), l.alpha(p), 1.0);
-        d.b[l.pair_row(p, pair_rows::ALPHA_UPPER)] = alpha_hi;
-        d.a.push(l.pair_row(p, pair_rows::ALPHA_LOWER), l.alpha(p), -1.0);
-        d.b[l.pair_row(p, pair_rows::ALPHA_LOWER)] = -alpha_lo;
+        let margin = Margin {
+            alpha: l.alpha(p),
+            sigma: l.sigma(p),
+            sigma_row: l.pair_row(p, pair_rows::SIGMA),
+            upper_row: l.pair_row(p, pair_rows::ALPHA_UPPER),
+            lower_row: l.pair_row(p, pair_rows::ALPHA_LOWER),
+        };
+        margin.push(d, bounds);
 
         // (18) linearised: w̄ᵀp + μᵀ(E(p̄ − c) − d) − λᵀb − α + σ >= c_r + w̄ᵀp̄.
         let c = obs.centers[i - 1];

@@ -1,5 +1,5 @@
 //! The quadratic cost (19a): tracking, inputs and input rates, the risk cost on every margin
-//! and the L1 penalty on every collision slack; and the local model of the cost-to-go of s_H.
+//! and the L1 penalty on every collision slack (exact and half-plane pairs alike); and the local model of the cost-to-go of s_H.
 
 use super::super::RiskCost;
 use super::{Data, Linearisation};
@@ -51,19 +51,21 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
         }
     }
     let rho = cfg.scp.slack_penalty;
-    for p in 0..l.n_pairs() {
+    let exact = (0..l.n_pairs()).map(|p| (l.alpha(p), l.sigma(p)));
+    let half_planes = (0..l.half_planes).map(|q| (l.half_plane_alpha(q), l.half_plane_sigma(q)));
+    for (alpha, sigma) in exact.chain(half_planes) {
         match cfg.risk {
             RiskCost::Linear { weight, .. } => {
-                d.p.push(l.alpha(p), l.alpha(p), 0.0);
-                d.q[l.alpha(p)] = -weight;
+                d.p.push(alpha, alpha, 0.0);
+                d.q[alpha] = -weight;
             }
             RiskCost::Hinge {
                 weight, desired, ..
             } => {
-                d.p.push(l.alpha(p), l.alpha(p), 2.0 * weight);
-                d.q[l.alpha(p)] = -2.0 * weight * desired;
+                d.p.push(alpha, alpha, 2.0 * weight);
+                d.q[alpha] = -2.0 * weight * desired;
             }
         }
-        d.q[l.sigma(p)] = rho;
+        d.q[sigma] = rho;
     }
 }

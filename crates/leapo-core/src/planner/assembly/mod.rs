@@ -6,13 +6,15 @@
 //! μᵀE p of (18) linearised; ||Eᵀμ|| <= 1 kept as a second-order cone; a box trust region on
 //! speeds and inputs merged with their bounds (positions and headings follow the inputs through
 //! the dynamics rows; box rows on them too cost 11% of a subproblem's instructions and measured
-//! no better); an L1-penalised slack on each collision row.
+//! no better); an L1-penalised slack on each collision row; one linear half-plane row, with its
+//! own margin and slack, per half-plane pair.
 
 mod box_rows;
 mod collision_rows;
 mod cost;
 mod curvature;
 mod dynamics_rows;
+mod half_plane_rows;
 
 pub(crate) use box_rows::scale;
 
@@ -38,6 +40,26 @@ pub(crate) struct Data {
     pub b: Vec<f64>,
 }
 
+/// Where a pair's margin α and slack σ live, and the rows σ >= 0 and α's two bounds.
+struct Margin {
+    alpha: usize,
+    sigma: usize,
+    sigma_row: usize,
+    upper_row: usize,
+    lower_row: usize,
+}
+
+impl Margin {
+    /// Pushes σ >= 0 and α ∈ [lower, upper].
+    fn push(&self, d: &mut Data, (lower, upper): (f64, f64)) {
+        d.a.push(self.sigma_row, self.sigma, -1.0);
+        d.a.push(self.upper_row, self.alpha, 1.0);
+        d.b[self.upper_row] = upper;
+        d.a.push(self.lower_row, self.alpha, -1.0);
+        d.b[self.lower_row] = -lower;
+    }
+}
+
 /// Fills `d` with the subproblem around `lin`; the order of the blocks is the pattern's.
 pub(crate) fn assemble(lin: &Linearisation<'_>, d: &mut Data) {
     let l = lin.problem.layout;
@@ -50,6 +72,7 @@ pub(crate) fn assemble(lin: &Linearisation<'_>, d: &mut Data) {
     dynamics_rows::push(lin, d);
     box_rows::push(lin, d);
     collision_rows::push(lin, d);
+    half_plane_rows::push(lin, d);
     cost::push(lin, d);
     curvature::push(lin, d);
 }

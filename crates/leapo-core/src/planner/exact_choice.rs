@@ -1,0 +1,205 @@
+//! Which obstacles get the exact OBCA pairs: the K that matter
+//! ([`PlannerConfig::exact_obstacles`]).
+//!
+//! Among the obstacles with a pair kept by the screening, each is scored by its smallest exact
+//! clearance over its kept steps along the warm start's roll-out: the previous plan shifted to
+//! this period and rolled out from the current state (coasting straight ahead on a first call).
+//! That is where the robot is about to go, so an obstacle close to it there is the one whose
+//! pairs the SCP has to negotiate; one as close but behind, or beside a path leaving it, scores
+//! lower than its distance to the robot's reachable set would say. The K lowest scores are
+//! exact, ties broken by the obstacles' data (centres, half widths, radius) and only then by
+//! index, so that the chosen set does not depend on the order of the obstacle list. Every other
+//! kept pair becomes a half-plane (see [`HalfPlane`](super::half_plane::HalfPlane)).
+//!
+//! [`PlannerConfig::exact_obstacles`]: super::PlannerConfig::exact_obstacles
+
+use std::cmp::Ordering;
+
+use super::PlannerConfig;
+use super::geometry::separation;
+use super::screening::PairIndex;
+use crate::chance::InflatedObstacle;
+use crate::robot::RobotState;
+
+/// The kept pairs split into (exact, half-plane), each in `kept`'s order (obstacle-major, steps
+/// ascending); `states` is the warm start's roll-out s_1..s_H.
+pub(crate) fn split_pairs(
+    cfg: &PlannerConfig,
+    states: &[RobotState],
+    obstacles: &[InflatedObstacle],
+    kept: Vec<PairIndex>,
+) -> (Vec<PairIndex>, Vec<PairIndex>) {
+    let chosen = exact_obstacles(cfg, states, obstacles, &kept);
+    kept.into_iter()
+        .partition(|p| chosen.binary_search(&p.obstacle).is_ok())
+}
+
+/// The indices of the obstacles whose pairs are exact, ascending: every obstacle with a kept
+/// pair when there are at most K, else the K with the lowest score.
+pub(crate) fn exact_obstacles(
+    cfg: &PlannerConfig,
+    states: &[RobotState],
+    obstacles: &[InflatedObstacle],
+    kept: &[PairIndex],
+) -> Vec<usize> {
+    // Lowest clearance per obstacle over its kept steps; `kept` is obstacle-major.
+    let mut scores: Vec<(usize, f64)> = Vec::new();
+    for p in kept {
+        let o = &obstacles[p.obstacle];
+        let k = p.step - 1;
+        let clearance = match states.get(k) {
+            Some(s) => {
+                separation(&cfg.shape, s, &o.centers[k], &o.half_widths[k]).distance - o.radius
+            }
+            None => f64::NEG_INFINITY,
+        };
+        match scores.last_mut() {
+            Some((j, score)) if *j == p.obstacle => *score = score.min(clearance),
+            _ => scores.push((p.obstacle, clearance)),
+        }
+    }
+    if scores.len() > cfg.exact_obstacles {
+        scores.sort_by(|(a, sa), (b, sb)| {
+            sa.total_cmp(sb)
+                .then_with(|| data_order(&obstacles[*a], &obstacles[*b]))
+                .then(a.cmp(b))
+        });
+        scores.truncate(cfg.exact_obstacles);
+    }
+    let mut chosen: Vec<usize> = scores.into_iter().map(|(j, _)| j).collect();
+    chosen.sort_unstable();
+    chosen
+}
+
+/// A total order on obstacles by their data alone.
+fn data_order(a: &InflatedObstacle, b: &InflatedObstacle) -> Ordering {
+    let values = |o: &InflatedObstacle| {
+        let (centers, halves) = (o.centers.iter(), o.half_widths.iter());
+        centers
+            .chain(halves)
+            .flat_map(|v| [v.x, v.y])
+            .chain([o.radius])
+            .collect::<Vec<_>>()
+    };
+    let (va, vb) = (values(a), values(b));
+    va.iter()
+        .zip(&vb)
+        .map(|(x, y)| x.total_cmp(y))
+        .find(|o| o.is_ne())
+        .unwrap_or_else(|| va.len().cmp(&vb.len()))
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector2;
+    use proptest::prelude::*;
+    use rand::{SeedableRng, seq::SliceRandom};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::planner::screening::active_pairs;
+
+    fn person(x: f64, y: f64, h: usize) -> InflatedObstacle {
+        InflatedObstacle {
+            centers: (1..=h)
+                .map(|i| Vector2::new(x - 0.1 * i as f64, y))
+                .collect(),
+            half_widths: (1..=h).map(|i| Vector2::repeat(0.05 * i as f64)).collect(),
+            radius: 0.3,
+        }
+    }
+
+    /// The pedestrian robot coasting along +x at 1.2 m/s.
+    fn coasting(cfg: &PlannerConfig) -> Vec<RobotState> {
+        (1..=cfg.horizon)
+            .map(|i| RobotState::new(1.2 * cfg.dt * i as f64, 0.0, 0.0, 1.2))
+            .collect()
+    }
+
+    fn chosen(people: &[(f64, f64)]) -> Vec<(u64, u64)> {
+        let cfg = PlannerConfig::pedestrian();
+        let obstacles: Vec<_> = people
+            .iter()
+            .map(|&(x, y)| person(x, y, cfg.horizon))
+            .collect();
+        let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+        let kept = active_pairs(&cfg, &s0, &obstacles);
+        exact_obstacles(&cfg, &coasting(&cfg), &obstacles, &kept)
+            .into_iter()
+            .map(|j| (people[j].0.to_bits(), people[j].1.to_bits()))
+            .collect()
+    }
+
+    #[test]
+    fn the_nearest_to_the_coming_path_are_exact_and_the_rest_half_planes() {
+        let cfg = PlannerConfig::pedestrian();
+        let h = cfg.horizon;
+        // Seven people within reach, walking towards the robot: five ahead of it, on or near
+        // its path, and two behind it.
+        let spots = [
+            (1.6, 0.0),
+            (-0.9, 0.0),
+            (1.0, 0.9),
+            (1.4, 0.4),
+            (2.0, 1.2),
+            (-0.8, 1.0),
+            (1.2, -0.7),
+        ];
+        let obstacles: Vec<_> = spots.iter().map(|&(x, y)| person(x, y, h)).collect();
+        let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+        let kept = active_pairs(&cfg, &s0, &obstacles);
+        let (exact, half) = split_pairs(&cfg, &coasting(&cfg), &obstacles, kept.clone());
+        assert_eq!(exact.len() + half.len(), kept.len());
+        let mut exact_ids: Vec<_> = exact.iter().map(|p| p.obstacle).collect();
+        exact_ids.dedup();
+        assert_eq!(kept.iter().map(|p| p.obstacle).max(), Some(6));
+        // The five ahead are exact; the one right behind the robot is not, although it is the
+        // nearest to the start.
+        assert_eq!(exact_ids, [0, 2, 3, 4, 6]);
+        assert!(half.iter().all(|p| [1, 5].contains(&p.obstacle)));
+    }
+
+    #[test]
+    fn with_at_most_k_obstacles_every_kept_pair_is_exact() {
+        let cfg = PlannerConfig::pedestrian();
+        let obstacles: Vec<_> = [(1.5, 0.2), (0.5, -1.0)]
+            .iter()
+            .map(|&(x, y)| person(x, y, cfg.horizon))
+            .collect();
+        let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+        let kept = active_pairs(&cfg, &s0, &obstacles);
+        let (exact, half) = split_pairs(&cfg, &coasting(&cfg), &obstacles, kept.clone());
+        assert_eq!(exact, kept);
+        assert!(half.is_empty());
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        /// The choice is a function of the obstacles, not of their order: the same input
+        /// twice, and any permutation of it, choose the same obstacles.
+        #[test]
+        fn the_choice_is_deterministic_and_does_not_depend_on_the_order(
+            people in prop::collection::vec((-3.0f64..3.0, -3.0f64..3.0), 0..30),
+            // Exact ties too: some people twice, some at mirrored spots.
+            doubled in prop::collection::vec(0usize..30, 0..5),
+            seed in any::<u64>(),
+        ) {
+            let mut people = people;
+            for d in doubled {
+                if let Some(&p) = people.get(d) {
+                    people.push(p);
+                    people.push((p.0, -p.1));
+                }
+            }
+            let first = chosen(&people);
+            prop_assert_eq!(&first, &chosen(&people));
+            let mut shuffled = people.clone();
+            shuffled.shuffle(&mut ChaCha8Rng::seed_from_u64(seed));
+            let mut a = first;
+            let mut b = chosen(&shuffled);
+            a.sort_unstable();
+            b.sort_unstable();
+            prop_assert_eq!(a, b);
+        }
+    }
+}

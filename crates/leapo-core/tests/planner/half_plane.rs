@@ -1,0 +1,150 @@
+//! Issue 23: beyond the K nearest obstacles, one half-plane per (obstacle, step) keeps the same
+//! margin conservatively; with at most K the subproblem is the exact one.
+
+use leapo_core::{
+    chance::InflatedObstacle,
+    planner::{Planner, PlannerConfig, RiskCost, box_clearance},
+    robot::RobotState,
+};
+use nalgebra::Vector2;
+use proptest::prelude::*;
+
+fn standing(x: f64, y: f64, h: usize) -> InflatedObstacle {
+    InflatedObstacle {
+        centers: vec![Vector2::new(x, y); h],
+        half_widths: vec![Vector2::repeat(0.1); h],
+        radius: 0.3,
+    }
+}
+
+/// The smallest exact clearance of the plan's states to every obstacle at every step.
+fn min_exact_clearance(
+    cfg: &PlannerConfig,
+    states: &[RobotState],
+    obs: &[InflatedObstacle],
+) -> f64 {
+    obs.iter()
+        .flat_map(|o| {
+            states.iter().enumerate().map(move |(k, s)| {
+                box_clearance(&cfg.shape, s, &o.centers[k], &o.half_widths[k], o.radius)
+            })
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
+    // Only the hard margin counts (no risk cost), and only one person is exact: the robot is
+    // drawn by its reference (0.6 m to the left) towards a row of people 1.1 m to its left.
+    let cfg = PlannerConfig {
+        exact_obstacles: 1,
+        risk: RiskCost::Hinge {
+            weight: 0.0,
+            desired: 0.5,
+            alpha_min: 0.1,
+        },
+        ..PlannerConfig::pedestrian()
+    };
+    let h = cfg.horizon;
+    let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+    let reference: Vec<_> = (1..=h)
+        .map(|i| Vector2::new(1.2 * cfg.dt * i as f64, 0.6))
+        .collect();
+    let wall: Vec<_> = (0..6)
+        .map(|k| standing(0.2 + 0.4 * k as f64, 1.1, h))
+        .collect();
+    let plan = Planner::new(cfg)
+        .unwrap()
+        .plan(&s0, &reference, &wall)
+        .unwrap();
+    assert!(plan.ok(), "{:?}", plan.status);
+    let (alpha_min, _) = cfg.risk.bounds();
+    assert!(min_exact_clearance(&cfg, &plan.states, &wall) >= alpha_min - 1e-4);
+    // A half-plane keeps the centre 1.1 − 0.1 − 0.3 − 0.1 − ρ = 0.21 m off the people's line
+    // (ρ = 0.39 m, the robot's half diagonal), an exact pair lets it reach about
+    // 1.1 − 0.1 − 0.3 − 0.1 − 0.25 = 0.35 m when parallel: the half-planes bind, and
+    // conservatively.
+    let rho = cfg.shape.half_length.hypot(cfg.shape.half_width);
+    let half_plane_limit = 1.1 - 0.1 - 0.3 - alpha_min - rho;
+    let highest = |states: &[RobotState]| states.iter().map(|s| s.y).fold(f64::MIN, f64::max);
+    assert!(highest(&plan.states) <= half_plane_limit + 1e-3);
+    assert!(
+        highest(&plan.states) >= half_plane_limit - 0.05,
+        "the wall does not bind"
+    );
+    let exact = PlannerConfig {
+        exact_obstacles: wall.len(),
+        ..cfg
+    };
+    let exact_plan = Planner::new(exact)
+        .unwrap()
+        .plan(&s0, &reference, &wall)
+        .unwrap();
+    assert!(exact_plan.ok(), "{:?}", exact_plan.status);
+    assert!(highest(&exact_plan.states) > half_plane_limit + 0.05);
+    assert!(min_exact_clearance(&cfg, &exact_plan.states, &wall) >= alpha_min - 1e-4);
+}
+
+#[test]
+fn with_at_most_k_obstacles_the_plan_is_the_exact_one() {
+    let base = PlannerConfig::pedestrian();
+    let h = base.horizon;
+    let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+    let reference: Vec<_> = (1..=h)
+        .map(|i| Vector2::new(1.2 * base.dt * i as f64, 0.0))
+        .collect();
+    let people = [standing(1.3, 0.1, h), standing(0.8, -0.9, h)];
+    let plan = |k: usize| {
+        let cfg = PlannerConfig {
+            exact_obstacles: k,
+            ..base
+        };
+        Planner::new(cfg)
+            .unwrap()
+            .plan(&s0, &reference, &people)
+            .unwrap()
+    };
+    let (two, many, one) = (plan(2), plan(50), plan(1));
+    assert_eq!(two.states, many.states);
+    assert_eq!(two.inputs, many.inputs);
+    // With one exact obstacle the other is a half-plane: another subproblem.
+    assert_ne!(one.states, two.states);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+    /// Among up to 40 walking people (most of them half-plane pairs), a plan that says it is ok
+    /// keeps every (obstacle, step) clear of its inflated box by the exact geometry.
+    #[test]
+    fn an_ok_plan_in_a_crowd_keeps_every_margin(
+        people in prop::collection::vec(
+            (-4.0f64..6.0, -4.0f64..4.0, 0.0f64..std::f64::consts::TAU), 10..40),
+        v0 in 0.0f64..1.5,
+    ) {
+        let cfg = PlannerConfig::pedestrian();
+        let h = cfg.horizon;
+        let s0 = RobotState::new(0.0, 0.0, 0.0, v0);
+        let reference: Vec<_> = (1..=h)
+            .map(|i| Vector2::new(1.2 * cfg.dt * i as f64, 0.0))
+            .collect();
+        let obstacles: Vec<_> = people
+            .iter()
+            .filter(|(x, y, _)| x.hypot(*y) > 1.0)
+            .map(|&(x, y, a)| InflatedObstacle {
+                centers: (1..=h)
+                    .map(|i| Vector2::new(x, y) + 1.3 * cfg.dt * i as f64 * Vector2::new(a.cos(), a.sin()))
+                    .collect(),
+                half_widths: (1..=h).map(|i| Vector2::repeat(0.05 * i as f64)).collect(),
+                radius: 0.3,
+            })
+            .collect();
+        let mut planner = Planner::new(cfg).unwrap();
+        for _ in 0..2 {
+            let plan = planner.plan_after(0, &s0, &reference, &obstacles).unwrap();
+            let (alpha_min, _) = cfg.risk.bounds();
+            if plan.ok() {
+                prop_assert!(min_exact_clearance(&cfg, &plan.states, &obstacles) >= alpha_min - 1e-3);
+            }
+        }
+    }
+}
