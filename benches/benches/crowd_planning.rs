@@ -1,17 +1,33 @@
-//! Plan latency at pedestrian scale with 1, 5, 10, 20 and 30 people (`crowd_period`): 32
-//! seeded scenes per count, each planner warm on its own scene, cycled through.
+//! Plan latency at pedestrian scale with 1, 10, 20 and 50 people (`crowd_period`): each plan is
+//! the next period's, warm from a plan of the period before on the same seeded scene (the
+//! `iter_batched` setup draws the scenes in turn from 32). The default K exact obstacles
+//! ([`PlannerConfig::exact_obstacles`]), and for 50 people also other K and every obstacle
+//! exact (the planner before the half-planes).
 //!
-//! Criterion reports the mean per plan; this bench also times every plan on its own and prints,
-//! per count, the median and 99th percentile and their ratios to one person's, from the same run.
+//! Criterion reports its estimates per case; this bench also times every plan on its own and
+//! prints, per case, the median and 99th percentile and their ratios to one person's, from the
+//! same run (issue 23's target: the 50-person median at most 2x one person's).
+//!
+//! [`PlannerConfig::exact_obstacles`]: leapo_core::planner::PlannerConfig::exact_obstacles
 
-use std::{cell::RefCell, time::Instant};
+use std::{cell::Cell, time::Instant};
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use leapo_benches::crowd_period;
 use leapo_core::planner::Planner;
 
 const SCENES: u64 = 32;
-const COUNTS: [usize; 5] = [1, 5, 10, 20, 30];
+/// (people, K): `None` is the default K, `usize::MAX` every obstacle exact.
+const CASES: [(usize, Option<usize>); 8] = [
+    (1, None),
+    (10, None),
+    (20, None),
+    (50, None),
+    (50, Some(1)),
+    (50, Some(3)),
+    (50, Some(10)),
+    (50, Some(usize::MAX)),
+];
 
 fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[((q * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1]
@@ -19,51 +35,53 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
 
 fn crowd(c: &mut Criterion) {
     let mut group = c.benchmark_group("crowd_plan");
-    let times: RefCell<Vec<(usize, Vec<f64>)>> = RefCell::new(Vec::new());
-    for n in COUNTS {
-        let mut scenes: Vec<_> = (0..SCENES)
-            .map(|seed| {
-                let (cfg, state, reference, people) = crowd_period(seed, n);
-                let mut planner = Planner::new(cfg).expect("valid config");
-                planner
-                    .plan(&state, &reference, &people)
-                    .expect("valid input");
-                (planner, state, reference, people)
-            })
-            .collect();
+    let mut times: Vec<(String, Vec<f64>)> = Vec::new();
+    for (n, k) in CASES {
+        let name = match k {
+            None => format!("{n}_people"),
+            Some(usize::MAX) => format!("{n}_people_all_exact"),
+            Some(k) => format!("{n}_people_k{k}"),
+        };
+        let seed = Cell::new(0u64);
         let mut samples = Vec::new();
-        group.bench_function(format!("{n}_people"), |b| {
-            b.iter_custom(|iters| {
-                let mut total = std::time::Duration::ZERO;
-                for k in 0..iters {
-                    let (planner, state, reference, people) = &mut scenes[(k % SCENES) as usize];
+        group.bench_function(&name, |b| {
+            b.iter_batched(
+                || {
+                    let scene = seed.get() % SCENES;
+                    seed.set(scene + 1);
+                    let (mut cfg, state, reference, people) = crowd_period(scene, n, 0);
+                    cfg.exact_obstacles = k.unwrap_or(cfg.exact_obstacles);
+                    let mut planner = Planner::new(cfg).expect("valid config");
+                    planner
+                        .plan(&state, &reference, &people)
+                        .expect("valid input");
+                    (planner, crowd_period(scene, n, 1))
+                },
+                |(mut planner, (_, state, reference, people))| {
                     let t0 = Instant::now();
                     let plan = planner
-                        .plan_after(0, state, reference, people)
+                        .plan(&state, &reference, &people)
                         .expect("valid input");
-                    let dt = t0.elapsed();
-                    std::hint::black_box(plan);
-                    total += dt;
-                    samples.push(dt.as_secs_f64() * 1e3);
-                }
-                total
-            });
+                    samples.push(t0.elapsed().as_secs_f64() * 1e3);
+                    plan
+                },
+                BatchSize::SmallInput,
+            );
         });
-        times.borrow_mut().push((n, samples));
+        times.push((name, samples));
     }
     group.finish();
-    let mut times = times.into_inner();
     for (_, s) in &mut times {
         s.sort_by(f64::total_cmp);
     }
     let (base_median, base_p99) = (quantile(&times[0].1, 0.5), quantile(&times[0].1, 0.99));
     eprintln!(
-        "people | plans timed | median ms | p99 ms | median / 1 person | p99 / 1 person's median"
+        "case | plans timed | median ms | p99 ms | median / 1 person | p99 / 1 person's median"
     );
-    for (n, s) in &times {
+    for (name, s) in &times {
         let (median, p99) = (quantile(s, 0.5), quantile(s, 0.99));
         eprintln!(
-            "{n} | {} | {median:.3} | {p99:.3} | {:.2} | {:.2} (p99 / 1 person's p99: {:.2})",
+            "{name} | {} | {median:.3} | {p99:.3} | {:.2} | {:.2} (p99 / 1 person's p99: {:.2})",
             s.len(),
             median / base_median,
             p99 / base_median,
@@ -72,5 +90,9 @@ fn crowd(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, crowd);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(4));
+    targets = crowd
+}
 criterion_main!(benches);

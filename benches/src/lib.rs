@@ -113,15 +113,17 @@ pub fn planner_setting(arg: &str) -> Result<PlannerConfig, String> {
     Ok(config)
 }
 
-/// A pedestrian-scale planning period: the [`PlannerConfig::pedestrian`] robot at the origin
-/// heading +x at 1.2 m/s along a straight reference at 1.2 m/s, and `n` people placed
-/// uniformly in the 8 m detection disc around it (none within 1 m), each walking at 1.3 m/s in
-/// a uniform direction, predicted as constant velocity with boxes growing by 0.05 m per step
-/// from 0.05 m, radius 0.3 m. Scene `seed`, drawn from its own ChaCha8 stream: the first `n`
-/// people of a scene are the same for every `n`.
+/// A pedestrian-scale planning period: the [`PlannerConfig::pedestrian`] robot heading +x at
+/// 1.2 m/s along a straight reference at 1.2 m/s from the origin, at the reference's point of
+/// period `period`, and `n` people placed uniformly in the 8 m detection disc around the origin
+/// (none within 1 m), each walking at 1.3 m/s in a uniform direction from period 0 on,
+/// predicted as constant velocity with boxes growing by 0.05 m per step from 0.05 m, radius
+/// 0.3 m. Scene `seed`, drawn from its own ChaCha8 stream: the first `n` people of a scene are
+/// the same for every `n`, and period 1 is period 0 one step later.
 pub fn crowd_period(
     seed: u64,
     n: usize,
+    period: usize,
 ) -> (
     PlannerConfig,
     RobotState,
@@ -144,13 +146,15 @@ pub fn crowd_period(
         let p = Vector2::new(r * a.cos(), r * a.sin());
         let v = 1.3 * Vector2::new(heading.cos(), heading.sin());
         people.push(InflatedObstacle {
-            centers: (1..=h).map(|i| p + v * (dt * i as f64)).collect(),
+            centers: (1..=h)
+                .map(|i| p + v * (dt * (period + i) as f64))
+                .collect(),
             half_widths: (1..=h).map(|i| Vector2::repeat(0.05 * i as f64)).collect(),
             radius: 0.3,
         });
     }
-    let reference = (1..=h)
-        .map(|i| Vector2::new(1.2 * dt * i as f64, 0.0))
-        .collect();
-    (cfg, RobotState::new(0.0, 0.0, 0.0, 1.2), reference, people)
+    let at = |k: usize| 1.2 * dt * k as f64;
+    let reference = (1..=h).map(|i| Vector2::new(at(period + i), 0.0)).collect();
+    let state = RobotState::new(at(period), 0.0, 0.0, 1.2);
+    (cfg, state, reference, people)
 }
