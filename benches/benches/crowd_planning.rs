@@ -23,8 +23,8 @@ const CASES: [(usize, Option<usize>); 8] = [
     (10, None),
     (20, None),
     (50, None),
-    (50, Some(1)),
-    (50, Some(3)),
+    (50, Some(2)),
+    (50, Some(5)),
     (50, Some(10)),
     (50, Some(usize::MAX)),
 ];

@@ -311,8 +311,11 @@ pub struct PlannerConfig {
     /// the tud-amr/mpc_planner crowd MPC; at least 1). With more obstacles kept by the
     /// screening, the K nearest to the warm start's roll-out (smallest clearance over the kept
     /// steps) are exact, and every other kept pair is one linear half-plane on the position,
-    /// a conservative inner approximation of the same margin: the subproblem's size, and a
-    /// plan's cost, stop growing with the crowd. With at most K the subproblem is unchanged.
+    /// a conservative inner approximation of the same margin: the exact rows, the costly part
+    /// of a subproblem, stop growing with the crowd. With at most K the subproblem is
+    /// unchanged. The half-plane stands the robot's half diagonal in for its extent, which
+    /// costs the paper's 5 m x 2 m car 1.7 m of clearance sideways: its default keeps the
+    /// exact rows for every obstacle of a road scene.
     pub exact_obstacles: usize,
     /// SCP settings.
     pub scp: ScpSettings,
@@ -370,7 +373,11 @@ impl PlannerConfig {
     /// (wheelbase 0.3 m, steering up to 1 rad: a 0.19 m turning radius, close to a
     /// differential drive's turn on the spot), drives forward only, v ∈ [0, 1.5] m/s,
     /// e ∈ [−2, 1] m/s², and a hinge risk cost that wants 0.5 m of clearance (personal
-    /// space) beyond a person's disc and box, with at least 0.1 m. The rest is
+    /// space) beyond a person's disc and box, with at least 0.1 m, and one exact obstacle
+    /// ([`exact_obstacles`](Self::exact_obstacles) = 1: the half diagonal is within 0.14 m of
+    /// this robot's extent; chosen on a generated dense crowd, CrowdNav's circle crossing with
+    /// 20 people, 70 episodes: 11 goals against 7 with K = 5 and 36 collision episodes against
+    /// 37, with a planner p99 of 57-59 ms against 130-152 ms). The rest is
     /// [`PlannerConfig::default`].
     pub fn pedestrian() -> Self {
         Self {
@@ -391,6 +398,7 @@ impl PlannerConfig {
                 desired: 0.5,
                 alpha_min: 0.1,
             },
+            exact_obstacles: 1,
             ..Self::default()
         }
     }

@@ -117,7 +117,10 @@ mod tests {
     }
 
     fn chosen(people: &[(f64, f64)]) -> Vec<(u64, u64)> {
-        let cfg = PlannerConfig::pedestrian();
+        let cfg = PlannerConfig {
+            exact_obstacles: 3,
+            ..PlannerConfig::pedestrian()
+        };
         let obstacles: Vec<_> = people
             .iter()
             .map(|&(x, y)| person(x, y, cfg.horizon))
@@ -132,7 +135,10 @@ mod tests {
 
     #[test]
     fn the_nearest_to_the_coming_path_are_exact_and_the_rest_half_planes() {
-        let cfg = PlannerConfig::pedestrian();
+        let cfg = PlannerConfig {
+            exact_obstacles: 5,
+            ..PlannerConfig::pedestrian()
+        };
         let h = cfg.horizon;
         // Seven people within reach, walking towards the robot: five ahead of it, on or near
         // its path, and two behind it.
@@ -161,7 +167,10 @@ mod tests {
 
     #[test]
     fn with_at_most_k_obstacles_every_kept_pair_is_exact() {
-        let cfg = PlannerConfig::pedestrian();
+        let cfg = PlannerConfig {
+            exact_obstacles: 2,
+            ..PlannerConfig::pedestrian()
+        };
         let obstacles: Vec<_> = [(1.5, 0.2), (0.5, -1.0)]
             .iter()
             .map(|&(x, y)| person(x, y, cfg.horizon))
