@@ -42,7 +42,13 @@ pub(crate) fn exact_obstacles(
     obstacles: &[InflatedObstacle],
     kept: &[PairIndex],
 ) -> Vec<usize> {
-    // Lowest clearance per obstacle over its kept steps; `kept` is obstacle-major.
+    // `kept` is obstacle-major.
+    let mut ids: Vec<usize> = kept.iter().map(|p| p.obstacle).collect();
+    ids.dedup();
+    if ids.len() <= cfg.exact_obstacles {
+        return ids;
+    }
+    // Lowest clearance per obstacle over its kept steps.
     let mut scores: Vec<(usize, f64)> = Vec::new();
     for p in kept {
         let o = &obstacles[p.obstacle];
@@ -58,14 +64,12 @@ pub(crate) fn exact_obstacles(
             _ => scores.push((p.obstacle, clearance)),
         }
     }
-    if scores.len() > cfg.exact_obstacles {
-        scores.sort_by(|(a, sa), (b, sb)| {
-            sa.total_cmp(sb)
-                .then_with(|| data_order(&obstacles[*a], &obstacles[*b]))
-                .then(a.cmp(b))
-        });
-        scores.truncate(cfg.exact_obstacles);
-    }
+    scores.sort_by(|(a, sa), (b, sb)| {
+        sa.total_cmp(sb)
+            .then_with(|| data_order(&obstacles[*a], &obstacles[*b]))
+            .then(a.cmp(b))
+    });
+    scores.truncate(cfg.exact_obstacles);
     let mut chosen: Vec<usize> = scores.into_iter().map(|(j, _)| j).collect();
     chosen.sort_unstable();
     chosen
