@@ -7,7 +7,7 @@ settings, so the planner's 50 ms budget is on). Usage, from the repository root:
 
 Without NAME=BINARY it runs this build's release `leapo-sim` (scripts/cargo_target.py). The
 builds run one after another, scene by scene, so that they share the machine's load. `--smoke`
-runs 2 episodes of students001 (for tests). The scenes come from ../shared/data/ethucy.
+runs 2 episodes of biwi_hotel (for tests). The scenes come from ../shared/data/ethucy.
 """
 import argparse
 import json
@@ -33,14 +33,14 @@ def crowd(binary, scene, episodes):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--smoke", action="store_true", help="2 episodes of students001")
+    parser.add_argument("--smoke", action="store_true", help="2 episodes of biwi_hotel")
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--scenes", default="students001.txt")
     parser.add_argument("builds", nargs="*", metavar="NAME=BINARY")
     args = parser.parse_args()
     builds = [b.split("=", 1) for b in args.builds] or [["this build", str(sim_binary())]]
     episodes = 2 if args.smoke else args.episodes
-    scenes = ["students001.txt"] if args.smoke else args.scenes.split(",")
+    scenes = ["biwi_hotel.txt"] if args.smoke else args.scenes.split(",")
     print(HEADER)
     for scene in scenes:
         for name, binary in builds:

@@ -32,10 +32,12 @@ SCRIPTS = [
      "| predictor | RMSE [m] | coverage | step-8 half-width [m] |"),
     ("crowds-table.py", "crowds.md",
      "| planner | success | collision | time to goal [s] |"),
+    ("crowd-pairs-table.py", "crowd-pairs.md",
+     "| scene | build | episodes | success | collision episodes |"),
 ]
 
 # Scripts that read the ETH/UCY scenes of ../shared.
-NEEDS_ETHUCY = {"tracks-table.py", "crowds-table.py"}
+NEEDS_ETHUCY = {"tracks-table.py", "crowds-table.py", "crowd-pairs-table.py"}
 
 
 def sim_binary():
