@@ -66,6 +66,15 @@ fn predictor_names_the_full_path_into_gp_gru_and_linear_dynamics() {
         calibration: Calibration::MissRatio {
             window: 25,
             manoeuvre_significance: 1.0,
+            manoeuvre_window: 3,
+        },
+        ..PredictorSettings::default()
+    };
+    let y = PredictorSettings {
+        calibration: Calibration::Conformal {
+            window: 25,
+            manoeuvre_significance: 0.1,
+            manoeuvre_window: 0,
         },
         ..PredictorSettings::default()
     };
@@ -76,6 +85,7 @@ fn predictor_names_the_full_path_into_gp_gru_and_linear_dynamics() {
         (v, "window", "1"),
         (w, "linear_dynamics", "[]"),
         (x, "calibration.manoeuvre_significance", "1"),
+        (y, "calibration.manoeuvre_window", "0"),
     ] {
         match s.validate() {
             Err(PredictorError::InvalidSetting(e)) => expect(&e, field, value),

@@ -81,9 +81,9 @@ fn invalid_confidence_is_a_typed_error() {
 }
 
 /// Every predictor's boxes over a few generated manoeuvring scenarios, with the default
-/// calibration. The bank and the predictors calibrated as LEAP-O's cover near γ = 0.95; the
-/// GP + GRU and the turn filter under-cover on manoeuvres (docs/results/prediction.md) and are
-/// held to a looser floor that still catches boxes that stop growing with the misses.
+/// calibration: each covers near γ = 0.95 (0.93-0.97 over 200 scenarios,
+/// docs/results/prediction.md), the GP + GRU and the turn filter too now that the manoeuvre
+/// test widens their boxes after a switch.
 #[test]
 fn every_predictor_covers_a_small_generated_family() {
     let family = leapo_sim::scenario::manoeuvre_family(8, 0);
@@ -94,17 +94,14 @@ fn every_predictor_covers_a_small_generated_family() {
         let report =
             leapo_sim::predict_eval::predict_eval_pooled(&family, "manoeuvre", &config(kind), 1)
                 .unwrap();
-        let floor = match kind {
-            PredictorKind::Gru | PredictorKind::Ct => 0.80,
-            _ => 0.92,
-        };
+        let floor = 0.91;
         assert!(
             report.predictions > 500,
             "{kind:?}: {} predictions",
             report.predictions
         );
         assert!(
-            (floor..=0.995).contains(&report.coverage),
+            (floor..=0.99).contains(&report.coverage),
             "{kind:?} covers {}",
             report.coverage
         );

@@ -132,7 +132,8 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
         enum_from_name("miss_ratio"),
         Ok(Calibration::MissRatio {
             window: 25,
-            manoeuvre_significance: 1e-3
+            manoeuvre_significance: 0.1,
+            manoeuvre_window: 3,
         })
     );
     assert_eq!(variant_names::<SceneCombination>(), ["none", "with_cv"]);

@@ -1,11 +1,14 @@
 //! Online calibration of the boxes from the predictor's own misses.
 
-use std::collections::VecDeque;
+use std::{cell::OnceCell, collections::VecDeque};
 
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::{Prediction, PredictorError, pending_predictions::PendingPredictions};
+use super::{
+    Prediction, PredictorError, manoeuvre_test::ManoeuvreTest,
+    pending_predictions::PendingPredictions,
+};
 use crate::{
     InvalidSetting,
     chance::{ConfidenceSchedule, box_half_width},
@@ -40,18 +43,28 @@ pub enum Calibration {
     /// trust it too soon.
     ///
     /// Those ratios are realised only i periods after a prediction is made, so a manoeuvre
-    /// would widen step i's box i periods late. The latest one-step miss is also tested, as a
-    /// tracking filter tests its innovation: when its normalised square, summed over the two
-    /// axes (χ² with 2 degrees of freedom for a model that is right), exceeds the (1 −
-    /// `manoeuvre_significance`) quantile, every step is widened at once by it, per axis.
+    /// would widen step i's box i periods late, and a track's misses come in bursts after its
+    /// manoeuvres that its last 25 do not foresee. So the latest one-step misses are also
+    /// tested, as a tracking filter tests its innovations (Bar-Shalom, Li and Kirubarajan,
+    /// sec. 11.2): when the normalised squares of the latest s = 1..=`manoeuvre_window`
+    /// misses, summed over the s periods and the two axes (χ² with 2s degrees of freedom for a
+    /// model that is right), exceed the (1 − `manoeuvre_significance`) quantile, the obstacle
+    /// manoeuvred, and for the next H − 1 periods every step is widened at once by r, their
+    /// mean normalised square per axis: to the model's variance times r, and to it plus
+    /// i² (r − 1) times the model's one-step variance (a velocity error not yet absorbed by
+    /// the model, whose miss grows as i), whichever is larger.
     MissRatio {
         /// Misses kept per horizon step (25 when not given).
         #[serde(default = "default_miss_window")]
         window: usize,
-        /// The false-alarm probability per period of the one-step test (0.001 when not
-        /// given); 0 switches the test off.
+        /// The false-alarm probability of each of the manoeuvre tests (0.1 when not given);
+        /// 0 switches them off.
         #[serde(default = "default_manoeuvre_significance")]
         manoeuvre_significance: f64,
+        /// The longest run of latest one-step misses the manoeuvre test sums (3 when not
+        /// given); 1 tests the latest alone.
+        #[serde(default = "default_manoeuvre_window")]
+        manoeuvre_window: usize,
     },
     /// The variance of step i is the model's times the split-conformal factor of the
     /// obstacle's last `window` realised i-step predictions, once there are 5 of them: each
@@ -75,9 +88,12 @@ pub enum Calibration {
         /// Scores kept per horizon step (25 when not given).
         #[serde(default = "default_miss_window")]
         window: usize,
-        /// As for [`MissRatio`](Self::MissRatio) (0.001 when not given).
+        /// As for [`MissRatio`](Self::MissRatio) (0.1 when not given).
         #[serde(default = "default_manoeuvre_significance")]
         manoeuvre_significance: f64,
+        /// As for [`MissRatio`](Self::MissRatio) (3 when not given).
+        #[serde(default = "default_manoeuvre_window")]
+        manoeuvre_window: usize,
     },
 }
 
@@ -115,6 +131,22 @@ impl Calibration {
             )
             .into());
         }
+        if let Self::MissRatio {
+            manoeuvre_window: 0,
+            ..
+        }
+        | Self::Conformal {
+            manoeuvre_window: 0,
+            ..
+        } = *self
+        {
+            return Err(InvalidSetting::new(
+                "calibration.manoeuvre_window",
+                0,
+                "must sum at least 1 miss (a significance of 0 switches the test off)",
+            )
+            .into());
+        }
         Ok(())
     }
 
@@ -134,21 +166,26 @@ const fn default_miss_window() -> usize {
 }
 
 const fn default_manoeuvre_significance() -> f64 {
-    1e-3
+    0.1
+}
+
+const fn default_manoeuvre_window() -> usize {
+    3
 }
 
 impl Default for Calibration {
-    /// `MissRatio { window: 25, manoeuvre_significance: 0.001 }`: the model variance alone
-    /// under-covers soon after a detection and after a manoeuvre, and the miss floor
-    /// over-covers (0.98-0.99 at γ = 0.95); the ratio covers 0.97 with narrower boxes. In the
-    /// closed loop its boxes collided in 12 of 3,500 runs until the recovery mode also checked
-    /// the plans that keep the margin beyond their horizon (`RecoverySettings::check_ok_plans`);
-    /// with that check it collides in none and tracks better than the floor (README,
-    /// calibration section).
+    /// `MissRatio { window: 25, manoeuvre_significance: 0.1, manoeuvre_window: 3 }`: the model
+    /// variance alone under-covers soon after a detection and after a manoeuvre, and the miss
+    /// floor over-covers (0.98-0.99 at γ = 0.95). With the one-step test alone at 0.001 the
+    /// ratio covered 0.82-0.94 on the generated manoeuvre family and its boxes collided there in
+    /// 11 of 500 closed-loop runs (family seed 1); the test over 3 misses at 0.1 covers
+    /// 0.93-0.97 there with every predictor and collides in 2 (figures and their cost in
+    /// tracking in `docs/results/prediction.md`).
     fn default() -> Self {
         Self::MissRatio {
             window: default_miss_window(),
             manoeuvre_significance: default_manoeuvre_significance(),
+            manoeuvre_window: default_manoeuvre_window(),
         }
     }
 }
@@ -168,6 +205,7 @@ pub(crate) const MIN_MISSES: usize = 5;
 #[derive(Debug, Clone)]
 pub(crate) struct MissStatistics {
     window: usize,
+    manoeuvre_test: OnceCell<Option<ManoeuvreTest>>,
     squared: Vec<VecDeque<Vector2<f64>>>,
     normalised: Vec<VecDeque<Vector2<f64>>>,
 }
@@ -176,6 +214,7 @@ impl MissStatistics {
     pub(crate) fn new(horizon: usize, window: usize) -> Self {
         Self {
             window,
+            manoeuvre_test: OnceCell::new(),
             squared: vec![VecDeque::with_capacity(window + 1); horizon],
             normalised: vec![VecDeque::with_capacity(window + 1); horizon],
         }
@@ -203,16 +242,16 @@ impl MissStatistics {
 
     /// The model's variances of steps 1..H multiplied, in place, by the
     /// [`Calibration::MissRatio`] factor.
-    pub(crate) fn scale(&self, variance: &mut [Vector2<f64>], manoeuvre_significance: f64) {
-        let manoeuvre = self.manoeuvre(manoeuvre_significance);
+    pub(crate) fn scale(&self, variance: &mut [Vector2<f64>], manoeuvre: Option<&ManoeuvreTest>) {
+        let excess = self.manoeuvre_excess(manoeuvre, variance.len());
         // Step i reads the model variance of steps j <= i, so going down leaves those unscaled.
         for i in (1..=variance.len()).rev() {
             let own = self.mean_normalised(i);
             let factor = own
                 .or_else(|| (1..i).rev().find_map(|j| self.mean_normalised(j)))
-                .unwrap_or_else(|| Vector2::repeat(1.0))
-                .sup(&manoeuvre);
+                .unwrap_or_else(|| Vector2::repeat(1.0));
             let scaled = Vector2::from_fn(|a, _| variance[i - 1][a] * factor[a].max(1.0));
+            let scaled = widen_after_manoeuvre(scaled, excess, i, variance);
             // Without misses of its own, a step's factor is borrowed from a shorter lag; until
             // it has them it also keeps the miss floor, the larger of the two borrowings.
             variance[i - 1] = match own {
@@ -227,19 +266,35 @@ impl MissStatistics {
         mean_of(&self.normalised[i - 1])
     }
 
-    /// The latest one-step normalised squared miss when it fails the χ²(2) test at
-    /// `significance`, else 1 on both axes.
-    fn manoeuvre(&self, significance: f64) -> Vector2<f64> {
-        let calm = Vector2::repeat(1.0);
-        if significance <= 0.0 {
-            return calm;
-        }
-        // The (1 − α) quantile of χ² with 2 degrees of freedom is −2 ln α.
-        let threshold = -2.0 * significance.ln();
-        match self.normalised.first().and_then(VecDeque::back) {
-            Some(e) if e.x + e.y > threshold => *e,
-            _ => calm,
-        }
+    /// Per axis, the one-step misses' mean normalised square when `manoeuvre` says the obstacle
+    /// manoeuvred within the last `horizon` periods (see [`ManoeuvreTest::excess`]): held for
+    /// H − 1 periods after the test fails, until the step-H misses of the predictions made
+    /// before the manoeuvre have been realised and the steps' own statistics have seen it.
+    fn manoeuvre_excess(
+        &self,
+        manoeuvre: Option<&ManoeuvreTest>,
+        horizon: usize,
+    ) -> Option<Vector2<f64>> {
+        manoeuvre?.excess(self.normalised.first()?, horizon.saturating_sub(1))
+    }
+
+    /// `calibration`'s manoeuvre test, built on first use (a track keeps its calibration).
+    fn test_of(&self, calibration: &Calibration) -> Option<&ManoeuvreTest> {
+        self.manoeuvre_test
+            .get_or_init(|| match *calibration {
+                Calibration::MissRatio {
+                    manoeuvre_significance,
+                    manoeuvre_window,
+                    ..
+                }
+                | Calibration::Conformal {
+                    manoeuvre_significance,
+                    manoeuvre_window,
+                    ..
+                } => ManoeuvreTest::new(manoeuvre_window, manoeuvre_significance),
+                _ => None,
+            })
+            .as_ref()
     }
 
     /// Applies `calibration` to the model's variances of steps 1..H, whose boxes are for
@@ -253,14 +308,10 @@ impl MissStatistics {
         match calibration {
             Calibration::Model => {}
             Calibration::MissFloor { .. } => self.floor(variance),
-            Calibration::MissRatio {
-                manoeuvre_significance,
-                ..
-            } => self.scale(variance, *manoeuvre_significance),
-            Calibration::Conformal {
-                manoeuvre_significance,
-                ..
-            } => self.conformal(variance, confidence, *manoeuvre_significance),
+            Calibration::MissRatio { .. } => self.scale(variance, self.test_of(calibration)),
+            Calibration::Conformal { .. } => {
+                self.conformal(variance, confidence, self.test_of(calibration));
+            }
         }
     }
 
@@ -270,11 +321,10 @@ impl MissStatistics {
         &self,
         variance: &mut [Vector2<f64>],
         confidence: &ConfidenceSchedule,
-        manoeuvre_significance: f64,
+        manoeuvre: Option<&ManoeuvreTest>,
     ) {
         let h = variance.len();
-        let calm = Vector2::repeat(1.0);
-        let manoeuvre = Some(self.manoeuvre(manoeuvre_significance)).filter(|e| *e != calm);
+        let excess = self.manoeuvre_excess(manoeuvre, h);
         let factor_of = |i: usize| {
             let buffer = &self.normalised[i - 1];
             if buffer.len() < MIN_MISSES {
@@ -296,13 +346,7 @@ impl MissStatistics {
                 .or_else(|| (1..i).rev().find_map(factor_of))
                 .unwrap_or(1.0);
             // Calm, the test leaves the factor alone (it may narrow); failed, it widens.
-            let scaled = Vector2::from_fn(|a, _| {
-                let widened = match manoeuvre {
-                    Some(e) => factor.max(e[a]),
-                    None => factor,
-                };
-                variance[i - 1][a] * widened
-            });
+            let scaled = widen_after_manoeuvre(variance[i - 1] * factor, excess, i, variance);
             variance[i - 1] = match own {
                 None => scaled.sup(&self.floor_of(i, variance).unwrap_or(scaled)),
                 _ => scaled,
@@ -382,6 +426,28 @@ pub(crate) fn calibrate_and_keep(
     Ok(())
 }
 
+/// Step `i`'s variance `scaled` (calibrated, per axis) widened after a manoeuvre whose one-step
+/// misses exceeded their claimed variance by the factor `excess`: to the model's variance times
+/// it (a model wrong by the same share at every step), and to the model's step-i variance plus
+/// i² times the one-step excess (a velocity error the model has not absorbed yet, whose miss
+/// grows with i); the larger of the two. `model` is the model's variance of steps 1..=i.
+fn widen_after_manoeuvre(
+    scaled: Vector2<f64>,
+    excess: Option<Vector2<f64>>,
+    i: usize,
+    model: &[Vector2<f64>],
+) -> Vector2<f64> {
+    let Some(excess) = excess else {
+        return scaled;
+    };
+    let (vi, v1) = (model[i - 1], model[0]);
+    let steps = (i * i) as f64;
+    Vector2::from_fn(|a, _| {
+        let velocity_error = vi[a] + steps * (excess[a] - 1.0).max(0.0) * v1[a];
+        scaled[a].max(vi[a] * excess[a]).max(velocity_error)
+    })
+}
+
 /// The mean of `buffer`, once it holds [`MIN_MISSES`].
 fn mean_of(buffer: &VecDeque<Vector2<f64>>) -> Option<Vector2<f64>> {
     (buffer.len() >= MIN_MISSES).then(|| buffer.iter().sum::<Vector2<f64>>() / buffer.len() as f64)
@@ -427,7 +493,7 @@ mod tests {
         let model = [Vector2::new(1.0, 4.0), Vector2::new(2.0, 8.0)];
         let scaled = |m: &MissStatistics| {
             let mut v = model;
-            m.scale(&mut v, 0.0);
+            m.scale(&mut v, None);
             v
         };
         let mut m = MissStatistics::new(2, 10);
@@ -463,7 +529,7 @@ mod tests {
         let model = [Vector2::new(1.0, 1.0), Vector2::new(2.0, 2.0)];
         let scaled = |m: &MissStatistics| {
             let mut v = model;
-            m.scale(&mut v, 0.0);
+            m.scale(&mut v, None);
             v
         };
         let mut m = MissStatistics::new(2, 10);
@@ -490,7 +556,7 @@ mod tests {
         }
         let scaled = |m: &MissStatistics, significance| {
             let mut v = model;
-            m.scale(&mut v, significance);
+            m.scale(&mut v, ManoeuvreTest::new(3, significance).as_ref());
             v
         };
         // Calm: misses as claimed, the model's boxes.
@@ -508,6 +574,36 @@ mod tests {
         let off = scaled(&m, 0.0);
         assert!((off[0].y - 0.25 * 41.0 / 6.0).abs() < 1e-12);
         assert_eq!(off[1], model[1]);
+        // Calm misses after it: a test over 3 misses fails while they include it, and the
+        // widening is held H − 1 = 1 period beyond, then dropped.
+        for _ in 0..3 {
+            m.record(1, Vector2::new(0.5, 0.5), Some(model[0]));
+        }
+        assert!(scaled(&m, 1e-3)[1].y > model[1].y);
+        m.record(1, Vector2::new(0.5, 0.5), Some(model[0]));
+        assert_eq!(scaled(&m, 1e-3)[1], model[1]);
+    }
+
+    #[test]
+    fn after_a_manoeuvre_a_slowly_growing_variance_gets_the_velocity_error_grown_by_i_squared() {
+        // The model's variance grows as i (not i², as a velocity error's square does).
+        let model: Vec<_> = (1..=4).map(|i| Vector2::repeat(0.01 * i as f64)).collect();
+        let mut m = MissStatistics::new(4, 10);
+        // A one-step miss of 0.5 m on x against a claimed 0.1 m standard deviation: a
+        // normalised square of 25, beyond χ²(2)'s 0.999 quantile (13.8).
+        m.record(1, Vector2::new(0.5, 0.0), Some(model[0]));
+        let mut v = model.clone();
+        m.scale(&mut v, ManoeuvreTest::new(3, 1e-3).as_ref());
+        for i in 1..=4 {
+            // v_i + i² (25 − 1) v_1, larger than 25 v_i from step 2 on.
+            let expected = 0.01 * i as f64 + (i * i) as f64 * 24.0 * 0.01;
+            assert!(
+                (v[i - 1].x - expected).abs() < 1e-12,
+                "step {i}: {}",
+                v[i - 1].x
+            );
+            assert_eq!(v[i - 1].y, model[i - 1].y, "step {i}: y is calm");
+        }
     }
 
     #[test]
@@ -525,7 +621,7 @@ mod tests {
                 );
             }
             let mut v = [Vector2::repeat(claimed)];
-            m.conformal(&mut v, &confidence, 0.0);
+            m.conformal(&mut v, &confidence, None);
             v[0]
         };
         // The box must just hold the largest miss (rank ⌈26 · 0.95⌉ = 25 of 25): z √v = 0.24.

@@ -12,6 +12,7 @@ mod dynamics_average;
 mod error;
 mod kalman_smoother;
 mod linear_dynamics;
+mod manoeuvre_test;
 mod model_average;
 mod observation_window;
 mod obstacle_predictor;

@@ -1,3 +1,4 @@
+mod calibration;
 mod constant_velocity;
 mod coordinated_turn;
 mod linear_dynamics;
