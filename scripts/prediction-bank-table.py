@@ -46,40 +46,52 @@ def main():
     ap.add_argument("--family-count", type=int, default=200)
     ap.add_argument("--closed-loop-seeds", type=int, default=0,
                     help="seeds per family scenario in closed loop (0: no closed-loop table)")
+    ap.add_argument("--closed-loop-family-seed", type=int, default=2,
+                    help="family seed of the closed-loop table (1 is the one settings are chosen on)")
+    ap.add_argument("--closed-loop-count", type=int, default=None,
+                    help="family scenarios in closed loop (default: --family-count)")
+    ap.add_argument("--closed-loop-predictors", default="lds,gru,bank")
+    ap.add_argument("--no-prediction", action="store_true",
+                    help="print the closed-loop table only")
     ap.add_argument("--calibration", default=None, help="as predict-eval's (default: its default)")
     ap.add_argument("--smoke", action="store_true", help="2 seeds, 2 family scenarios")
     args = ap.parse_args()
     if args.smoke:
         args.seeds, args.family_count = 2, 2
         args.closed_loop_seeds = min(args.closed_loop_seeds, 1)
+        args.closed_loop_count = 2
     cal = args.calibration
     header = ("| predictor | RMSE [m] | coverage | step-8 half-width [m] | update median / p99 [µs] |\n"
               "|---|---|---|---|---|")
-    for s in SCENARIOS:
+    for s in [] if args.no_prediction else SCENARIOS:
         print(f"\n**{s}**, {args.seeds} seeds, RMSE over the predictions made at steps 20-50:\n")
         print(header)
         for p in PREDICTORS:
             print(row(p, predict_eval(p, ["--scenario", s], args.seeds, cal), "rmse_mean_steps_20_50"))
-    for seed, use in [(1, "used to choose the bank's settings"), (2, "held out")]:
+    families = [(1, "used to choose the settings"), (2, "held out")]
+    for seed, use in [] if args.no_prediction else families:
         print(f"\n**manoeuvre family**, {args.family_count} scenarios of family seed {seed} ({use}), "
               "one noise seed each, RMSE over every prediction:\n")
         print(header)
         for p in PREDICTORS:
             print(row(p, predict_eval(p, family(args.family_count, seed), 1, cal), "rmse_mean"))
-    print(f"\n**Table I**, circle, {args.seeds} seeds (RMSE [m] at step k):\n")
-    print("| predictor | 20 | 30 | 40 | 50 | mean over steps 20-50 |\n|---|---|---|---|---|---|")
-    for p in ["gru", "bank", "gp"]:
-        r = predict_eval(p, ["--scenario", "circle"], args.seeds, cal)
-        cells = " | ".join(fmt(r["rmse_at"][k]) for k in ["20", "30", "40", "50"])
-        print(f"| {p} | {cells} | {fmt(r['rmse_mean_steps_20_50'])} |")
+    if not args.no_prediction:
+        print(f"\n**Table I**, circle, {args.seeds} seeds (RMSE [m] at step k):\n")
+        print("| predictor | 20 | 30 | 40 | 50 | mean over steps 20-50 |\n|---|---|---|---|---|---|")
+        for p in ["gru", "bank", "gp"]:
+            r = predict_eval(p, ["--scenario", "circle"], args.seeds, cal)
+            cells = " | ".join(fmt(r["rmse_at"][k]) for k in ["20", "30", "40", "50"])
+            print(f"| {p} | {cells} | {fmt(r['rmse_mean_steps_20_50'])} |")
     if args.closed_loop_seeds:
-        runs = args.family_count * args.closed_loop_seeds
-        print(f"\n**Closed loop on the manoeuvre family** (family seed 2, {args.family_count} scenarios "
+        count = args.closed_loop_count or args.family_count
+        seed = args.closed_loop_family_seed
+        runs = count * args.closed_loop_seeds
+        print(f"\n**Closed loop on the manoeuvre family** (family seed {seed}, {count} scenarios "
               f"x {args.closed_loop_seeds} seeds = {runs} runs):\n")
         print("| predictor | collision runs | mean tracking error [m] | fallback plans |\n|---|---|---|---|")
-        for p in ["lds", "gru", "bank"]:
+        for p in args.closed_loop_predictors.split(","):
             cmd = [BIN, "batch", "--predictor", p, "--seeds", str(args.closed_loop_seeds), "--json"]
-            cmd += family(args.family_count, 2)
+            cmd += family(count, seed)
             r = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
             s = list(r["scenarios"].values())
             collisions = sum(x["collision_runs"] for x in s)

@@ -71,14 +71,17 @@ fn main() {
             if r.metrics.collided() {
                 println!("{}", diagnose(&r));
             } else {
-                println!("{}#{seed} | no collision, min clearance {:.2}", r.scenario, r.metrics.min_clearance);
+                println!(
+                    "{}#{seed} | no collision, min clearance {:.2}",
+                    r.scenario, r.metrics.min_clearance
+                );
             }
         }
         println!("collision runs {collided}");
         return;
     }
-    let report = run_batch_observed(&scenarios, &config, seeds, threads, &|| {}, &observe)
-    .expect("batch");
+    let report =
+        run_batch_observed(&scenarios, &config, seeds, threads, &|| {}, &observe).expect("batch");
     let mut rows = rows.into_inner().unwrap();
     rows.sort();
     println!(
@@ -162,13 +165,8 @@ fn diagnose(r: &RunRecord) -> String {
         .map(|k| if r.steps[k].recovery { 'R' } else { '.' })
         .collect();
     // Onset: the first period of the streak of non-converged plans or recovery before contact.
-    let troubled = |k: usize| {
-        r.steps[k].recovery
-            || r.steps[k]
-                .plan
-                .as_ref()
-                .is_some_and(|p| !p.ok())
-    };
+    let troubled =
+        |k: usize| r.steps[k].recovery || r.steps[k].plan.as_ref().is_some_and(|p| !p.ok());
     let mut k0 = kc - 1;
     while k0 > 0 && troubled(k0 - 1) {
         k0 -= 1;
