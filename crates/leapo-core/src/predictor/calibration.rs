@@ -1,6 +1,6 @@
 //! Online calibration of the boxes from the predictor's own misses.
 
-use std::{cell::OnceCell, collections::VecDeque};
+use std::{collections::VecDeque, sync::OnceLock};
 
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
@@ -205,7 +205,7 @@ pub(crate) const MIN_MISSES: usize = 5;
 #[derive(Debug, Clone)]
 pub(crate) struct MissStatistics {
     window: usize,
-    manoeuvre_test: OnceCell<Option<ManoeuvreTest>>,
+    manoeuvre_test: OnceLock<Option<ManoeuvreTest>>,
     squared: Vec<VecDeque<Vector2<f64>>>,
     normalised: Vec<VecDeque<Vector2<f64>>>,
 }
@@ -214,7 +214,7 @@ impl MissStatistics {
     pub(crate) fn new(horizon: usize, window: usize) -> Self {
         Self {
             window,
-            manoeuvre_test: OnceCell::new(),
+            manoeuvre_test: OnceLock::new(),
             squared: vec![VecDeque::with_capacity(window + 1); horizon],
             normalised: vec![VecDeque::with_capacity(window + 1); horizon],
         }
