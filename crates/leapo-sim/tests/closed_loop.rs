@@ -98,22 +98,23 @@ fn recovery_avoids_a_collision(name: &str, seed: u64) -> (RunMetrics, RunMetrics
     (without, with)
 }
 
-/// Issue 3: the recovery mode is what gets sine seed 10 through. Without it the planner's
-/// plans follow the obstacle's upward drift and the robot collides (10 periods in contact,
-/// 18.6 m tracking error); with it the robot passes (1.8 m clearance, 0.6 m). With the miss
-/// floor's boxes, before the miss ratio became the default, seed 19 was the case.
+/// Issue 3: the recovery mode is what gets sine seed 19 through. Without it the planner's
+/// plans follow the obstacle's upward drift and the robot collides (8 periods in contact,
+/// 16.3 m tracking error); with it the robot passes (2.0 m clearance, 0.4 m). With the
+/// one-step manoeuvre test alone (before the sliding-window one), seed 10 was the case.
 #[test]
 fn issue_3_recovery_avoids_the_sine_collision() {
-    let (without, with) = recovery_avoids_a_collision("sine", 10);
+    let (without, with) = recovery_avoids_a_collision("sine", 19);
     assert!(with.tracking_error_mean < without.tracking_error_mean);
 }
 
 /// Issue 3: two obstacles closing in at H = 8, where the planner alone collides and the recovery
-/// mode keeps a clearance: scenario 3 (`two`) seed 17 (with the miss floor's boxes it was
-/// `converging` seed 6); with the recovery mode it keeps 1.29 m.
+/// mode keeps a clearance: scenario 3 (`two`) seed 108 (with the one-step manoeuvre test alone
+/// it was seed 17, with the miss floor's boxes `converging` seed 6); with the recovery mode it
+/// keeps 1.8 m.
 #[test]
 fn issue_3_recovery_avoids_the_two_obstacle_collision() {
-    let (_, with) = recovery_avoids_a_collision("two", 17);
+    let (_, with) = recovery_avoids_a_collision("two", 108);
     assert!(with.min_clearance > 0.5, "{with:?}");
 }
 
@@ -222,10 +223,10 @@ fn the_calibration_option_reaches_the_predictors() {
         summed_last_half_widths(&by_floor),
         summed_last_half_widths(&by_default),
     );
-    // The record went through JSON, so equal up to rounding; the floor's boxes are wider than
-    // the default ratio's.
+    // The record went through JSON, so equal up to rounding; the default ratio's boxes, widened
+    // after every failed manoeuvre test, are wider than the floor's.
     assert!((cli - floor).abs() <= 1e-9 * floor, "{cli} vs {floor}");
-    assert!(floor > 1.05 * default, "{floor} vs {default}");
+    assert!(default > 1.05 * floor, "{floor} vs {default}");
 }
 
 #[test]
