@@ -1,5 +1,6 @@
 //! Tests of `predictor` (mirrors `src/predictor/`).
 
+mod calibration;
 mod constant_velocity;
 mod coordinated_turn;
 mod linear_dynamics;
