@@ -1,3 +1,5 @@
+//! Calibration after an abrupt manoeuvre: the boxes widen within a few periods of a switch.
+
 use leapo_core::predictor::{Calibration, ObstaclePredictor, Predictor, PredictorSettings};
 use nalgebra::Vector2;
 
