@@ -100,11 +100,9 @@ def main():
         timings.append((setting, seconds))
         for r in reports:
             print(row(setting, r))
-    print("\nOn the circle crossing a timeout is a robot that stopped making progress, not a slow "
-          "one: with a 50 s limit the same first 20 `cv` episodes time out (12 of 20 either way), "
-          "e.g. episode 0 crawls at about 0.03 m/s 1.8 m short of its goal with nobody within "
-          "1 m, the nearest person standing at their own goal 1.1 m from the robot's (checked by "
-          "hand, not regenerated here).")
+    print("\nA timeout is a robot that did not reach its goal within the limit. The cost-to-go's "
+          "pull towards a goal that ends the reference (CHANGELOG, Unreleased) removed the most "
+          "common one, a robot parked 0.3-0.6 m beside its goal.")
     print("\nWall time per setting (all predictors; machine shared with other builds): "
           + ", ".join(f"{s} {t:.0f} s" for s, t in timings) + ".")
 
