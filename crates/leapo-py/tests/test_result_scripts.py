@@ -3,8 +3,8 @@ smoke mode (2 seeds or episodes, reduced scenarios) against the release `leapo-s
 must print a markdown table whose header row is the one its results file shows.
 
 Left out, and why: scripts/latency-table.py builds and runs the criterion benches (minutes),
-scripts/compare-peer.py needs the CasADi peer, scripts/gamma-sweep.py a Dask cluster, and
-scripts/planner-table.py two builds to compare (its --smoke takes BASE and NEW binaries)."""
+scripts/compare-peer.py needs the CasADi peer and scripts/gamma-sweep.py a Dask cluster.
+scripts/planner-table.py compares two builds; its smoke mode runs this build as both."""
 
 import importlib.util
 import subprocess
@@ -32,6 +32,8 @@ SCRIPTS = [
      "| predictor | RMSE [m] | coverage | step-8 half-width [m] |"),
     ("crowds-table.py", "crowds.md",
      "| planner | success | collision | time to goal [s] |"),
+    ("planner-table.py", "planner.md",
+     "| scenario | build | collision runs | tracking mean | detour mean | min clearance |"),
     ("crowd-pairs-table.py", "crowd-pairs.md",
      "| scene | build | episodes | success | collision episodes |"),
 ]
