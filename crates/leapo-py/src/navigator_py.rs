@@ -261,10 +261,22 @@ impl NavigatorPy {
         self.navigator().tracked_ids()
     }
 
-    /// The horizon H.
+    /// The horizon H: the plan's fine steps.
     #[getter]
     fn horizon(&self) -> usize {
         self.navigator().horizon()
+    }
+
+    /// N: the plan's steps, and the points of a reference.
+    #[getter]
+    fn steps(&self) -> usize {
+        self.navigator().steps()
+    }
+
+    /// The times from now, s, of the plan's states and of a reference's points.
+    #[getter]
+    fn step_times(&self) -> Vec<f64> {
+        self.navigator().step_times()
     }
 
     /// The control period dt, s.

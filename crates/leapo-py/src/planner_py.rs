@@ -289,10 +289,22 @@ impl PlannerPy {
         self.inner.reset();
     }
 
-    /// The horizon H.
+    /// The horizon H: the plan's fine steps.
     #[getter]
     fn horizon(&self) -> usize {
         self.inner.config().horizon
+    }
+
+    /// N: the plan's steps, and the points of a reference and of each obstacle's boxes.
+    #[getter]
+    fn steps(&self) -> usize {
+        self.inner.config().steps()
+    }
+
+    /// The times from now, s, of the plan's states, the reference's points and the boxes.
+    #[getter]
+    fn step_times(&self) -> Vec<f64> {
+        self.inner.config().step_times().collect()
     }
 
     fn __repr__(&self) -> String {

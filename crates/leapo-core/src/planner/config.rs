@@ -240,8 +240,8 @@ pub struct LookAheadSettings {
     /// Weight w of the cost-to-go (default 1: a second of delay in turning towards the
     /// look-ahead point costs what a second of standing still does); 0 turns it off.
     pub weight: f64,
-    /// For a plan given a reference only: the look-ahead point is r_H continued along the
-    /// reference's last segment by this many steps (default 8, one horizon further).
+    /// For a plan given a reference only: the look-ahead point is r_N continued along the
+    /// reference's last segment by this many periods τ (default 8).
     pub extension: usize,
     /// Whether the SCP starts from the best of a set of manoeuvre roll-outs (steering levels x
     /// braking, coasting, accelerating) when they beat the warm start on the merit and the warm
@@ -281,10 +281,16 @@ impl LookAheadSettings {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PlannerConfig {
-    /// Horizon H, steps (default 8).
+    /// Horizon H: the plan's fine steps, of τ each (default 8).
     pub horizon: usize,
     /// Step τ \[s\] (default 0.1), at most [`MAX_DT`].
     pub dt: f64,
+    /// Coarse steps after the H fine ones (default 0): the plan has N = H + this many steps
+    /// and looks (H + this · [`coarse_stride`](Self::coarse_stride)) τ ahead, at the cost of
+    /// N steps, not of that many periods. See [`steps`](Self::steps).
+    pub coarse_steps: usize,
+    /// Periods per coarse step (default 2), at least 1; a coarse step is at most [`MAX_DT`].
+    pub coarse_stride: usize,
     /// Robot dynamics and bounds (default: the paper's robot).
     pub model: BicycleModel,
     /// Robot footprint (default: the paper's 5 m x 2 m rectangle).
@@ -331,6 +337,8 @@ impl Default for PlannerConfig {
         Self {
             horizon: 8,
             dt: 0.1,
+            coarse_steps: 0,
+            coarse_stride: 2,
             model: BicycleModel::default(),
             shape: RobotShape::default(),
             tracking_weight: [1.0, 1.0],
@@ -438,6 +446,7 @@ impl PlannerConfig {
         if self.dt > MAX_DT {
             return Err(bad("dt", self.dt, &format!("must be at most {MAX_DT} s")));
         }
+        self.validate_coarse_steps()?;
         self.model
             .validate()
             .map_err(|RobotError::InvalidSetting(s)| s.within("model"))?;
@@ -467,7 +476,7 @@ impl PlannerConfig {
     }
 }
 
-fn bad(field: &str, value: f64, reason: &str) -> PlannerError {
+pub(super) fn bad(field: &str, value: f64, reason: &str) -> PlannerError {
     InvalidSetting::new(field, value, reason).into()
 }
 

@@ -11,11 +11,12 @@
 //!
 //! The extra path is priced as the time it costs at the reference's speed v_r, and a second of
 //! delay as a second of standing still at the reference's start: standing still costs
-//! q̄ Σ_i (v_r i τ)² per period, q̄ the mean tracking weight. That is the price for a robot at
+//! q̄ Σ_i (τ_i / τ) (v_r p_i τ)² per period (see [`PlannerConfig::step_times`] for p_i, τ_i),
+//! q̄ the mean tracking weight. That is the price for a robot at
 //! rest. A robot already moving at the reference's speed has its heading priced by the tracking
 //! cost within H (its heading moves its positions), so the price is scaled by how much slower
 //! than the reference it starts, max(0, 1 − |v_0| / v_r). The cost-to-go is then
-//! w q̄ v_r τ Σ_i i² max(0, 1 − |v_0| / v_r) e(s_H), with w the configured weight, v_r the
+//! w q̄ v_r τ Σ_i (τ_i / τ) p_i² max(0, 1 − |v_0| / v_r) e(s_H), with w the configured weight, v_r the
 //! speed of the reference's last step.
 //!
 //! When the reference ends at the look-ahead point (a goal within H), its last steps stand
@@ -82,20 +83,23 @@ impl CostToGo {
             return None;
         }
         let ends_at_point = (reference[h - 1] - point).norm() <= 1e-9 * (1.0 + point.norm());
-        let steps = std::iter::once(state0.position())
+        let speeds = std::iter::once(state0.position())
             .chain(reference.iter().copied())
             .zip(reference)
-            .map(|(a, b)| (b - a).norm());
+            .enumerate()
+            .map(|(i, (a, b))| (b - a).norm() / cfg.dt_into(i + 1));
         // A reference that ends at the point has stopped there: its speed is that of its
         // fastest step (the one from the robot, unless the goal is within a step).
-        let step = if ends_at_point {
-            steps.fold(0.0, f64::max)
+        let speed = if ends_at_point {
+            speeds.fold(0.0, f64::max)
         } else {
-            steps.last().unwrap_or(0.0)
+            speeds.last().unwrap_or(0.0)
         };
-        let speed = step / cfg.dt;
         let tracking = 0.5 * (cfg.tracking_weight[0] + cfg.tracking_weight[1]);
-        let squares: f64 = (1..=h).map(|i| (i * i) as f64).sum();
+        // Σ_i (τ_i / τ) p_i²: standing still's tracking cost per (v_r τ)², as weighed in (19a).
+        let squares: f64 = (1..=h)
+            .map(|i| cfg.step_weight(i) * (cfg.period_of(i) * cfg.period_of(i)) as f64)
+            .sum();
         let slowness = if speed > 0.0 {
             (1.0 - state0.v.abs() / speed).max(0.0)
         } else {
@@ -113,12 +117,12 @@ impl CostToGo {
         })
     }
 
-    /// The look-ahead point for a reference given alone: r_H continued along its last segment
-    /// by `extension` steps.
+    /// The look-ahead point for a reference given alone: r_N continued along its last segment
+    /// by `extension` of its lengths.
     pub fn point_beyond(
         reference: &[Vector2<f64>],
         state0: &RobotState,
-        extension: usize,
+        extension: f64,
     ) -> Option<Vector2<f64>> {
         let h = reference.len();
         let last = *reference.last()?;
@@ -127,7 +131,7 @@ impl CostToGo {
         } else {
             state0.position()
         };
-        Some(last + (last - before) * extension as f64)
+        Some(last + (last - before) * extension)
     }
 
     /// The cost-to-go at `state` (only its position and heading count).

@@ -32,6 +32,7 @@ mod screening;
 mod seeding;
 mod sparse;
 mod status;
+mod step_times;
 mod subproblem;
 
 pub use config::{LookAheadSettings, MAX_DT, PlannerConfig, RiskCost, ScpSettings};
@@ -41,3 +42,4 @@ pub(crate) use manoeuvres::manoeuvres;
 pub use plan::Plan;
 pub use planner::Planner;
 pub use status::{FallbackKind, FallbackReason, ScpStatus};
+pub use step_times::MAX_LOOK_AHEAD_PERIODS;

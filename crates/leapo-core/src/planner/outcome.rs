@@ -51,7 +51,7 @@ pub(crate) fn resolve(
             (
                 iterate,
                 ScpStatus::Fallback { reason, kind },
-                vec![Default::default(); cfg.horizon],
+                vec![Default::default(); cfg.steps()],
             )
         }
     }

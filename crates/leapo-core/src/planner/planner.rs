@@ -92,7 +92,8 @@ impl Planner {
         self.radius = self.config.scp.trust_init;
     }
 
-    /// Plans from `state` along `reference` (r_1..r_H) around `obstacles` (each with H steps).
+    /// Plans from `state` along `reference` (r_1..r_N) around `obstacles` (each with N steps), at
+    /// the plan's step times ([`PlannerConfig::step_times`]: with no coarse step, r_i at i τ).
     ///
     /// Always returns a plan whose states are an exact Euler roll-out of its inputs from `state`
     /// and whose inputs and speeds are within bounds (speeds outside the model's bounds at the
@@ -114,7 +115,7 @@ impl Planner {
     }
 
     /// As [`plan`](Self::plan), `periods` control periods after the last plan: the warm start
-    /// (and the shifted-previous fallback) is the last plan shifted by that many steps, its last
+    /// (and the shifted-previous fallback) is the last plan shifted by that many periods, its last
     /// input repeated (0 replans the same period; [`plan`](Self::plan) is `plan_after(1, ..)`).
     ///
     /// # Errors
@@ -156,16 +157,19 @@ impl Planner {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, b) => a.or(b),
         };
-        check_input(self.config.horizon, state, reference, obstacles)?;
+        check_input(self.config.steps(), state, reference, obstacles)?;
         if let Some(p) = look_ahead
             && !p.iter().all(|v| v.is_finite())
         {
             return Err(PlannerError::NonFiniteLookAhead { x: p.x, y: p.y });
         }
         let cfg = self.config;
-        let h = cfg.horizon;
+        let h = cfg.steps();
         let (start_inputs, mut duals) = match &self.warm {
-            Some(w) => (shift(&w.inputs, periods), shift(&w.dyn_duals, periods)),
+            Some(w) => (
+                shift(&cfg, &w.inputs, periods),
+                shift(&cfg, &w.dyn_duals, periods),
+            ),
             None => (vec![RobotInput::default(); h], vec![Default::default(); h]),
         };
         let problem = Problem::new(

@@ -77,9 +77,9 @@ impl<'a> Problem<'a> {
         warm: &[RobotInput],
     ) -> Self {
         let m = &cfg.model;
-        let v_bounds = (1..=cfg.horizon)
+        let v_bounds = (1..=cfg.steps())
             .map(|i| {
-                let t = i as f64 * cfg.dt;
+                let t = cfg.period_of(i) as f64 * cfg.dt;
                 (
                     m.v_min.min(state0.v + t * m.accel_max),
                     m.v_max.max(state0.v + t * m.accel_min),
@@ -87,12 +87,16 @@ impl<'a> Problem<'a> {
             })
             .collect();
         let cost_to_go = look_ahead
-            .or_else(|| CostToGo::point_beyond(reference, &state0, cfg.look_ahead.extension))
+            .or_else(|| {
+                // `extension` counts periods; the last segment spans τ_N.
+                let extension = cfg.look_ahead.extension as f64 / cfg.step_weight(cfg.steps());
+                CostToGo::point_beyond(reference, &state0, extension)
+            })
             .and_then(|point| CostToGo::new(cfg, &state0, reference, point));
         let mut problem = Self {
             cfg,
             layout: Layout {
-                h: cfg.horizon,
+                h: cfg.steps(),
                 pairs: 0,
                 half_planes: 0,
             },
@@ -120,9 +124,9 @@ impl<'a> Problem<'a> {
     /// `v_bounds` (always possible because the bounds widen at the braking rate).
     pub fn project_inputs(&self, inputs: &mut [RobotInput]) {
         let m = &self.cfg.model;
-        let dt = self.cfg.dt;
         let mut v = self.state0.v;
-        for (u, &(lo, hi)) in inputs.iter_mut().zip(&self.v_bounds) {
+        for (i, (u, &(lo, hi))) in inputs.iter_mut().zip(&self.v_bounds).enumerate() {
+            let dt = self.cfg.dt_into(i + 1);
             *u = m.clamp_input(u);
             let a_lo = m.accel_min.max((lo - v) / dt);
             let a_hi = m.accel_max.min((hi - v) / dt);
@@ -136,8 +140,9 @@ impl<'a> Problem<'a> {
         let mut s = self.state0;
         inputs
             .iter()
-            .map(|u| {
-                s = self.cfg.model.step_euler(&s, u, self.cfg.dt);
+            .enumerate()
+            .map(|(i, u)| {
+                s = self.cfg.model.step_euler(&s, u, self.cfg.dt_into(i + 1));
                 s
             })
             .collect()
@@ -212,22 +217,32 @@ impl<'a> Problem<'a> {
         let q = cfg.tracking_weight;
         let r = cfg.input_weight;
         let rd = cfg.rate_weight(self.obstacles.len());
+        // Weighted as in the subproblem's cost (see `assembly::cost`).
+        let w = |i: usize| cfg.step_weight(i);
         let mut c = 0.0;
-        for (s, p) in states.iter().zip(self.reference) {
-            c += q[0] * (s.x - p.x).powi(2) + q[1] * (s.y - p.y).powi(2);
+        for (i, (s, p)) in states.iter().zip(self.reference).enumerate() {
+            c += w(i + 1) * (q[0] * (s.x - p.x).powi(2) + q[1] * (s.y - p.y).powi(2));
         }
-        for u in inputs {
-            c += r[0] * u.steer.powi(2) + r[1] * u.accel.powi(2);
+        for (i, u) in inputs.iter().enumerate() {
+            c += w(i + 1) * (r[0] * u.steer.powi(2) + r[1] * u.accel.powi(2));
         }
-        for w in inputs.windows(2) {
-            c += rd[0] * (w[1].steer - w[0].steer).powi(2)
-                + rd[1] * (w[1].accel - w[0].accel).powi(2);
+        for (i, pair) in inputs.windows(2).enumerate() {
+            let rate = 2.0 / (w(i + 1) + w(i + 2));
+            c += rate
+                * (rd[0] * (pair[1].steer - pair[0].steer).powi(2)
+                    + rd[1] * (pair[1].accel - pair[0].accel).powi(2));
         }
         let beyond = match (&self.cost_to_go, states.last()) {
             (Some(c2g), Some(end)) => c2g.value(end),
             _ => 0.0,
         };
-        c + beyond + pairs.iter().map(|p| cfg.risk.value(p.alpha)).sum::<f64>()
+        let steps = self.pairs.iter().chain(&self.half_planes).map(|p| p.step);
+        let risk: f64 = pairs
+            .iter()
+            .zip(steps)
+            .map(|(p, step)| w(step) * cfg.risk.value(p.alpha))
+            .sum();
+        c + beyond + risk
     }
 
     /// The iterate as a subproblem vector, with σ = its violation (so it is feasible there).
@@ -271,10 +286,11 @@ impl<'a> Problem<'a> {
     pub fn braking_inputs(&self) -> Vec<RobotInput> {
         let m = &self.cfg.model;
         let mut v = self.state0.v;
-        (0..self.layout.h)
-            .map(|_| {
-                let a = (-v / self.cfg.dt).clamp(m.accel_min, m.accel_max);
-                v += self.cfg.dt * a;
+        (1..=self.layout.h)
+            .map(|i| {
+                let dt = self.cfg.dt_into(i);
+                let a = (-v / dt).clamp(m.accel_min, m.accel_max);
+                v += dt * a;
                 RobotInput::new(0.0, a)
             })
             .collect()
@@ -303,13 +319,22 @@ impl<'a> Problem<'a> {
     }
 }
 
-/// Shifts per-step values by `steps` steps, repeating the last.
-pub(crate) fn shift<T: Copy>(v: &[T], steps: usize) -> Vec<T> {
-    let mut out: Vec<T> = v.iter().skip(steps).copied().collect();
-    if let Some(&last) = v.last() {
-        out.resize(v.len(), last);
-    }
-    out
+/// Per-step values of a plan made `periods` ago, on the plan's grid now: each step takes the
+/// value of the old step under way when it starts, the last repeated beyond the old plan.
+pub(crate) fn shift<T: Copy>(cfg: &PlannerConfig, v: &[T], periods: usize) -> Vec<T> {
+    let Some(&last) = v.last() else {
+        return Vec::new();
+    };
+    let mut old = 0;
+    (0..v.len())
+        .map(|i| {
+            let start = cfg.period_of(i).saturating_add(periods);
+            while old < v.len() && cfg.period_of(old + 1) <= start {
+                old += 1;
+            }
+            v.get(old).copied().unwrap_or(last)
+        })
+        .collect()
 }
 
 /// Multipliers of the dynamics rows, per step.

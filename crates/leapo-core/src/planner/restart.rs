@@ -50,7 +50,7 @@ pub(crate) fn with_swerve_restarts(
         let restart = scp::run(
             problem,
             alt,
-            vec![Default::default(); cfg.horizon],
+            vec![Default::default(); cfg.steps()],
             radius.max(cfg.scp.trust_init),
             cfg.scp.restart_iterations.min(left),
             solver,

@@ -37,9 +37,11 @@ pub(crate) fn reach(cfg: &PlannerConfig, state0: &RobotState) -> Vec<f64> {
     let cap = m.v_max.abs().max(m.v_min.abs()).max(speed0);
     let accel = m.accel_max.max(-m.accel_min);
     let mut travelled = 0.0;
-    (0..cfg.horizon)
-        .map(|k| {
-            travelled += cfg.dt * (speed0 + k as f64 * cfg.dt * accel).min(cap);
+    // Euler moves at the speed a step starts with.
+    (1..=cfg.steps())
+        .map(|i| {
+            let t = cfg.period_of(i - 1) as f64 * cfg.dt;
+            travelled += cfg.dt_into(i) * (speed0 + t * accel).min(cap);
             travelled
         })
         .collect()
@@ -52,7 +54,7 @@ pub(crate) fn active_pairs(
     state0: &RobotState,
     obstacles: &[InflatedObstacle],
 ) -> Vec<PairIndex> {
-    let h = cfg.horizon;
+    let h = cfg.steps();
     let all = (0..obstacles.len())
         .flat_map(|obstacle| (1..=h).map(move |step| PairIndex { obstacle, step }));
     if !cfg.screening {

@@ -19,6 +19,7 @@ mod error;
 mod goal;
 mod messages;
 mod navigator;
+mod period_grid;
 mod recovery;
 mod settings;
 mod track;

@@ -10,7 +10,9 @@ use nalgebra::Vector2;
 
 use super::{
     Decision, Goal, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
-    RuntimeError, TrackMessage, TrackedObject, track::Track,
+    RuntimeError, TrackMessage, TrackedObject,
+    period_grid::{boxes_at_steps, reference_at_period},
+    track::Track,
 };
 use crate::{
     Error,
@@ -79,7 +81,9 @@ pub struct Navigator<P: ?Sized + Predictor = dyn Predictor> {
     tracks: BTreeMap<u64, Track<P>>,
     /// The previous call's `now`.
     last_now: Option<f64>,
-    /// The boxes of this period, reused between periods.
+    /// The boxes of this period at every period up to p_N, reused between periods.
+    period_boxes: Vec<InflatedObstacle>,
+    /// The same at the plan's steps.
     boxes: Vec<InflatedObstacle>,
 }
 
@@ -134,17 +138,31 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             make_predictor,
             tracks: BTreeMap::new(),
             last_now: None,
+            period_boxes: Vec::new(),
             boxes: Vec::new(),
             settings,
         })
     }
 
-    /// The horizon H, in steps.
+    /// The horizon H: the plan's fine steps.
     pub fn horizon(&self) -> usize {
         self.settings.planner.horizon
     }
 
-    /// The step τ between planned states, in seconds.
+    /// N: the plan's steps, and the points a reference has
+    /// ([`PlannerConfig::steps`](crate::planner::PlannerConfig::steps)).
+    pub fn steps(&self) -> usize {
+        self.settings.planner.steps()
+    }
+
+    /// The times from now \[s\] of the plan's states and of a reference's points r_1..r_N
+    /// ([`PlannerConfig::step_times`](crate::planner::PlannerConfig::step_times): i τ for a
+    /// plan with no coarse step).
+    pub fn step_times(&self) -> Vec<f64> {
+        self.settings.planner.step_times().collect()
+    }
+
+    /// The control period τ, and the plan's fine step, in seconds.
     pub fn dt(&self) -> f64 {
         self.settings.planner.dt
     }
@@ -236,14 +254,12 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         if !state.is_finite() {
             return Err(PlannerError::NonFiniteState { state: *state }.into());
         }
-        let (h, dt) = (self.horizon(), self.dt());
-        let steps = h + self.settings.planner.look_ahead.extension;
-        let mut reference = goal.points_along(
-            state.position(),
-            (1..=steps).map(|i| goal.speed * i as f64 * dt),
-        );
+        let cfg = &self.settings.planner;
+        let beyond = cfg.look_ahead_periods() + cfg.look_ahead.extension;
+        let periods = (1..=cfg.steps()).map(|i| cfg.period_of(i)).chain([beyond]);
+        let distances = periods.map(|p| goal.speed * p as f64 * cfg.dt);
+        let mut reference = goal.points_along(state.position(), distances);
         let look_ahead = reference.pop();
-        reference.truncate(h);
         self.step_with(now, state, &reference, look_ahead, objects)
     }
 
@@ -262,7 +278,8 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             .and_then(|share| Duration::try_from_secs_f64(share * self.dt()).ok())
             .and_then(|budget| Instant::now().checked_add(budget));
         self.check(now, state, reference, objects)?;
-        let (h, dt) = (self.horizon(), self.dt());
+        let cfg = self.settings.planner;
+        let (h, dt) = (cfg.look_ahead_periods(), self.dt());
         let forget = self.settings.forget_after;
         // New tracks' predictors are built before anything changes, so that a failing factory
         // leaves the navigator as it was.
@@ -297,15 +314,19 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             }
         }
         let mut predictor_failures = Vec::new();
-        self.boxes
-            .resize_with(self.tracks.len(), || InflatedObstacle {
-                centers: Vec::with_capacity(h),
-                half_widths: Vec::with_capacity(h),
+        let n = self.tracks.len();
+        for (boxes, len) in [(&mut self.period_boxes, h), (&mut self.boxes, cfg.steps())] {
+            boxes.resize_with(n, || InflatedObstacle {
+                centers: Vec::with_capacity(len),
+                half_widths: Vec::with_capacity(len),
                 radius: 0.0,
             });
-        self.boxes.truncate(self.tracks.len());
-        for ((id, track), out) in self.tracks.iter().zip(&mut self.boxes) {
-            track.obstacle_into(now, dt, h, self.settings.fallback_spread, out);
+            boxes.truncate(n);
+        }
+        let outs = self.period_boxes.iter_mut().zip(&mut self.boxes);
+        for ((id, track), (per_period, out)) in self.tracks.iter().zip(outs) {
+            track.obstacle_into(now, dt, h, self.settings.fallback_spread, per_period);
+            boxes_at_steps(&cfg, per_period, out);
             if let Err(e) = track.model() {
                 predictor_failures.push((*id, e.clone()));
             }
@@ -338,9 +359,11 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             );
         self.recovery.reset_contact();
         let recovered = if self.settings.recovery && !spent {
-            let cfg = *self.planner.config();
+            let start = state.position();
             self.recovery
-                .choose(&cfg, state, &plan, &self.boxes, |i| extended(reference, i))
+                .choose(&cfg, state, &plan, &self.period_boxes, |j| {
+                    reference_at_period(&cfg, start, reference, j)
+                })
         } else {
             None
         };
@@ -458,7 +481,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         if !state.is_finite() {
             return Err(PlannerError::NonFiniteState { state: *state }.into());
         }
-        let h = self.horizon();
+        let h = self.steps();
         if reference.len() != h {
             return Err(PlannerError::ReferenceLength {
                 expected: h,
@@ -526,20 +549,4 @@ fn braking(
         input.steer,
         (-state.v / cfg.dt).clamp(m.accel_min, m.accel_max),
     )
-}
-
-/// r_i for any i >= 1: the reference as given up to H, then continued along its last segment
-/// (the recovery mode looks further ahead than the planner).
-fn extended(reference: &[Vector2<f64>], i: usize) -> Vector2<f64> {
-    let h = reference.len();
-    if i <= h {
-        return reference[i - 1];
-    }
-    let last = reference[h - 1];
-    let step = if h >= 2 {
-        last - reference[h - 2]
-    } else {
-        Vector2::zeros()
-    };
-    last + step * (i - h) as f64
 }

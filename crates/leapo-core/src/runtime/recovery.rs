@@ -31,6 +31,7 @@ use crate::{
     chance::InflatedObstacle,
     planner::{Plan, PlannerConfig, box_clearance, manoeuvres},
     robot::{RobotInput, RobotState},
+    runtime::period_grid::inputs_per_period,
 };
 
 /// Settings of the evasive search, with the defaults the closed-loop batch was measured with.
@@ -221,8 +222,9 @@ fn score(
 impl Recovery {
     /// The input recovery applies instead of the plan's first one, or `None` to keep the plan's.
     ///
-    /// `plan` is this period's plan from `state` around `obstacles` with planner settings `cfg`;
-    /// `reference(i)` is r_i for i = 1..max(lookahead, H). Recovery acts only when there is an
+    /// `plan` is this period's plan from `state` with planner settings `cfg`; `obstacles` are
+    /// its obstacles' boxes at every period τ (not at the plan's coarse steps), and
+    /// `reference(j)` is the reference j periods ahead, j = 1..max(lookahead, p_N). Recovery acts only when there is an
     /// obstacle and the plan is not [`Plan::ok`], or (with
     /// [`check_ok_plans`](RecoverySettings::check_ok_plans)) it is but a manoeuvre beats its
     /// best continuation over the look-ahead. After it returns an input, the planner's warm
@@ -250,22 +252,23 @@ impl Recovery {
             self.committed = None;
             return None;
         }
-        let n = lookahead.max(plan.inputs.len());
+        let planned = inputs_per_period(cfg, &plan.inputs);
+        let n = lookahead.max(planned.len());
         let reference: Vec<Vector2<f64>> = (1..=n).map(reference).collect();
         let score_of =
             |inputs: &[RobotInput]| score(cfg, state, inputs, &reference, obstacles, clearance_cap);
         let last = |v: &[RobotInput]| v.last().copied().unwrap_or_default();
         // The plan continued with its last input is what recovery has to beat.
-        let mut own = plan.inputs.clone();
-        own.resize(n, last(&plan.inputs));
+        let mut own = planned.clone();
+        own.resize(n, last(&planned));
         let mut best = score_of(&own);
         let mut choice: Option<Vec<RobotInput>> = None;
         if plan.ok() {
             // The plan keeps the margin within H, and the planner would find the same
             // manoeuvres after H: it is judged by its best continuation.
-            let mut continued = plan.inputs.clone();
-            for tail in manoeuvres(cfg, n - plan.inputs.len()) {
-                continued.truncate(plan.inputs.len());
+            let mut continued = planned.clone();
+            for tail in manoeuvres(cfg, n - planned.len()) {
+                continued.truncate(planned.len());
                 continued.extend(tail);
                 let s = score_of(&continued);
                 if s.beats(&best) {

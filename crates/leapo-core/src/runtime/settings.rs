@@ -26,10 +26,10 @@ use crate::{
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct NavigatorSettings {
-    /// The predictor of every track (a table with its `kind`). Its horizon and step are the
-    /// planner's.
+    /// The predictor of every track (a table with its `kind`). Its step is the planner's τ and
+    /// its horizon the plan's look-ahead in periods, p_N.
     pub predictor: PredictorChoice,
-    /// The planner. Its `horizon` and `dt` are the navigator's H and τ, for the predictors too.
+    /// The planner. Its `dt` is the navigator's control period τ, for the predictors too.
     pub planner: PlannerConfig,
     /// Seconds since a track's last observation after which it is dropped (default 1.0); an id
     /// seen again later starts a fresh track.
@@ -116,7 +116,7 @@ impl NavigatorSettings {
             predictor: PredictorChoice::preset(
                 kind,
                 preset,
-                planner.horizon,
+                planner.look_ahead_periods(),
                 planner.dt,
                 confidence,
             ),
@@ -125,11 +125,12 @@ impl NavigatorSettings {
         }
     }
 
-    /// The predictor of every track: [`Self::predictor`] at the planner's H and τ.
+    /// The predictor of every track: [`Self::predictor`] at every period τ up to the plan's
+    /// end, p_N ([`PlannerConfig::look_ahead_periods`](crate::planner::PlannerConfig::look_ahead_periods)).
     pub fn track_predictor(&self) -> PredictorChoice {
         self.predictor
             .clone()
-            .with_timing(self.planner.horizon, self.planner.dt)
+            .with_timing(self.planner.look_ahead_periods(), self.planner.dt)
     }
 
     /// Checks the runtime's own fields (the predictor's and planner's own fields are checked

@@ -9,6 +9,7 @@ mod half_plane;
 mod recovery;
 mod screening;
 mod static_obstacle;
+mod step_times;
 mod tracking;
 
 use leapo_core::{
@@ -25,12 +26,13 @@ pub fn reference(x0: f64, k: usize, h: usize) -> Vec<Vector2<f64>> {
         .collect()
 }
 
-/// Largest deviation of the plan from an Euler roll-out of its inputs from `s0`.
+/// Largest deviation of the plan from an Euler roll-out of its inputs from `s0` (each step at
+/// its own length).
 pub fn dynamics_error(cfg: &PlannerConfig, s0: &RobotState, plan: &Plan) -> f64 {
     let mut s = *s0;
     let mut err = 0.0_f64;
-    for (u, p) in plan.inputs.iter().zip(&plan.states) {
-        s = cfg.model.step_euler(&s, u, cfg.dt);
+    for (i, (u, p)) in plan.inputs.iter().zip(&plan.states).enumerate() {
+        s = cfg.model.step_euler(&s, u, cfg.dt_into(i + 1));
         err = err.max((s.to_vector() - p.to_vector()).amax());
     }
     err

@@ -143,6 +143,12 @@ class Planner:
     @property
     def horizon(self) -> int: ...
     @property
+    def steps(self) -> int:
+        """N: the plan's steps, and the points of a reference and of each obstacle's boxes."""
+    @property
+    def step_times(self) -> list[float]:
+        """The times from now, s, of the plan's states, the reference's points and the boxes."""
+    @property
     def settings(self) -> dict[str, Any]:
         """The planner's settings (the Rust ``PlannerConfig``) as a dict."""
 
@@ -216,6 +222,12 @@ class Navigator:
     def tracked_ids(self) -> list[int]: ...
     @property
     def horizon(self) -> int: ...
+    @property
+    def steps(self) -> int:
+        """N: the plan's steps, and the points of a reference."""
+    @property
+    def step_times(self) -> list[float]:
+        """The times from now, s, of the plan's states and of a reference's points."""
     @property
     def dt(self) -> float: ...
     def reset(self) -> None: ...

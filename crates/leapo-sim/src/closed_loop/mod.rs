@@ -154,7 +154,7 @@ impl LoopConfig {
             .settings
             .predictor
             .clone()
-            .with_timing(self.horizon(), dt);
+            .with_timing(self.settings.planner.look_ahead_periods(), dt);
         SimPredictorChoice::new(self.predictor(), catalogue.with_seed(self.seed))
     }
 
@@ -200,8 +200,8 @@ pub fn run_closed_loop_observed(
         });
     }
     let dt = scenario.dt;
-    let h = config.horizon();
     let settings = config.navigator_settings(dt);
+    let step_times: Vec<f64> = settings.planner.step_times().collect();
     let shape = settings.planner.shape;
     let model = settings.planner.model;
     let predictors = config.predictor_choice(dt);
@@ -268,8 +268,9 @@ pub fn run_closed_loop_observed(
         // each track observed this period.
         let mut published: Vec<(u64, Option<Prediction>, Option<PredictorStats>)> = Vec::new();
         let decision = if k < scenario.steps {
-            let reference: Vec<Vector2<f64>> = (1..=h)
-                .map(|i| scenario.reference.at(t + i as f64 * dt))
+            let reference: Vec<Vector2<f64>> = step_times
+                .iter()
+                .map(|ahead| scenario.reference.at(t + ahead))
                 .collect();
             let mut sink = |m: &NavigatorMessages<'_, dyn Predictor>| {
                 published = m
@@ -326,7 +327,7 @@ pub fn run_closed_loop_observed(
         seed: config.seed,
         predictor: config.predictor().name().to_string(),
         planner: config.planner_name.clone(),
-        horizon: h,
+        horizon: config.horizon(),
         dt,
         steps,
         metrics,

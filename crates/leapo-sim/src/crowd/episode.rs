@@ -259,6 +259,11 @@ pub fn run_episode(
     };
     loop_config.settings.planner.scp.time_budget_ms = config.settings.planner.scp.time_budget_ms;
     let mut settings = loop_config.navigator_settings(tau);
+    // The predictions cover every period up to the plan's end.
+    let periods = settings.planner.look_ahead_periods();
+    let step_periods: Vec<usize> = (1..=settings.planner.steps())
+        .map(|i| settings.planner.period_of(i))
+        .collect();
     settings.recovery_settings.lookahead = (RECOVERY_LOOKAHEAD / tau).round() as usize;
     // Among dozens of people some manoeuvre nearly always beats a plan's continuation, so the
     // check of plans that keep the margin would replace most of them, at several times the
@@ -277,17 +282,21 @@ pub fn run_episode(
                 let clock = *clock;
                 Box::new(move |id| {
                     let track = tracks[id as usize].clone();
-                    Ok(Box::new(CrowdOracle::recorded(track, step, clock, h, tau))
-                        as Box<dyn Predictor>)
+                    Ok(
+                        Box::new(CrowdOracle::recorded(track, step, clock, periods, tau))
+                            as Box<dyn Predictor>,
+                    )
                 })
             }
             People::Orca(_) => {
                 let futures = futures.clone();
                 Box::new(move |id| {
-                    Ok(
-                        Box::new(CrowdOracle::simulated(id as usize, futures.clone(), h, tau))
-                            as Box<dyn Predictor>,
-                    )
+                    Ok(Box::new(CrowdOracle::simulated(
+                        id as usize,
+                        futures.clone(),
+                        periods,
+                        tau,
+                    )) as Box<dyn Predictor>)
                 })
             }
         }
@@ -296,7 +305,7 @@ pub fn run_episode(
             PredictorChoice::preset(
                 config.settings.predictor.kind,
                 scenario.predictor_preset,
-                h,
+                periods,
                 tau,
                 config.confidence(),
             )
@@ -369,9 +378,12 @@ pub fn run_episode(
             let mut table = futures
                 .write()
                 .unwrap_or_else(std::sync::PoisonError::into_inner);
-            *table = crowd.futures(h, tau, dt, &robot).into_iter().collect();
+            *table = crowd
+                .futures(periods, tau, dt, &robot)
+                .into_iter()
+                .collect();
         }
-        let reference = task.reference(state.position(), scenario.speed, tau, h);
+        let reference = task.reference(state.position(), scenario.speed, tau, &step_periods);
         let decision = navigator.step(t, &state, &reference, &observed)?;
         for person in &mut step.people {
             person.2 = decision

@@ -34,7 +34,7 @@ impl Task {
         d.y.atan2(d.x)
     }
 
-    /// The reference r_1..r_H from the robot at `position`: the straight line from there to
+    /// The reference at `periods` periods of `dt` ahead (r_1..r_N) from the robot at `position`: the straight line from there to
     /// the goal at `speed`, stopping at the goal (at the start, the straight line from start to
     /// goal). Re-anchored at the robot every period, not at the clock or the original line: a
     /// robot that waited or gave way is neither pulled towards a reference far ahead nor back
@@ -44,7 +44,7 @@ impl Task {
         position: Vector2<f64>,
         speed: f64,
         dt: f64,
-        h: usize,
+        periods: &[usize],
     ) -> Vec<Vector2<f64>> {
         let to_goal = self.goal() - position;
         let length = to_goal.norm();
@@ -53,8 +53,9 @@ impl Task {
         } else {
             Vector2::zeros()
         };
-        (1..=h)
-            .map(|i| position + dir * (speed * dt * i as f64).min(length))
+        periods
+            .iter()
+            .map(|&p| position + dir * (speed * dt * p as f64).min(length))
             .collect()
     }
 }

@@ -10,23 +10,32 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
     let l = pb.layout;
     let h = l.h;
     let qw = cfg.tracking_weight;
+    // Every term is a time integral's share of its step: tracking, inputs and risk weigh
+    // τ_i / τ, an input change weighs τ over the time between the two inputs' midpoints.
     for i in 1..=h {
         let r = pb.reference[i - 1];
+        let w = cfg.step_weight(i);
         for (k, rk) in [r.x, r.y].into_iter().enumerate() {
-            d.p.push(l.s(i, k), l.s(i, k), 2.0 * qw[k]);
-            d.q[l.s(i, k)] += -2.0 * qw[k] * rk;
+            d.p.push(l.s(i, k), l.s(i, k), 2.0 * w * qw[k]);
+            d.q[l.s(i, k)] += -2.0 * w * qw[k] * rk;
         }
     }
     let rw = cfg.input_weight;
     let rd = cfg.rate_weight(pb.obstacles.len());
+    // Rate weight between u_{i−1} and u_i, i = 1..h−1.
+    let rate = |i: usize| 2.0 / (cfg.step_weight(i) + cfg.step_weight(i + 1));
     for i in 0..h {
         for k in 0..2 {
-            let diag = 2.0 * rw[k]
-                + if i > 0 { 2.0 * rd[k] } else { 0.0 }
-                + if i + 1 < h { 2.0 * rd[k] } else { 0.0 };
+            let diag = 2.0 * rw[k] * cfg.step_weight(i + 1)
+                + if i > 0 { 2.0 * rd[k] * rate(i) } else { 0.0 }
+                + if i + 1 < h {
+                    2.0 * rd[k] * rate(i + 1)
+                } else {
+                    0.0
+                };
             d.p.push(l.u(i, k), l.u(i, k), diag);
             if i + 1 < h {
-                d.p.push(l.u(i, k), l.u(i + 1, k), -2.0 * rd[k]);
+                d.p.push(l.u(i, k), l.u(i + 1, k), -2.0 * rd[k] * rate(i + 1));
             }
         }
     }
@@ -51,19 +60,23 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
         }
     }
     let rho = cfg.scp.slack_penalty;
-    let exact = (0..l.n_pairs()).map(|p| (l.alpha(p), l.sigma(p)));
-    let half_planes = (0..l.half_planes).map(|q| (l.half_plane_alpha(q), l.half_plane_sigma(q)));
-    for (alpha, sigma) in exact.chain(half_planes) {
+    let exact = (0..l.n_pairs()).map(|p| (l.alpha(p), l.sigma(p), pb.pairs[p].step));
+    let half_planes = (0..l.half_planes).map(|q| {
+        let step = pb.half_planes[q].step;
+        (l.half_plane_alpha(q), l.half_plane_sigma(q), step)
+    });
+    for (alpha, sigma, step) in exact.chain(half_planes) {
+        let w = cfg.step_weight(step);
         match cfg.risk {
             RiskCost::Linear { weight, .. } => {
                 d.p.push(alpha, alpha, 0.0);
-                d.q[alpha] = -weight;
+                d.q[alpha] = -weight * w;
             }
             RiskCost::Hinge {
                 weight, desired, ..
             } => {
-                d.p.push(alpha, alpha, 2.0 * weight);
-                d.q[alpha] = -2.0 * weight * desired;
+                d.p.push(alpha, alpha, 2.0 * weight * w);
+                d.q[alpha] = -2.0 * weight * desired * w;
             }
         }
         d.q[sigma] = rho;

@@ -15,12 +15,12 @@ fn psd_projection(h: Matrix3<f64>) -> Matrix3<f64> {
 pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
     let pb = lin.problem;
     let l = pb.layout;
-    let dt = pb.cfg.dt;
     let model = &pb.cfg.model;
     let it = lin.iterate;
     let xb = lin.x_bar;
     for i in 0..l.h {
         let s_bar = if i == 0 { pb.state0 } else { it.states[i - 1] };
+        let dt = pb.cfg.dt_into(i + 1);
         let z = lin.dyn_duals.get(i).copied().unwrap_or_default();
         let hm = if lin.second_order {
             -model.euler_weighted_hessian(&s_bar, &it.inputs[i], dt, &z)

@@ -9,12 +9,12 @@ const JS_OFFDIAG: [(usize, usize); 5] = [(0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
 pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
     let pb = lin.problem;
     let l = pb.layout;
-    let dt = pb.cfg.dt;
     let model = &pb.cfg.model;
     let it = lin.iterate;
     for i in 0..l.h {
         let s_bar = if i == 0 { pb.state0 } else { it.states[i - 1] };
         let u_bar = it.inputs[i];
+        let dt = pb.cfg.dt_into(i + 1);
         let (js, ju) = model.euler_jacobians(&s_bar, &u_bar, dt);
         let f = model.step_euler(&s_bar, &u_bar, dt).to_vector();
         let uv = nalgebra::Vector2::new(u_bar.steer, u_bar.accel);
