@@ -19,7 +19,7 @@ pub enum PlannerError {
         state: RobotState,
     },
     /// The reference does not have one point per horizon step.
-    #[error("reference has {got} points, the horizon needs {expected}")]
+    #[error("reference has {got} points, the plan needs one per step: {expected}")]
     ReferenceLength {
         /// The planner's horizon H.
         expected: usize,
@@ -40,9 +40,9 @@ pub enum PlannerError {
         /// Its y \[m\].
         y: f64,
     },
-    /// An obstacle's centres or half widths do not have one entry per horizon step.
+    /// An obstacle's centres or half widths do not have one entry per plan step.
     #[error(
-        "obstacle {obstacle} has {centers} centres and {half_widths} half widths, the horizon needs {expected}"
+        "obstacle {obstacle} has {centers} centres and {half_widths} half widths, the plan needs one per step: {expected}"
     )]
     ObstacleHorizon {
         /// Index of the obstacle in the slice given.

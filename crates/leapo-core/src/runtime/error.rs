@@ -72,12 +72,15 @@ pub enum RuntimeError {
         /// The track's last observation time.
         last: f64,
     },
-    /// A predictor built for a new track has another horizon than the planner's.
-    #[error("the predictor built for object {id} has horizon {got}, the planner's is {expected}")]
+    /// A predictor built for a new track has another horizon than the plan's look-ahead in
+    /// periods.
+    #[error(
+        "the predictor built for object {id} has horizon {got}, the plan looks {expected} periods ahead"
+    )]
     PredictorHorizon {
         /// The object's id.
         id: u64,
-        /// The planner's horizon H.
+        /// The plan's look-ahead in periods, p_N (H without coarse steps).
         expected: usize,
         /// The predictor's.
         got: usize,

@@ -1,6 +1,7 @@
 //! Navigator behaviour tests and the helpers they share.
 
 mod bad_input;
+mod coarse_steps;
 mod deadline;
 mod goal;
 mod messages;
