@@ -39,7 +39,12 @@ struct Period {
 
 fn record(name: &str, seed: u64) -> Result<Vec<Period>, String> {
     let scenario = Scenario::builtin(name).map_err(|e| e.to_string())?;
-    let config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, seed);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+        PlannerPreset::Default,
+        8,
+        seed,
+    );
     let run = run_closed_loop(&scenario, &config).map_err(|e| e.to_string())?;
     Ok(run
         .steps

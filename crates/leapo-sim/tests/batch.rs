@@ -15,7 +15,12 @@ fn small_batch(threads: usize) -> Value {
         Scenario::builtin("circle").unwrap(),
         Scenario::builtin("head_on").unwrap(),
     ];
-    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     let done = AtomicUsize::new(0);
     let report = run_batch(&scenarios, &config, 2, threads, &|| {
         done.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -97,7 +102,12 @@ fn without_plan_ms(mut v: Value) -> Value {
 fn outcomes_sent_as_json_summarise_as_the_batch_does() {
     // What `leapo.batch` does: each run elsewhere, its outcome as JSON, the summary here.
     let scenario = Scenario::builtin("head_on").unwrap();
-    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     let outcomes: Vec<RunOutcome> = (0..3)
         .map(|seed| {
             let record = run_closed_loop(&scenario, &config.with_seed(seed)).unwrap();
@@ -123,7 +133,12 @@ fn an_infinite_clearance_survives_json() {
     // Without obstacles the clearance is ∞, which JSON writes as null.
     let mut scenario = Scenario::builtin("circle").unwrap();
     scenario.obstacles.clear();
-    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     let outcome = RunOutcome::of(&run_closed_loop(&scenario, &config).unwrap());
     assert_eq!(outcome.min_clearance, f64::INFINITY);
     let json = serde_json::to_value(&outcome).unwrap();

@@ -44,7 +44,12 @@ fn circle_seed_0_runs_without_collision() {
 #[test]
 fn a_run_is_reproducible_apart_from_timings() {
     let scenario = Scenario::builtin("sine").unwrap();
-    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 3);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PlannerPreset::Default,
+        8,
+        3,
+    );
     let a = run_closed_loop(&scenario, &config).unwrap();
     let b = run_closed_loop(&scenario, &config).unwrap();
     let states = |r: &RunRecord| -> Vec<_> { r.steps.iter().map(|s| (s.state, s.input)).collect() };
@@ -54,7 +59,12 @@ fn a_run_is_reproducible_apart_from_timings() {
 
 /// The default loop (no wall-time budget, so outcomes do not depend on the machine's load).
 fn untimed(seed: u64) -> LoopConfig {
-    LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, seed)
+    LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+        PlannerPreset::Default,
+        8,
+        seed,
+    )
 }
 
 /// Issue 3: two obstacles converging on the robot at H = 8 are known to be hard (the planner
@@ -174,7 +184,12 @@ fn without_an_obstacle_in_range_the_plan_tracks() {
 
 #[test]
 fn simulations_have_no_real_time_budget_so_runs_repeat() {
-    let config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, 4);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+        PlannerPreset::Default,
+        8,
+        4,
+    );
     assert!(config.settings.planner.scp.time_budget_ms.is_infinite());
     let scenario = Scenario::builtin("two").unwrap();
     let a = run_closed_loop(&scenario, &config).unwrap();

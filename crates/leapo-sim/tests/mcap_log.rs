@@ -20,7 +20,12 @@ use leapo_sim::{
 pub(crate) fn short_run() -> (RunRecord, LoopConfig) {
     let mut scenario = Scenario::builtin("circle").unwrap();
     scenario.steps = 25;
-    let mut config = LoopConfig::new(PredictorKind::Gru, PlannerPreset::Default, 8, 0);
+    let mut config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     config.settings.planner.scp.time_budget_ms = 1e6;
     let record = run_closed_loop(&scenario, &config).unwrap();
     assert!(record.steps.iter().any(|s| s.obstacles[0].tracked));

@@ -22,8 +22,22 @@ fn config(kind: PredictorKind) -> PredictorConfig {
 #[test]
 fn report_has_the_table_steps_and_is_reproducible() {
     let scenario = Scenario::builtin("circle").unwrap();
-    let a = predict_eval(&scenario, &config(PredictorKind::Gru), 2).unwrap();
-    let b = predict_eval(&scenario, &config(PredictorKind::Gru), 2).unwrap();
+    let a = predict_eval(
+        &scenario,
+        &config(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gru,
+        )),
+        2,
+    )
+    .unwrap();
+    let b = predict_eval(
+        &scenario,
+        &config(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gru,
+        )),
+        2,
+    )
+    .unwrap();
     let keys: Vec<String> = TABLE_STEPS.iter().map(|k| k.to_string()).collect();
     assert_eq!(a.rmse_at.keys().cloned().collect::<Vec<_>>(), {
         let mut k = keys.clone();
@@ -56,7 +70,14 @@ fn report_has_the_table_steps_and_is_reproducible() {
 #[test]
 fn update_times_are_banded_by_the_observations_held() {
     let scenario = Scenario::builtin("circle").unwrap();
-    let r = predict_eval(&scenario, &config(PredictorKind::Cv), 2).unwrap();
+    let r = predict_eval(
+        &scenario,
+        &config(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Cv,
+        )),
+        2,
+    )
+    .unwrap();
     let bands = &r.update_us_by_observations;
     // Every update is in exactly one band, and the bands are consecutive tens in order.
     assert_eq!(
@@ -76,7 +97,9 @@ fn update_times_are_banded_by_the_observations_held() {
 #[test]
 fn invalid_confidence_is_a_typed_error() {
     let scenario = Scenario::builtin("sine").unwrap();
-    let mut c = config(PredictorKind::Cv);
+    let mut c = config(PredictorKind::Model(
+        leapo_core::predictor::PredictorKind::Cv,
+    ));
     c.confidence = ConfidenceSchedule::Constant(1.0);
     let err = predict_eval(&scenario, &c, 1).unwrap_err();
     assert!(matches!(err, PredictEvalError::Predictor(_)), "{err}");

@@ -65,14 +65,39 @@ fn a_bad_setting_is_an_error_from_every_kind() {
     }
 }
 
+/// The simulator's names are core's catalogue, in its order, then the oracle: parsed, listed for
+/// help texts and serialised by those names.
 #[test]
 fn every_catalogue_name_is_a_simulator_name_and_back() {
+    use leapo_sim::settings_loader::{enum_from_name, variant_name, variant_names};
+    let core: Vec<&str> = predictor::PredictorKind::ALL
+        .iter()
+        .map(|kind| variant_name(kind))
+        .collect();
+    let sim: Vec<&str> = PredictorKind::ALL.iter().map(PredictorKind::name).collect();
+    assert_eq!(sim, [core.as_slice(), &["oracle"]].concat());
+    assert_eq!(variant_names::<PredictorKind>(), sim.as_slice());
     for kind in predictor::PredictorKind::ALL {
         let sim = PredictorKind::from(kind);
         assert_eq!(sim.model(), Some(kind));
-        assert_eq!(sim.name(), leapo_sim::settings_loader::variant_name(&kind));
+        assert_eq!(sim.name(), variant_name(&kind));
     }
     assert_eq!(PredictorKind::Oracle.model(), None);
+    for kind in PredictorKind::ALL {
+        let json = serde_json::to_value(kind).unwrap();
+        assert_eq!(json, serde_json::json!(kind.name()));
+        assert_eq!(serde_json::from_value::<PredictorKind>(json).unwrap(), kind);
+        assert_eq!(enum_from_name::<PredictorKind>(kind.name()), Ok(kind));
+    }
+    let err = enum_from_name::<PredictorKind>("lstm").unwrap_err();
+    assert!(
+        err.starts_with("unknown variant `lstm`") && err.contains("`ct`, `bank`, `oracle`"),
+        "{err}"
+    );
+    let toml_err =
+        toml::from_str::<std::collections::BTreeMap<String, PredictorKind>>("kind = \"lstm\"")
+            .unwrap_err();
+    assert!(toml_err.to_string().contains("`oracle`"), "{toml_err}");
 }
 
 #[test]
@@ -85,9 +110,10 @@ fn a_kind_takes_the_catalogues_members_and_the_oracle_its_timing() {
         0.4,
         gamma,
     );
-    let SimPredictorChoice::Model(ct) =
-        SimPredictorChoice::new(PredictorKind::Ct, catalogue.clone())
-    else {
+    let SimPredictorChoice::Model(ct) = SimPredictorChoice::new(
+        PredictorKind::Model(predictor::PredictorKind::Ct),
+        catalogue.clone(),
+    ) else {
         panic!("ct is a catalogue predictor");
     };
     assert_eq!(ct.kind, predictor::PredictorKind::Ct);

@@ -78,11 +78,13 @@ impl LoopOptions {
     /// # Errors
     /// [`SettingsError`] for a file that cannot be read, an unknown key or a bad value.
     pub fn config(&self, seed: u64) -> Result<LoopConfig, SettingsError> {
-        let mut config = match &self.planner {
-            PlannerSource::Preset(preset) => LoopConfig::new(PredictorKind::Lds, *preset, 8, seed),
+        let config = match &self.planner {
+            PlannerSource::Preset(preset) => {
+                LoopConfig::new(PredictorKind::default(), *preset, 8, seed)
+            }
             PlannerSource::File(path) => {
                 let mut config =
-                    LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, seed);
+                    LoopConfig::new(PredictorKind::default(), PlannerPreset::Default, 8, seed);
                 // Missing fields default (the default planner's real-time budget too).
                 config.settings.planner = settings_file(&PlannerConfig::default(), path)?;
                 config.planner_name = path.display().to_string();
@@ -90,12 +92,21 @@ impl LoopOptions {
             }
             PlannerSource::Given(planner, name) => {
                 let mut config =
-                    LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, seed);
+                    LoopConfig::new(PredictorKind::default(), PlannerPreset::Default, 8, seed);
                 config.settings.planner = **planner;
                 config.planner_name = name.clone();
                 config
             }
         };
+        self.config_over(config)
+    }
+
+    /// The settings and each option over `config` instead of the planner source's loop (which
+    /// is not read): how a crowd's robot, whose base is its scenario's, takes the same options.
+    ///
+    /// # Errors
+    /// [`SettingsError`] for a file that cannot be read, an unknown key or a bad value.
+    pub fn config_over(&self, mut config: LoopConfig) -> Result<LoopConfig, SettingsError> {
         match &self.settings {
             Some(SettingsSource::File(path)) => {
                 config.settings = settings_file(&config.settings, path)?;

@@ -80,7 +80,7 @@ pub struct LoopConfig {
 
 impl Default for LoopConfig {
     fn default() -> Self {
-        Self::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0)
+        Self::new(PredictorKind::default(), PlannerPreset::Default, 8, 0)
     }
 }
 

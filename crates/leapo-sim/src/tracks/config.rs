@@ -161,7 +161,9 @@ impl TracksConfig {
             scene_combination: SceneCombination::WITH_CV,
             scene_damping: SceneDamping::FITTED,
             scene_calibration: SceneCalibration::CONFORMAL,
-            ..Self::new(PredictorKind::Gp)
+            ..Self::new(PredictorKind::Model(
+                leapo_core::predictor::PredictorKind::Gp,
+            ))
         }
     }
 
@@ -206,7 +208,10 @@ impl TracksConfig {
         ConfidenceSchedule::Constant(self.confidence)
             .validate()
             .map_err(|e| TracksError::Settings(e.into()))?;
-        for kind in [self.kind, PredictorKind::Cv] {
+        for kind in [
+            self.kind,
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        ] {
             self.settings(kind)?
                 .build(None)
                 .map_err(TracksError::Settings)?;

@@ -72,7 +72,9 @@ pub fn predict_files(
     config.validate()?;
     let (main_settings, cv_settings) = (
         config.settings(config.kind)?,
-        config.settings(PredictorKind::Cv)?,
+        config.settings(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Cv,
+        ))?,
     );
     if inputs.is_empty() {
         return Err(TracksError::InvalidOption {
@@ -106,7 +108,7 @@ pub fn predict_files(
             source,
         };
         let main = evaluate_track(track, config, &main_settings).map_err(failed)?;
-        let cv = if config.kind == PredictorKind::Cv {
+        let cv = if config.kind == PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv) {
             main.clone()
         } else {
             evaluate_track(track, config, &cv_settings).map_err(failed)?
@@ -188,7 +190,9 @@ pub fn report(files: &[FileRecords], config: &TracksConfig) -> Result<TracksRepo
     };
     let main = scores(|f| &f.records, true);
     // The report names the GP-based predictors' calibration and propagation (whatever the kind).
-    let settings = match config.settings(PredictorKind::Gp)? {
+    let settings = match config.settings(PredictorKind::Model(
+        leapo_core::predictor::PredictorKind::Gp,
+    ))? {
         SimPredictorChoice::Model(choice) => choice.gp_settings(),
         SimPredictorChoice::Oracle { .. } => None,
     }

@@ -60,7 +60,12 @@ fn the_same_seed_gives_the_same_episodes() {
         panic!("circle crossing people are ORCA walkers");
     };
     assert!(!crowd.robot_visible());
-    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 3);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PlannerPreset::Default,
+        8,
+        3,
+    );
     let runs: Vec<Vec<_>> = (0..2)
         .map(|_| {
             let r = run_episode(&s, &a[1], &config).unwrap();

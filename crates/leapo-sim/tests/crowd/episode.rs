@@ -12,7 +12,12 @@ fn run(name: &str, text: &str, task: Task) -> EpisodeRecord {
     let path = write_recording(name, text);
     let scenario = CrowdScenario::around(&path);
     let recording = Recording::load(&path, 0.4, None).unwrap();
-    let config = LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Lds),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     run_episode(&scenario, &replay(&recording, &task), &config).unwrap()
 }
 
@@ -118,7 +123,12 @@ fn a_plan_step_longer_than_the_period_looks_further_ahead_and_a_bad_one_is_named
     let mut scenario = CrowdScenario::around(&path);
     scenario.plan_step = Some(0.25);
     let recording = Recording::load(&path, 0.4, None).unwrap();
-    let config = LoopConfig::new(PredictorKind::Lds, PlannerPreset::Default, 8, 0);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Lds),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     let r = run_episode(&scenario, &replay(&recording, &along_x(25.0)), &config).unwrap();
     // r_1 is 1.2 m/s x 0.25 s ahead, r_H 2 s ahead; the robot still moves every 0.1 s.
     let first = &r.steps[0];

@@ -29,7 +29,12 @@ fn a_crowd_episode_log_shows_every_person_present_and_the_plan() {
         start_time: 0.0,
         time_limit: 20.0,
     };
-    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     let record = run_episode(&scenario, &replay(&recording, &task), &config).unwrap();
     let shape = scenario.robot.planner_config().shape;
     let file = std::env::temp_dir()

@@ -129,7 +129,12 @@ fn stuck_robot_episode(visible: bool) -> leapo_sim::crowd::EpisodeMetrics {
         },
         people: People::Orca(OrcaCrowd::new(walkers, OrcaSettings::default(), visible)),
     };
-    let config = LoopConfig::new(PredictorKind::Cv, PlannerPreset::Default, 8, 0);
+    let config = LoopConfig::new(
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PlannerPreset::Default,
+        8,
+        0,
+    );
     run_episode(&scenario, &setup, &config).unwrap().metrics
 }
 

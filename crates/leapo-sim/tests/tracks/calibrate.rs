@@ -29,7 +29,9 @@ fn wobbly_scene() -> String {
 #[test]
 fn conformal_scene_calibration_brings_coverage_near_the_confidence() {
     let path = temp_file("wobbly.txt", &wobbly_scene());
-    let base = TracksConfig::new(PredictorKind::Gp);
+    let base = TracksConfig::new(PredictorKind::Model(
+        leapo_core::predictor::PredictorKind::Gp,
+    ));
     let plain = eval_tracks(std::slice::from_ref(&path), &base).unwrap();
     let calibrated = eval_tracks(
         std::slice::from_ref(&path),
@@ -62,9 +64,16 @@ fn settings_overrides_merge_over_the_preset() {
     .unwrap();
     let cfg = TracksConfig {
         overrides: o,
-        ..TracksConfig::new(PredictorKind::Gru)
+        ..TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gru,
+        ))
     };
-    let gru = |cfg: &TracksConfig| match cfg.settings(PredictorKind::Gru).unwrap() {
+    let gru = |cfg: &TracksConfig| match cfg
+        .settings(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gru,
+        ))
+        .unwrap()
+    {
         SimPredictorChoice::Model(c) => c.gp_settings().expect("gru is GP-based"),
         other => panic!("gru builds an ObstaclePredictor, got {other:?}"),
     };
@@ -74,10 +83,19 @@ fn settings_overrides_merge_over_the_preset() {
     // Untouched fields keep the preset's values; the command line wins on horizon and step.
     assert_eq!(
         s.gp.bounds,
-        gru(&TracksConfig::new(PredictorKind::Gru)).gp.bounds
+        gru(&TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gru
+        )))
+        .gp
+        .bounds
     );
     assert_eq!((s.horizon, s.dt), (12, 0.4));
-    let SimPredictorChoice::Model(choice) = cfg.settings(PredictorKind::Cv).unwrap() else {
+    let SimPredictorChoice::Model(choice) = cfg
+        .settings(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Cv,
+        ))
+        .unwrap()
+    else {
         panic!("cv builds a ConstantVelocityPredictor");
     };
     let cv = choice.cv;
@@ -85,7 +103,9 @@ fn settings_overrides_merge_over_the_preset() {
     assert!(SettingsOverrides::parse("s.toml", "[planner]\nx = 1\n").is_err());
     let typo = TracksConfig {
         overrides: SettingsOverrides::parse("s.toml", "[predictor]\nwindoww = 3\n").unwrap(),
-        ..TracksConfig::new(PredictorKind::Gru)
+        ..TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gru,
+        ))
     };
     assert!(typo.validate().is_err());
 }

@@ -140,7 +140,9 @@ fn scene(noisy: bool) -> String {
 fn the_combination_is_about_as_good_as_the_better_predictor_on_each_scene() {
     for noisy in [true, false] {
         let path = temp_file(&format!("scene-{noisy}.txt"), &scene(noisy));
-        let base = TracksConfig::new(PredictorKind::Gp);
+        let base = TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gp,
+        ));
         let plain = eval_tracks(std::slice::from_ref(&path), &base).unwrap();
         let combined = eval_tracks(
             std::slice::from_ref(&path),

@@ -109,7 +109,9 @@ fn scene(stopping: bool) -> String {
 fn damping_helps_where_people_stop_and_leaves_straight_walkers_alone() {
     for stopping in [true, false] {
         let path = temp_file(&format!("stop-{stopping}.txt"), &scene(stopping));
-        let base = TracksConfig::new(PredictorKind::Cv);
+        let base = TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Cv,
+        ));
         let plain = eval_tracks(std::slice::from_ref(&path), &base).unwrap();
         let damped = eval_tracks(
             std::slice::from_ref(&path),
@@ -139,7 +141,9 @@ fn damping_helps_where_people_stop_and_leaves_straight_walkers_alone() {
 fn a_damping_fitted_from_no_realisations_is_refused() {
     let config = TracksConfig {
         scene_damping: SceneDamping::Fitted { min_realised: 0 },
-        ..TracksConfig::new(PredictorKind::Gp)
+        ..TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gp,
+        ))
     };
     let e = config.validate().unwrap_err().to_string();
     assert!(e.contains("--scene-damping"), "{e}");

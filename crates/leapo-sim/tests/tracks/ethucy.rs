@@ -12,7 +12,13 @@ fn ethucy_hotel_constant_velocity_matches_the_published_figures() {
     let Some(path) = scene("biwi_hotel.txt") else {
         return;
     };
-    let r = eval_tracks(&[path], &TracksConfig::new(PredictorKind::Cv)).unwrap();
+    let r = eval_tracks(
+        &[path],
+        &TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Cv,
+        )),
+    )
+    .unwrap();
     assert_eq!(r.files[0].frame_step, Some(10.0));
     assert_eq!(r.files[0].tracks, 389);
     // Published strict 8 + 12 constant velocity: 0.32 / 0.61.

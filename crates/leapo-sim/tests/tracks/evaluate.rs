@@ -27,7 +27,11 @@ fn straight_line() -> String {
 fn straight_line_at_constant_speed_constant_velocity_is_exact() {
     let path = temp_file("straight.txt", &straight_line());
     for protocol in [Protocol::Strict, Protocol::Online] {
-        for kind in [PredictorKind::Cv, PredictorKind::Gp, PredictorKind::Gru] {
+        for kind in [
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Gp),
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+        ] {
             let r = eval_tracks(std::slice::from_ref(&path), &config(kind, protocol)).unwrap();
             // 30 − 8 − 12 + 1 windows, none from the 10-point track.
             assert_eq!(r.overall.windows, 11);
@@ -50,7 +54,11 @@ fn straight_line_at_constant_speed_constant_velocity_is_exact() {
 fn standing_still_every_predictor_stays_put() {
     let p = vec![(3.5, 4.25); 25];
     let path = temp_file("standing.txt", &lines(7, 100, 10, &p));
-    for kind in [PredictorKind::Cv, PredictorKind::Gp, PredictorKind::Gru] {
+    for kind in [
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Gp),
+        PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+    ] {
         let r = eval_tracks(std::slice::from_ref(&path), &config(kind, Protocol::Strict)).unwrap();
         assert_eq!(r.overall.windows, 6);
         assert!(r.overall.ade.unwrap() < 1e-6, "{kind:?}: {:?}", r.overall);
@@ -71,7 +79,10 @@ fn turn_constant_velocity_error_is_the_geometric_one() {
     let path = temp_file("turn.txt", &lines(3, 0, 10, &p));
     let r = eval_tracks(
         std::slice::from_ref(&path),
-        &config(PredictorKind::Gp, Protocol::Strict),
+        &config(
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Gp),
+            Protocol::Strict,
+        ),
     )
     .unwrap();
     // Constant velocity from the last displacement: its error at step i is the same in every
@@ -101,7 +112,10 @@ fn another_step_length_scales_time_not_accuracy() {
         dt: 0.1,
         obs: 10,
         pred: 5,
-        ..config(PredictorKind::Gp, Protocol::Online)
+        ..config(
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Gp),
+            Protocol::Online,
+        )
     };
     let r = eval_tracks(std::slice::from_ref(&path), &cfg).unwrap();
     assert_eq!(r.files[0].frame_step, Some(1.0));
@@ -126,12 +140,22 @@ fn json_has_the_issue_fields_and_is_deterministic_across_threads() {
         ),
     );
     let inputs = vec![a.clone(), b];
-    let one = eval_tracks(&inputs, &config(PredictorKind::Gru, Protocol::Online)).unwrap();
+    let one = eval_tracks(
+        &inputs,
+        &config(
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+            Protocol::Online,
+        ),
+    )
+    .unwrap();
     let two = eval_tracks(
         &inputs,
         &TracksConfig {
             threads: 2,
-            ..config(PredictorKind::Gru, Protocol::Online)
+            ..config(
+                PredictorKind::Model(leapo_core::predictor::PredictorKind::Gru),
+                Protocol::Online,
+            )
         },
     )
     .unwrap();
@@ -189,7 +213,10 @@ fn bad_options_and_files_are_errors() {
     let path = temp_file("ok.txt", &straight_line());
     let bad = TracksConfig {
         obs: 1,
-        ..config(PredictorKind::Cv, Protocol::Strict)
+        ..config(
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+            Protocol::Strict,
+        )
     };
     assert!(eval_tracks(std::slice::from_ref(&path), &bad).is_err());
     let oracle = config(PredictorKind::Oracle, Protocol::Strict);
@@ -197,7 +224,10 @@ fn bad_options_and_files_are_errors() {
     let dup = temp_file("dup.txt", "0 1 0 0\n0 1 0 0\n");
     let e = eval_tracks(
         &[path, dup.clone()],
-        &config(PredictorKind::Cv, Protocol::Strict),
+        &config(
+            PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
+            Protocol::Strict,
+        ),
     )
     .unwrap_err()
     .to_string();
@@ -255,7 +285,9 @@ fn eval_tracks_without_flags_is_the_recommended_predictor() {
     ]);
     assert_eq!(
         scores(&old),
-        scores(&library(&TracksConfig::new(PredictorKind::Gru)))
+        scores(&library(&TracksConfig::new(PredictorKind::Model(
+            leapo_core::predictor::PredictorKind::Gru
+        ))))
     );
     assert_ne!(scores(&old), scores(&recommended));
 }
