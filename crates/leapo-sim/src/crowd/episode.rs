@@ -17,8 +17,8 @@ use std::{
 
 use leapo_core::{
     chance::InflatedObstacle,
-    planner::{Plan, PlannerConfig},
-    predictor::{Predictor, PredictorChoice},
+    planner::Plan,
+    predictor::Predictor,
     robot::{RobotInput, RobotState},
     runtime::{Decision, InputSource, Navigator, PredictorFactory, TrackedObject},
 };
@@ -32,12 +32,7 @@ use super::{
 use crate::{
     closed_loop::{LoopConfig, RunError},
     percentiles::Percentiles,
-    sim_predictor_choice::SimPredictorChoice,
 };
-
-/// The recovery mode's look-ahead \[s\]: the navigator's default (20 steps of 0.1 s), kept in
-/// seconds whatever the plan's step.
-const RECOVERY_LOOKAHEAD: f64 = 2.0;
 
 /// One period of an episode, for pictures and logs.
 #[derive(Debug, Clone, PartialEq)]
@@ -232,10 +227,10 @@ pub struct EpisodeRecord {
     pub metrics: EpisodeMetrics,
 }
 
-/// Runs `setup`'s task among its people with `config`'s predictor kind, horizon, seed and
-/// recovery; the planner's settings are the scenario robot's, the predictors' settings the
-/// scenario's preset (the oracle reads the recording, or rolls the ORCA crowd forward each
-/// period with the robot at its present velocity: exact for an invisible robot).
+/// Runs `setup`'s task among its people with `config`, the scenario robot's settings
+/// ([`CrowdScenario::loop_config`]) at the plan's step τ (the oracle reads the recording, or
+/// rolls the ORCA crowd forward each period with the robot at its present velocity: exact for
+/// an invisible robot).
 ///
 /// # Errors
 /// [`RunError`] for invalid settings, or a navigator rejecting its input.
@@ -252,18 +247,7 @@ pub fn run_episode(
     let dt = scenario.dt;
     let tau = scenario.plan_step();
     let h = config.horizon();
-    let mut loop_config = config.clone();
-    loop_config.settings.planner = PlannerConfig {
-        horizon: h,
-        ..scenario.robot.planner_config()
-    };
-    loop_config.settings.planner.scp.time_budget_ms = config.settings.planner.scp.time_budget_ms;
-    let mut settings = loop_config.navigator_settings(tau);
-    settings.recovery_settings.lookahead = (RECOVERY_LOOKAHEAD / tau).round() as usize;
-    // Among dozens of people some manoeuvre nearly always beats a plan's continuation, so the
-    // check of plans that keep the margin would replace most of them, at several times the
-    // cost: it stays off in crowds (measured worse on the ETH/UCY scenes, docs/notes/).
-    settings.recovery_settings.check_ok_plans = false;
+    let settings = config.navigator_settings(tau);
     let model = settings.planner.model;
     let footprint = scenario.robot.footprint();
     let futures: SharedFutures = Arc::new(RwLock::new(BTreeMap::new()));
@@ -292,16 +276,7 @@ pub fn run_episode(
             }
         }
     } else {
-        let predictors = SimPredictorChoice::Model(Box::new(
-            PredictorChoice::preset(
-                config.settings.predictor.kind,
-                scenario.predictor_preset,
-                h,
-                tau,
-                config.confidence(),
-            )
-            .with_seed(config.seed),
-        ));
+        let predictors = config.predictor_choice(tau);
         Box::new(move |_| predictors.build(None))
     };
     let mut navigator: Navigator<dyn Predictor> = Navigator::with_predictors(settings, factory)?;

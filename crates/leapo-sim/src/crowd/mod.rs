@@ -11,7 +11,8 @@
 //! synthetic layout, [`OrcaCrowd`] steps ORCA [`Walker`]s, [`People`] is either, the
 //! [`CrowdScenario`] (TOML) holds the robot ([`RobotSpec`], [`Footprint`]), perception and
 //! judging, [`Task`] is one start and goal, [`place_episodes`] draws a recording's tasks,
-//! [`setup_episodes`] a scenario's [`EpisodeSetup`]s, [`run_episode`] runs one,
+//! [`setup_episodes`] a scenario's [`EpisodeSetup`]s, [`CrowdScenario::loop_config`] gives the
+//! robot's settings, [`run_episode`] runs one,
 //! [`run_episodes`] many in parallel ([`CrowdOracle`] for the oracle), and [`CrowdReport`]
 //! summarises them.
 
@@ -24,6 +25,7 @@ mod episode_setup;
 mod episodes;
 mod error;
 mod footprint;
+mod loop_config;
 mod orca_crowd;
 mod orca_settings;
 mod people;

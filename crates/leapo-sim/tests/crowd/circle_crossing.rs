@@ -2,12 +2,11 @@
 
 use leapo_sim::{
     PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset},
     crowd::{CircleCrossing, CrowdScenario, Footprint, People, run_episode, setup_episodes},
 };
 use nalgebra::Vector2;
 
-use super::json_lines;
+use super::{json_lines, robot_config};
 use crate::run_cli;
 
 #[test]
@@ -60,10 +59,9 @@ fn the_same_seed_gives_the_same_episodes() {
         panic!("circle crossing people are ORCA walkers");
     };
     assert!(!crowd.robot_visible());
-    let config = LoopConfig::new(
+    let config = robot_config(
+        &s,
         PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
-        PlannerPreset::Default,
-        8,
         3,
     );
     let runs: Vec<Vec<_>> = (0..2)

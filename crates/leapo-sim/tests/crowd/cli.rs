@@ -165,3 +165,44 @@ fn crowd_drives_recorded_people_by_orca_and_rejects_replaying_a_circle_crossing(
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("robot_visible"), "{err}");
 }
+
+/// `crowd --settings FILE` takes `run`'s settings file: a value in it reaches the episodes, and
+/// an unknown key is an error naming its path before any episode runs.
+#[test]
+fn crowd_settings_reach_the_episodes_and_a_bad_key_is_named() {
+    let dir = std::env::temp_dir().join(format!("leapo-crowd-settings-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("no_recovery.toml");
+    std::fs::write(&good, "recovery = false\n").unwrap();
+    let bad = dir.join("typo.toml");
+    std::fs::write(&bad, "[planner]\nexact_obstacle = 1\n").unwrap();
+    let crowd = |extra: &[&std::ffi::OsStr]| -> serde_json::Value {
+        let mut args: Vec<&std::ffi::OsStr> = ["crowd", "--input", "circle_crossing"]
+            .iter()
+            .map(|s| s.as_ref())
+            .collect();
+        args.extend(["--episodes", "2", "--json"].map(std::ffi::OsStr::new));
+        args.extend_from_slice(extra);
+        serde_json::from_slice(&run_cli(args)).unwrap()
+    };
+    let default = crowd(&[]);
+    let from_file = crowd(&["--settings".as_ref(), good.as_os_str()]);
+    assert!(default["recoveries"].as_u64().unwrap() > 0, "{default}");
+    assert_eq!(from_file["recoveries"], 0, "{from_file}");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+        .args([
+            "crowd",
+            "--input",
+            "circle_crossing",
+            "--episodes",
+            "2",
+            "--settings",
+        ])
+        .arg(&bad)
+        .output()
+        .unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("`planner.exact_obstacle`"), "{err}");
+}

@@ -2,20 +2,18 @@
 
 use leapo_sim::{
     PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset},
     crowd::{CollisionKind, CrowdScenario, EpisodeRecord, Recording, Task, run_episode},
 };
 
-use super::{replay, track_lines, write_recording};
+use super::{replay, robot_config, track_lines, write_recording};
 
 fn run(name: &str, text: &str, task: Task) -> EpisodeRecord {
     let path = write_recording(name, text);
     let scenario = CrowdScenario::around(&path);
     let recording = Recording::load(&path, 0.4, None).unwrap();
-    let config = LoopConfig::new(
+    let config = robot_config(
+        &scenario,
         PredictorKind::Model(leapo_core::predictor::PredictorKind::Lds),
-        PlannerPreset::Default,
-        8,
         0,
     );
     run_episode(&scenario, &replay(&recording, &task), &config).unwrap()
@@ -102,7 +100,7 @@ fn the_oracle_runs_an_episode_among_recorded_people() {
     let path = write_recording("oracle_episode.txt", &track_lines(1, 0, &positions));
     let scenario = CrowdScenario::around(&path);
     let recording = Recording::load(&path, 0.4, None).unwrap();
-    let config = LoopConfig::new(PredictorKind::Oracle, PlannerPreset::Default, 8, 0);
+    let config = robot_config(&scenario, PredictorKind::Oracle, 0);
     let r = run_episode(&scenario, &replay(&recording, &along_x(25.0)), &config).unwrap();
     let m = &r.metrics;
     assert!(
@@ -123,10 +121,9 @@ fn a_plan_step_longer_than_the_period_looks_further_ahead_and_a_bad_one_is_named
     let mut scenario = CrowdScenario::around(&path);
     scenario.plan_step = Some(0.25);
     let recording = Recording::load(&path, 0.4, None).unwrap();
-    let config = LoopConfig::new(
+    let config = robot_config(
+        &scenario,
         PredictorKind::Model(leapo_core::predictor::PredictorKind::Lds),
-        PlannerPreset::Default,
-        8,
         0,
     );
     let r = run_episode(&scenario, &replay(&recording, &along_x(25.0)), &config).unwrap();

@@ -5,12 +5,11 @@ use std::collections::BTreeMap;
 use foxglove::messages::{SceneUpdate, scene_entity_deletion::Type as DeletionType};
 use leapo_sim::{
     PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset},
     crowd::{CrowdScenario, EpisodeMetrics, Recording, Task, run_episode},
     mcap_log::{episode_messages, write_episode_file},
 };
 
-use super::{replay, track_lines, write_recording};
+use super::{replay, robot_config, track_lines, write_recording};
 
 #[test]
 fn a_crowd_episode_log_shows_every_person_present_and_the_plan() {
@@ -29,10 +28,9 @@ fn a_crowd_episode_log_shows_every_person_present_and_the_plan() {
         start_time: 0.0,
         time_limit: 20.0,
     };
-    let config = LoopConfig::new(
+    let config = robot_config(
+        &scenario,
         PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
-        PlannerPreset::Default,
-        8,
         0,
     );
     let record = run_episode(&scenario, &replay(&recording, &task), &config).unwrap();

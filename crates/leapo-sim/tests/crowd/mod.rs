@@ -5,13 +5,27 @@ mod cli;
 mod crowd_oracle;
 mod episode;
 mod episode_log;
+mod loop_config;
 mod orca_crowd;
 mod placement;
 mod recording;
 
 use std::path::PathBuf;
 
-use leapo_sim::crowd::{EpisodeSetup, People, Recording, Task};
+use leapo_sim::{
+    PredictorKind,
+    closed_loop::{LoopConfig, LoopOptions},
+    crowd::{CrowdScenario, EpisodeSetup, People, Recording, Task},
+};
+
+/// `scenario`'s robot with predictor `kind` and seed `seed`, as `leapo-sim crowd` runs it.
+pub fn robot_config(scenario: &CrowdScenario, kind: PredictorKind, seed: u64) -> LoopConfig {
+    let options = LoopOptions {
+        predictor: Some(kind),
+        ..LoopOptions::default()
+    };
+    scenario.loop_config(&options, seed).unwrap()
+}
 
 /// Writes `text` as recording `name` in this process's scratch folder and returns its path.
 pub fn write_recording(name: &str, text: &str) -> PathBuf {

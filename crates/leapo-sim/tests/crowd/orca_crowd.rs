@@ -4,7 +4,6 @@
 use leapo_core::robot::BicycleModel;
 use leapo_sim::{
     PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset},
     crowd::{
         CollisionKind, CrowdScenario, EpisodeSetup, OrcaCrowd, OrcaSettings, People, Recording,
         RobotDisc, Task, Walker, run_episode,
@@ -12,7 +11,7 @@ use leapo_sim::{
 };
 use nalgebra::Vector2;
 
-use super::{track_lines, two_walkers, write_recording};
+use super::{robot_config, track_lines, two_walkers, write_recording};
 
 fn walker(id: usize, start: (f64, f64), goal: (f64, f64)) -> Walker {
     Walker {
@@ -129,10 +128,9 @@ fn stuck_robot_episode(visible: bool) -> leapo_sim::crowd::EpisodeMetrics {
         },
         people: People::Orca(OrcaCrowd::new(walkers, OrcaSettings::default(), visible)),
     };
-    let config = LoopConfig::new(
+    let config = robot_config(
+        &scenario,
         PredictorKind::Model(leapo_core::predictor::PredictorKind::Cv),
-        PlannerPreset::Default,
-        8,
         0,
     );
     run_episode(&scenario, &setup, &config).unwrap().metrics

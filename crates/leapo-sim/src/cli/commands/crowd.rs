@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use leapo_sim::{
     PredictorKind,
-    closed_loop::LoopOptions,
+    closed_loop::{LoopOptions, SettingsSource},
     crowd::{
         CrowdError, CrowdReport, CrowdScenario, PeopleMotion, Recording, run_episode, run_episodes,
         setup_episodes,
@@ -39,15 +39,22 @@ pub struct CrowdArgs {
     pub robot_visible: bool,
     /// The predictor of every person; comma-separated for several, run on the same episodes.
     /// `oracle` reads each person's future from the recording (zero variance): the ceiling of
-    /// any predictor.
-    #[arg(long, value_delimiter = ',', value_parser = ByName::<PredictorKind>::new(), default_value = "lds")]
+    /// any predictor. Default: the `--settings` file's, or `lds`.
+    #[arg(long, value_delimiter = ',', value_parser = ByName::<PredictorKind>::new())]
     pub predictor: Vec<PredictorKind>,
     /// Seed of the episodes' placement (and, plus the episode's index, of the GRU's weights).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Horizon H in steps.
-    #[arg(long, default_value_t = 8)]
-    pub horizon: usize,
+    /// A TOML file of navigator settings, as `run --settings` takes (`leapo-sim settings show
+    /// --preset pedestrian` prints them all), merged over the scenario robot's: its planner, the
+    /// people's predictors with the scenario's `predictor_preset`, no check of plans that keep
+    /// the margin. The flags win over it. The robot's body, which collides, stays the
+    /// scenario's `[robot]`; τ is the scenario's plan step.
+    #[arg(long, value_name = "FILE")]
+    pub settings: Option<PathBuf>,
+    /// Horizon H in steps [default: 8].
+    #[arg(long)]
+    pub horizon: Option<usize>,
     /// Confidence γ of every person's boxes, in (0, 1) [default: 0.95].
     #[arg(long)]
     pub confidence: Option<f64>,
@@ -73,7 +80,7 @@ pub struct CrowdArgs {
 /// # Errors
 /// [`CliError`] for a bad scenario or recording (naming file and line), or a bad option.
 pub fn execute(args: CrowdArgs) -> Result<(), CliError> {
-    if args.horizon == 0 {
+    if args.horizon == Some(0) {
         return Err(CliError::InvalidOption {
             option: "--horizon",
             reason: "must be at least 1".into(),
@@ -84,6 +91,24 @@ pub fn execute(args: CrowdArgs) -> Result<(), CliError> {
         reason: e.to_string(),
     };
     let scenario = CrowdScenario::load(&args.input).map_err(invalid)?;
+    let kinds: Vec<Option<PredictorKind>> = if args.predictor.is_empty() {
+        vec![None]
+    } else {
+        args.predictor.iter().copied().map(Some).collect()
+    };
+    let configs = kinds
+        .into_iter()
+        .map(|kind| {
+            let options = LoopOptions {
+                settings: args.settings.clone().map(SettingsSource::File),
+                predictor: kind,
+                horizon: args.horizon,
+                confidence: args.confidence,
+                ..LoopOptions::default()
+            };
+            scenario.loop_config(&options, args.seed)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let recording = match &scenario.recording {
         Some(r) => Some(Recording::load(&r.path, r.step_seconds, r.bounds).map_err(invalid)?),
         None => None,
@@ -102,7 +127,7 @@ pub fn execute(args: CrowdArgs) -> Result<(), CliError> {
         visible,
     )
     .map_err(invalid)?;
-    let bar = indicatif::ProgressBar::new((tasks.len() * args.predictor.len()) as u64);
+    let bar = indicatif::ProgressBar::new((tasks.len() * configs.len()) as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
             "{elapsed_precise} [{bar:40}] {pos}/{len} episodes, eta {eta}",
@@ -111,15 +136,9 @@ pub fn execute(args: CrowdArgs) -> Result<(), CliError> {
         .progress_chars("=> "),
     );
     let mut reports = Vec::new();
-    for &kind in &args.predictor {
-        let config = LoopOptions {
-            predictor: Some(kind),
-            horizon: Some(args.horizon),
-            confidence: args.confidence,
-            ..LoopOptions::default()
-        }
-        .config(args.seed)?;
-        let episodes = run_episodes(&scenario, &tasks, &config, args.threads, &|| bar.inc(1));
+    for config in &configs {
+        let kind = config.predictor();
+        let episodes = run_episodes(&scenario, &tasks, config, args.threads, &|| bar.inc(1));
         let episodes = match episodes {
             Ok(e) => e,
             Err(e) => {
@@ -188,7 +207,7 @@ pub fn execute(args: CrowdArgs) -> Result<(), CliError> {
                 .map_or(args.input.display().to_string(), |r| r.path.clone()),
             tasks.len(),
             args.seed,
-            args.horizon,
+            configs.first().map_or(0, |c| c.horizon()),
             args.threads
         );
         println!("{}", CrowdReport::table_header());
