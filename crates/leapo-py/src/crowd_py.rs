@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use leapo_sim::{
     PredictorKind,
-    closed_loop::{LoopConfig, PlannerPreset},
+    closed_loop::{LoopOptions, SettingsSource},
     crowd::{
         CrowdReport, CrowdScenario, EpisodeMetrics, PeopleMotion, Recording, run_episode,
         setup_episode,
@@ -32,8 +32,13 @@ struct CrowdUnit {
     predictor: PredictorKind,
     /// The placement's seed (the episode runs with seed + episode).
     seed: u64,
-    /// Horizon H in steps.
-    horizon: usize,
+    /// Horizon H in steps (default: the settings', or 8).
+    horizon: Option<usize>,
+    /// A constant γ of every person's boxes (default: the settings', or 0.95).
+    confidence: Option<f64>,
+    /// Navigator settings (`NavigatorSettings` fields, as `leapo-sim crowd --settings` reads
+    /// them from a file) over the scenario robot's.
+    settings: Option<serde_json::Value>,
     /// How a recording's people move (default replay).
     people: Option<PeopleMotion>,
     /// Whether ORCA people see the robot (default: the scenario's).
@@ -50,7 +55,8 @@ struct CrowdEpisode {
 }
 
 /// Runs the episode of `unit` (a dict with `input`, `episode`, `predictor`, `seed`, `horizon`,
-/// `people`, `robot_visible`) and returns `{"scene": name, "metrics": dict}`.
+/// `confidence`, `settings`, `people`, `robot_visible`) and returns `{"scene": name,
+/// "metrics": dict}`.
 #[pyfunction]
 pub fn crowd_episode<'py>(
     py: Python<'py>,
@@ -58,9 +64,24 @@ pub fn crowd_episode<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let unit: CrowdUnit = serde_json::from_value(to_json(unit, "unit")?)
         .map_err(|e| invalid_input(py, format!("unit: {e}")))?;
-    if unit.horizon == 0 {
+    if unit.horizon == Some(0) {
         return Err(invalid_input(py, "horizon must be at least 1"));
     }
+    let settings = match &unit.settings {
+        Some(value) => Some(SettingsSource::Table(
+            toml::Table::try_from(value)
+                .map_err(|e| invalid_input(py, format!("settings: not a map of settings: {e}")))?,
+            "settings".to_string(),
+        )),
+        None => None,
+    };
+    let options = LoopOptions {
+        settings,
+        predictor: Some(unit.predictor),
+        horizon: unit.horizon,
+        confidence: unit.confidence,
+        ..LoopOptions::default()
+    };
     let done = py.detach(|| -> Result<CrowdEpisode, String> {
         let scenario = CrowdScenario::load(&unit.input).map_err(|e| e.to_string())?;
         let recording = match &scenario.recording {
@@ -78,13 +99,10 @@ pub fn crowd_episode<'py>(
             unit.robot_visible,
         )
         .map_err(|e| e.to_string())?;
-        let config = LoopConfig::new(
-            unit.predictor,
-            PlannerPreset::Default,
-            unit.horizon,
-            unit.seed,
-        )
-        .with_seed(unit.seed + unit.episode as u64);
+        let config = scenario
+            .loop_config(&options, unit.seed)
+            .map_err(|e| e.to_string())?
+            .with_seed(unit.seed + unit.episode as u64);
         let record = run_episode(&scenario, &setup, &config).map_err(|e| e.to_string())?;
         Ok(CrowdEpisode {
             scene: scenario.name.clone(),

@@ -37,3 +37,19 @@ def test_a_bad_crowd_option_is_an_invalid_input_error():
         leapo.crowd("circle_crossing", episodes=0)
     with pytest.raises(leapo.InvalidInputError, match="replay"):
         leapo.crowd("circle_crossing", episodes=1, people="replay")
+
+
+def test_crowd_settings_give_the_clis_run_of_the_same_settings_file(tmp_path):
+    path = tmp_path / "crowd.toml"
+    path.write_text("recovery = false\n[planner]\nexact_obstacles = 3\n")
+    settings = {"recovery": False, "planner": {"exact_obstacles": 3}}
+    expected = cli("--input", "circle_crossing", "--episodes", "2", "--predictor", "cv",
+                   "--settings", str(path))
+    got = leapo.crowd("circle_crossing", episodes=2, predictor="cv", settings=settings)
+    assert [without_timing(r) for r in got] == [without_timing(r) for r in expected]
+    assert got[0]["recoveries"] == 0
+    assert leapo.crowd("circle_crossing", episodes=2, predictor="cv")[0]["recoveries"] > 0
+    with pytest.raises(leapo.InvalidInputError, match="planner.exact_obstacle`"):
+        leapo.crowd("circle_crossing", episodes=1, settings={"planner": {"exact_obstacle": 3}})
+    with pytest.raises(TypeError, match="settings"):
+        leapo.crowd("circle_crossing", episodes=1, settings=[("recovery", False)])

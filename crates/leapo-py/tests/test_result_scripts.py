@@ -2,9 +2,12 @@
 smoke mode (2 seeds or episodes, reduced scenarios) against the release `leapo-sim` binary and
 must print a markdown table whose header row is the one its results file shows.
 
-Left out, and why: scripts/latency-table.py builds and runs the criterion benches (minutes),
-scripts/compare-peer.py needs the CasADi peer and scripts/gamma-sweep.py a Dask cluster.
-scripts/planner-table.py compares two builds; its smoke mode runs this build as both."""
+scripts/planner-table.py compares two builds; its smoke mode runs this build as both.
+scripts/latency-table.py's smoke mode runs one criterion benchmark briefly. Two scripts print
+tables kept outside docs/results/ and check their own smoke output (a wrong table is a non-zero
+exit): scripts/gamma-sweep.py (a one-worker local Dask cluster; skipped without `distributed`)
+and scripts/compare-peer.py (the CasADi peer of ../shared/peers; skipped, with the script's
+message, when it or CasADi is absent: exit status 77)."""
 
 import importlib.util
 import subprocess
@@ -36,7 +39,14 @@ SCRIPTS = [
      "| scenario | build | collision runs | tracking mean | detour mean | min clearance |"),
     ("crowd-pairs-table.py", "crowd-pairs.md",
      "| scene | build | episodes | success | collision episodes |"),
+    ("latency-table.py", "latency.md", "| benchmark | median | mean |"),
 ]
+
+# Scripts whose smoke run checks its own table, with the module each needs beyond leapo.
+SELF_CHECKED = [("gamma-sweep.py", "distributed"), ("compare-peer.py", "numpy")]
+
+# The exit status of a smoke run whose peer is absent.
+SKIPPED = 77
 
 # Scripts that read the ETH/UCY scenes of ../shared.
 NEEDS_ETHUCY = {"tracks-table.py", "crowds-table.py", "crowd-pairs-table.py"}
@@ -66,13 +76,27 @@ def smoke_output():
 
     def run(script):
         if script not in outputs:
-            done = subprocess.run([sys.executable, str(ROOT / "scripts" / script), "--smoke"],
-                                  cwd=ROOT, capture_output=True, text=True, timeout=120)
-            assert done.returncode == 0, f"{script} --smoke failed:\n{done.stderr}"
-            outputs[script] = done.stdout
+            outputs[script] = smoke(script)
         return outputs[script]
 
     return run
+
+
+def smoke(script):
+    """The stdout of `script --smoke`, which must succeed (a skip for status 77)."""
+    done = subprocess.run([sys.executable, str(ROOT / "scripts" / script), "--smoke"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=180)
+    if done.returncode == SKIPPED:
+        pytest.skip(done.stderr.strip())
+    assert done.returncode == 0, f"{script} --smoke failed:\n{done.stderr}"
+    return done.stdout
+
+
+@pytest.mark.parametrize("script, module", SELF_CHECKED, ids=[s[0] for s in SELF_CHECKED])
+def test_script_checks_its_own_smoke_table(script, module):
+    pytest.importorskip(module, reason=f"{script} needs {module}")
+    out = smoke(script)
+    assert header_rows(out) or "instances" in out, f"{script} --smoke printed no table:\n{out}"
 
 
 @pytest.mark.parametrize("script, results, header", SCRIPTS, ids=[s[1] for s in SCRIPTS])
