@@ -12,6 +12,11 @@ Setup (once), from the repository root, with the peer from ../shared/peers:
 Then:
 
     OPENBLAS_NUM_THREADS=1 .venv-peer/bin/python scripts/compare-peer.py /tmp/peer-s1-0.jsonl [...]
+    .venv-peer/bin/python scripts/compare-peer.py --smoke   # dumps and compares 15 steps itself
+
+`--smoke` runs the peer (numpy GP) for the first 15 steps of scenario 1, seed 0, compares them
+with --repeats 1 and checks the table; without the peer or CasADi it says so on stderr and exits
+with status 77 (skipped).
 
 Only instances with at least one obstacle (the LEAP-O NLP) are compared. Each instance is solved
 by the peer's IPOPT (`solve_planner_nlp` with the dumped warm start, best of --repeats) and by
@@ -21,9 +26,12 @@ peer's objective evaluated at our plan: Σ||p_i − r_i||² − 10 Σ min(α_max
 clearance being the largest margin α our trajectory allows.
 """
 import argparse
+import importlib.util
 import json
 import os
+import subprocess
 import sys
+import tempfile
 import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -41,17 +49,63 @@ def percentile(values, q):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("dumps", nargs="+", help="JSONL files written by leapo_peer.py --dump")
+    ap.add_argument("dumps", nargs="*", help="JSONL files written by leapo_peer.py --dump")
     ap.add_argument("--peer", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared", "peers"),
                     help="folder holding leapo_peer.py")
     ap.add_argument("--repeats", type=int, default=3, help="peer solves per instance (best taken)")
     ap.add_argument("--json", action="store_true", help="one JSON object instead of a table")
+    ap.add_argument("--smoke", action="store_true",
+                    help="dump 15 steps of scenario 1 with the peer, compare and check them")
     a = ap.parse_args()
-    sys.path.insert(0, a.peer)
+    if a.smoke:
+        smoke(a.peer)
+        return
+    if not a.dumps:
+        ap.error("give at least one dump file, or --smoke")
+    rows, summary = compare(a.dumps, a.peer, a.repeats)
+    if a.json:
+        print(json.dumps(dict(summary=summary, instances=rows)))
+    else:
+        print_table(rows, summary)
+
+
+def smoke(peer):
+    """15 steps of scenario 1, seed 0, dumped by the peer and compared: fails (status 1) unless
+    some instances have an obstacle, every solve time is positive and our objective is within
+    5 % of IPOPT's at the median; status 77 without the peer or CasADi."""
+    script = os.path.join(peer, "leapo_peer.py")
+    missing = [m for m in ("casadi", "scipy") if importlib.util.find_spec(m) is None]
+    if not os.path.isfile(script) or missing:
+        what = f"{script} is absent" if not os.path.isfile(script) else \
+            f"{', '.join(missing)} not installed (see the setup above)"
+        print(f"compare-peer.py --smoke: skipped: {what}", file=sys.stderr)
+        sys.exit(77)
+    with tempfile.TemporaryDirectory() as tmp:
+        dump = os.path.join(tmp, "peer-s1-0.jsonl")
+        subprocess.run([sys.executable, script, "--scenario", "1", "--seed", "0", "--steps", "15",
+                        "--gp", "numpy", "--dump", dump, "--quiet"], check=True,
+                       stdout=subprocess.DEVNULL)
+        rows, summary = compare([dump], peer, 1)
+    print_table(rows, summary)
+    problems = []
+    if not rows:
+        problems.append("no instance with an obstacle")
+    if any(not (r["peer_ms"] > 0 and r["ours_ms"] > 0) for r in rows):
+        problems.append("a solve time that is not positive")
+    gap = summary["objective_gap_where_peer_solved"]["median"]
+    if not abs(gap) <= 0.05:
+        problems.append(f"median objective gap {gap} beyond 5 %")
+    if problems:
+        raise SystemExit("compare-peer.py --smoke: " + "; ".join(problems))
+
+
+def compare(dumps, peer, repeats):
+    """(one row per instance, the summary) of the dumps' instances with an obstacle."""
+    sys.path.insert(0, peer)
     import leapo_peer as lp  # noqa: E402
 
     rows = []
-    for path in a.dumps:
+    for path in dumps:
         recs = [json.loads(line) for line in open(path)]
         planner, previous = None, None
         for rec in recs:
@@ -64,7 +118,7 @@ def main():
             pbar = np.asarray(rec["pbar"], float).reshape(len(active), h, 2)
             d = np.asarray(rec["d"], float).reshape(len(active), h, 2)
             best = None
-            for _ in range(a.repeats + 1):
+            for _ in range(repeats + 1):
                 sol = lp.solve_planner_nlp(rec["state"], ref, pbar, d, rec["warm_start"])
                 if sol["first_solve"]:
                     continue
@@ -107,9 +161,11 @@ def main():
             median=percentile([r["objective_gap"] for r in solved], 50),
             p99=percentile([r["objective_gap"] for r in solved], 99)),
     )
-    if a.json:
-        print(json.dumps(dict(summary=summary, instances=rows)))
-        return
+    return rows, summary
+
+
+def print_table(rows, summary):
+    """The per-instance table and the summary."""
     print(f"{'file':>24} {'k':>3} {'peer ms':>8} {'ours ms':>8} {'ratio':>6} "
           f"{'peer obj':>10} {'ours obj':>10} {'gap':>8}  statuses")
     for r in rows:
