@@ -49,7 +49,9 @@ pub struct CrowdArgs {
     /// --preset pedestrian` prints them all), merged over the scenario robot's: its planner, the
     /// people's predictors with the scenario's `predictor_preset`, no check of plans that keep
     /// the margin. The flags win over it. The robot's body, which collides, stays the
-    /// scenario's `[robot]`; τ is the scenario's plan step.
+    /// scenario's `[robot]`; τ is the scenario's plan step. Choose the predictor with
+    /// `--predictor`: a `[predictor]` table with a `kind` replaces the predictors' settings
+    /// whole, as in every settings file (core defaults for what it leaves out).
     #[arg(long, value_name = "FILE")]
     pub settings: Option<PathBuf>,
     /// Horizon H in steps [default: 8].
