@@ -13,7 +13,7 @@ use crate::cli::args::ByName;
 #[derive(Subcommand)]
 pub enum SettingsCommand {
     /// Prints the resolved `NavigatorSettings` as TOML: a file that loads back to the same
-    /// settings (`--settings FILE` of `run` and `batch`, Python's `settings=`).
+    /// settings (`--settings FILE` of `run`, `batch` and `crowd`, Python's `settings=`).
     Show {
         /// The robot: `car` (the paper's car among vehicles) or `pedestrian` (a
         /// pedestrian-sized robot among walkers).
