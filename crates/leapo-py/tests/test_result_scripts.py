@@ -40,6 +40,8 @@ SCRIPTS = [
     ("crowd-pairs-table.py", "crowd-pairs.md",
      "| scene | build | episodes | success | collision episodes |"),
     ("latency-table.py", "latency.md", "| benchmark | median | mean |"),
+    ("look-ahead-table.py", "look-ahead.md",
+     "| pedestrian look-ahead | predictor | success | collision | timeout |"),
 ]
 
 # Scripts whose smoke run checks its own table, with the module each needs beyond leapo.

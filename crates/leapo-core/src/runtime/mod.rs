@@ -14,6 +14,7 @@
 //!
 //! Time is passed in, never read from a clock; there is no I/O.
 
+mod coarse_boxes;
 mod decision;
 mod error;
 mod goal;
@@ -25,6 +26,7 @@ mod settings;
 mod track;
 mod tracked_object;
 
+pub use coarse_boxes::CoarseBoxes;
 pub use decision::{Decision, InputSource};
 pub use error::RuntimeError;
 pub use goal::Goal;

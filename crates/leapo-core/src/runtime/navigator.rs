@@ -326,7 +326,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         let outs = self.period_boxes.iter_mut().zip(&mut self.boxes);
         for ((id, track), (per_period, out)) in self.tracks.iter().zip(outs) {
             track.obstacle_into(now, dt, h, self.settings.fallback_spread, per_period);
-            boxes_at_steps(&cfg, per_period, out);
+            boxes_at_steps(&cfg, self.settings.coarse_boxes, per_period, out);
             if let Err(e) = track.model() {
                 predictor_failures.push((*id, e.clone()));
             }

@@ -4,13 +4,16 @@
 
 use nalgebra::Vector2;
 
+use super::CoarseBoxes;
 use crate::chance::InflatedObstacle;
 use crate::planner::PlannerConfig;
 use crate::robot::RobotInput;
 
-/// `per_period`'s boxes at the plan's steps (box p_i of the periods' for step i), into `out`.
+/// `per_period`'s boxes at the plan's steps (box p_i of the periods' for step i, with the
+/// half widths of step H beyond H when `coarse` holds them), into `out`.
 pub(crate) fn boxes_at_steps(
     cfg: &PlannerConfig,
+    coarse: CoarseBoxes,
     per_period: &InflatedObstacle,
     out: &mut InflatedObstacle,
 ) {
@@ -19,8 +22,12 @@ pub(crate) fn boxes_at_steps(
     out.half_widths.clear();
     for i in 1..=cfg.steps() {
         let k = cfg.period_of(i) - 1;
+        let width = match coarse {
+            CoarseBoxes::Held if i > cfg.horizon => cfg.horizon - 1,
+            _ => k,
+        };
         out.centers.push(per_period.centers[k]);
-        out.half_widths.push(per_period.half_widths[k]);
+        out.half_widths.push(per_period.half_widths[width]);
     }
 }
 

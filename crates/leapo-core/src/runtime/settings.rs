@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{RecoverySettings, RuntimeError};
+use super::{CoarseBoxes, RecoverySettings, RuntimeError};
 use crate::{
     InvalidSetting,
     chance::ConfidenceSchedule,
@@ -55,6 +55,9 @@ pub struct NavigatorSettings {
     /// estimate, so its box half width grows by this much per second ahead (default 3, three
     /// times the 1 m/s velocity noise of the built-in scenarios).
     pub fallback_spread: f64,
+    /// The boxes at the plan's coarse steps, if it has any (default
+    /// [`CoarseBoxes::Held`]).
+    pub coarse_boxes: CoarseBoxes,
 }
 
 impl Default for NavigatorSettings {
@@ -68,6 +71,7 @@ impl Default for NavigatorSettings {
             passive_safety: true,
             step_budget: Some(0.5),
             fallback_spread: 3.0,
+            coarse_boxes: CoarseBoxes::default(),
         }
     }
 }

@@ -5,7 +5,7 @@ use leapo_core::{
     Error,
     planner::{PlannerConfig, PlannerError},
     robot::RobotState,
-    runtime::{Navigator, NavigatorSettings, RuntimeError},
+    runtime::{CoarseBoxes, Navigator, NavigatorSettings, RuntimeError},
 };
 use nalgebra::Vector2;
 
@@ -104,16 +104,33 @@ fn a_reference_or_a_predictor_off_the_grid_is_an_error() {
 }
 
 #[test]
-fn the_catalogue_predicts_every_period_to_the_plan_end() {
-    let s = settings();
-    assert_eq!(s.track_predictor().build().unwrap().horizon(), 20);
-    let mut nav = Navigator::new(s).unwrap();
-    let state = RobotState::new(0.0, 2.0, 0.0, 6.0);
-    for k in 0..5 {
-        let now = k as f64 * 0.1;
-        let d = nav
-            .step(now, &state, &reference(&nav, now), &[object(0, now)])
-            .unwrap();
-        assert_eq!(d.obstacles[0].1.centers.len(), 14);
-    }
+fn the_catalogue_predicts_every_period_to_the_plan_end_and_the_coarse_boxes_are_held() {
+    assert_eq!(settings().track_predictor().build().unwrap().horizon(), 20);
+    let widths = |coarse: CoarseBoxes| {
+        let mut nav = Navigator::new(NavigatorSettings {
+            coarse_boxes: coarse,
+            ..settings()
+        })
+        .unwrap();
+        let state = RobotState::new(0.0, 2.0, 0.0, 6.0);
+        let mut last = Vec::new();
+        for k in 0..10 {
+            let now = k as f64 * 0.1;
+            let d = nav
+                .step(now, &state, &reference(&nav, now), &[object(0, now)])
+                .unwrap();
+            assert_eq!(d.obstacles[0].1.centers.len(), 14);
+            last = d.obstacles[0].1.half_widths.clone();
+        }
+        last
+    };
+    let held = widths(CoarseBoxes::Held);
+    assert!(held[8..].iter().all(|w| *w == held[7]), "{held:?}");
+    let predicted = widths(CoarseBoxes::Predicted);
+    assert_eq!(predicted[..8], held[..8]);
+    // The prediction's boxes grow with time ahead; held ones stop at step H's.
+    assert!(
+        predicted[13].x > held[13].x && predicted[13].y > held[13].y,
+        "{predicted:?}"
+    );
 }
