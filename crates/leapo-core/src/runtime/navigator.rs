@@ -11,7 +11,7 @@ use nalgebra::Vector2;
 use super::{
     Decision, Goal, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
     RuntimeError, TrackMessage, TrackedObject,
-    period_grid::{boxes_at_steps, reference_at_period},
+    period_grid::{boxes_at_steps, hold_beyond_horizon, reference_at_period},
     track::Track,
 };
 use crate::{
@@ -326,7 +326,8 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         let outs = self.period_boxes.iter_mut().zip(&mut self.boxes);
         for ((id, track), (per_period, out)) in self.tracks.iter().zip(outs) {
             track.obstacle_into(now, dt, h, self.settings.fallback_spread, per_period);
-            boxes_at_steps(&cfg, self.settings.coarse_boxes, per_period, out);
+            hold_beyond_horizon(&cfg, self.settings.coarse_boxes, per_period);
+            boxes_at_steps(&cfg, per_period, out);
             if let Err(e) = track.model() {
                 predictor_failures.push((*id, e.clone()));
             }

@@ -9,11 +9,25 @@ use crate::chance::InflatedObstacle;
 use crate::planner::PlannerConfig;
 use crate::robot::RobotInput;
 
-/// `per_period`'s boxes at the plan's steps (box p_i of the periods' for step i, with the
-/// half widths of step H beyond H when `coarse` holds them), into `out`.
-pub(crate) fn boxes_at_steps(
+/// Holds the half widths of `per_period` beyond period H at those of period H, when `coarse`
+/// says so: the plan and the recovery search see the same boxes.
+pub(crate) fn hold_beyond_horizon(
     cfg: &PlannerConfig,
     coarse: CoarseBoxes,
+    per_period: &mut InflatedObstacle,
+) {
+    if coarse == CoarseBoxes::Held
+        && let Some(&at_h) = per_period.half_widths.get(cfg.horizon - 1)
+    {
+        for w in per_period.half_widths.iter_mut().skip(cfg.horizon) {
+            *w = at_h;
+        }
+    }
+}
+
+/// `per_period`'s boxes at the plan's steps (box p_i of the periods' for step i), into `out`.
+pub(crate) fn boxes_at_steps(
+    cfg: &PlannerConfig,
     per_period: &InflatedObstacle,
     out: &mut InflatedObstacle,
 ) {
@@ -22,12 +36,8 @@ pub(crate) fn boxes_at_steps(
     out.half_widths.clear();
     for i in 1..=cfg.steps() {
         let k = cfg.period_of(i) - 1;
-        let width = match coarse {
-            CoarseBoxes::Held if i > cfg.horizon => cfg.horizon - 1,
-            _ => k,
-        };
         out.centers.push(per_period.centers[k]);
-        out.half_widths.push(per_period.half_widths[width]);
+        out.half_widths.push(per_period.half_widths[k]);
     }
 }
 
