@@ -67,6 +67,7 @@ fn predictor_names_the_full_path_into_gp_gru_and_linear_dynamics() {
             window: 25,
             manoeuvre_significance: 1.0,
             manoeuvre_window: 3,
+            manoeuvre_hold: 7,
         },
         ..PredictorSettings::default()
     };
@@ -75,6 +76,16 @@ fn predictor_names_the_full_path_into_gp_gru_and_linear_dynamics() {
             window: 25,
             manoeuvre_significance: 0.1,
             manoeuvre_window: 0,
+            manoeuvre_hold: 7,
+        },
+        ..PredictorSettings::default()
+    };
+    let z = PredictorSettings {
+        calibration: Calibration::MissRatio {
+            window: 25,
+            manoeuvre_significance: 0.1,
+            manoeuvre_window: 3,
+            manoeuvre_hold: 23,
         },
         ..PredictorSettings::default()
     };
@@ -86,6 +97,7 @@ fn predictor_names_the_full_path_into_gp_gru_and_linear_dynamics() {
         (w, "linear_dynamics", "[]"),
         (x, "calibration.manoeuvre_significance", "1"),
         (y, "calibration.manoeuvre_window", "0"),
+        (z, "calibration.manoeuvre_hold", "23"),
     ] {
         match s.validate() {
             Err(PredictorError::InvalidSetting(e)) => expect(&e, field, value),

@@ -136,6 +136,7 @@ fn a_bare_name_reaches_a_variant_with_defaulted_fields() {
             window: 25,
             manoeuvre_significance: 0.1,
             manoeuvre_window: 3,
+            manoeuvre_hold: 7,
         })
     );
     assert_eq!(variant_names::<SceneCombination>(), ["none", "with_cv"]);

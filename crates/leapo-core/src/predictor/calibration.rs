@@ -49,7 +49,7 @@ pub enum Calibration {
     /// sec. 11.2): when the normalised squares of the latest s = 1..=`manoeuvre_window`
     /// misses, summed over the s periods and the two axes (χ² with 2s degrees of freedom for a
     /// model that is right), exceed the (1 − `manoeuvre_significance`) quantile, the obstacle
-    /// manoeuvred, and for the next H − 1 periods every step is widened at once by r, their
+    /// manoeuvred, and for the next `manoeuvre_hold` periods every step is widened at once by r, their
     /// mean normalised square per axis: to the model's variance times r, and to it plus
     /// i² (r − 1) times the model's one-step variance (a velocity error not yet absorbed by
     /// the model, whose miss grows as i), whichever is larger.
@@ -65,6 +65,11 @@ pub enum Calibration {
         /// given); 1 tests the latest alone.
         #[serde(default = "default_manoeuvre_window")]
         manoeuvre_window: usize,
+        /// Periods the widening is held after the latest miss of a failing window (7 when not
+        /// given): the time a model takes to absorb a manoeuvre, the same for any horizon.
+        /// At most `window` − `manoeuvre_window`, the one-step misses kept beyond the test's.
+        #[serde(default = "default_manoeuvre_hold")]
+        manoeuvre_hold: usize,
     },
     /// The variance of step i is the model's times the split-conformal factor of the
     /// obstacle's last `window` realised i-step predictions, once there are 5 of them: each
@@ -94,6 +99,9 @@ pub enum Calibration {
         /// As for [`MissRatio`](Self::MissRatio) (3 when not given).
         #[serde(default = "default_manoeuvre_window")]
         manoeuvre_window: usize,
+        /// As for [`MissRatio`](Self::MissRatio) (7 when not given).
+        #[serde(default = "default_manoeuvre_hold")]
+        manoeuvre_hold: usize,
     },
 }
 
@@ -147,6 +155,32 @@ impl Calibration {
             )
             .into());
         }
+        if let (
+            Some(window),
+            Self::MissRatio {
+                manoeuvre_window,
+                manoeuvre_hold,
+                ..
+            }
+            | Self::Conformal {
+                manoeuvre_window,
+                manoeuvre_hold,
+                ..
+            },
+        ) = (self.window(), *self)
+            && manoeuvre_hold.saturating_add(manoeuvre_window) > window
+        {
+            return Err(InvalidSetting::new(
+                "calibration.manoeuvre_hold",
+                manoeuvre_hold,
+                format!(
+                    "must be at most window - manoeuvre_window = {}: the test sees only the \
+                     last `window` one-step misses",
+                    window.saturating_sub(manoeuvre_window)
+                ),
+            )
+            .into());
+        }
         Ok(())
     }
 
@@ -173,6 +207,10 @@ const fn default_manoeuvre_window() -> usize {
     3
 }
 
+const fn default_manoeuvre_hold() -> usize {
+    7
+}
+
 impl Default for Calibration {
     /// `MissRatio { window: 25, manoeuvre_significance: 0.1, manoeuvre_window: 3 }`: the model
     /// variance alone under-covers soon after a detection and after a manoeuvre, and the miss
@@ -186,6 +224,7 @@ impl Default for Calibration {
             window: default_miss_window(),
             manoeuvre_significance: default_manoeuvre_significance(),
             manoeuvre_window: default_manoeuvre_window(),
+            manoeuvre_hold: default_manoeuvre_hold(),
         }
     }
 }
@@ -243,7 +282,7 @@ impl MissStatistics {
     /// The model's variances of steps 1..H multiplied, in place, by the
     /// [`Calibration::MissRatio`] factor.
     pub(crate) fn scale(&self, variance: &mut [Vector2<f64>], manoeuvre: Option<&ManoeuvreTest>) {
-        let excess = self.manoeuvre_excess(manoeuvre, variance.len());
+        let excess = self.manoeuvre_excess(manoeuvre);
         // Step i reads the model variance of steps j <= i, so going down leaves those unscaled.
         for i in (1..=variance.len()).rev() {
             let own = self.mean_normalised(i);
@@ -267,15 +306,9 @@ impl MissStatistics {
     }
 
     /// Per axis, the one-step misses' mean normalised square when `manoeuvre` says the obstacle
-    /// manoeuvred within the last `horizon` periods (see [`ManoeuvreTest::excess`]): held for
-    /// H − 1 periods after the test fails, until the step-H misses of the predictions made
-    /// before the manoeuvre have been realised and the steps' own statistics have seen it.
-    fn manoeuvre_excess(
-        &self,
-        manoeuvre: Option<&ManoeuvreTest>,
-        horizon: usize,
-    ) -> Option<Vector2<f64>> {
-        manoeuvre?.excess(self.normalised.first()?, horizon.saturating_sub(1))
+    /// manoeuvred within its hold (see [`ManoeuvreTest::excess`]).
+    fn manoeuvre_excess(&self, manoeuvre: Option<&ManoeuvreTest>) -> Option<Vector2<f64>> {
+        manoeuvre?.excess(self.normalised.first()?)
     }
 
     /// `calibration`'s manoeuvre test, built on first use (a track keeps its calibration).
@@ -285,13 +318,15 @@ impl MissStatistics {
                 Calibration::MissRatio {
                     manoeuvre_significance,
                     manoeuvre_window,
+                    manoeuvre_hold,
                     ..
                 }
                 | Calibration::Conformal {
                     manoeuvre_significance,
                     manoeuvre_window,
+                    manoeuvre_hold,
                     ..
-                } => ManoeuvreTest::new(manoeuvre_window, manoeuvre_significance),
+                } => ManoeuvreTest::new(manoeuvre_window, manoeuvre_significance, manoeuvre_hold),
                 _ => None,
             })
             .as_ref()
@@ -324,7 +359,7 @@ impl MissStatistics {
         manoeuvre: Option<&ManoeuvreTest>,
     ) {
         let h = variance.len();
-        let excess = self.manoeuvre_excess(manoeuvre, h);
+        let excess = self.manoeuvre_excess(manoeuvre);
         let factor_of = |i: usize| {
             let buffer = &self.normalised[i - 1];
             if buffer.len() < MIN_MISSES {
@@ -556,7 +591,7 @@ mod tests {
         }
         let scaled = |m: &MissStatistics, significance| {
             let mut v = model;
-            m.scale(&mut v, ManoeuvreTest::new(3, significance).as_ref());
+            m.scale(&mut v, ManoeuvreTest::new(3, significance, 1).as_ref());
             v
         };
         // Calm: misses as claimed, the model's boxes.
@@ -575,7 +610,7 @@ mod tests {
         assert!((off[0].y - 0.25 * 41.0 / 6.0).abs() < 1e-12);
         assert_eq!(off[1], model[1]);
         // Calm misses after it: a test over 3 misses fails while they include it, and the
-        // widening is held H − 1 = 1 period beyond, then dropped.
+        // widening is held its 1 period beyond, then dropped.
         for _ in 0..3 {
             m.record(1, Vector2::new(0.5, 0.5), Some(model[0]));
         }
@@ -593,7 +628,7 @@ mod tests {
         // normalised square of 25, beyond χ²(2)'s 0.999 quantile (13.8).
         m.record(1, Vector2::new(0.5, 0.0), Some(model[0]));
         let mut v = model.clone();
-        m.scale(&mut v, ManoeuvreTest::new(3, 1e-3).as_ref());
+        m.scale(&mut v, ManoeuvreTest::new(3, 1e-3, 7).as_ref());
         for i in 1..=4 {
             // v_i + i² (25 − 1) v_1, larger than 25 v_i from step 2 on.
             let expected = 0.01 * i as f64 + (i * i) as f64 * 24.0 * 0.01;

@@ -7,20 +7,24 @@ use std::collections::VecDeque;
 
 use nalgebra::Vector2;
 
-/// The test over every window of 1..=`window` latest one-step misses, each at `significance`.
+/// The test over every window of 1..=`window` latest one-step misses, each at `significance`,
+/// whose failures are held for `hold` periods.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct ManoeuvreTest {
     /// The (1 − α) quantile of χ²(2s) for s = 1..=window, at index s − 1.
     thresholds: Vec<f64>,
+    /// Periods a failure is held after the latest miss of its window.
+    hold: usize,
 }
 
 impl ManoeuvreTest {
     /// The test, or `None` for a significance of 0 (no test) or a window of 0.
-    pub(crate) fn new(window: usize, significance: f64) -> Option<Self> {
+    pub(crate) fn new(window: usize, significance: f64, hold: usize) -> Option<Self> {
         (significance > 0.0 && window > 0).then(|| Self {
             thresholds: (1..=window)
                 .map(|s| chi_squared_even_quantile(s, significance))
                 .collect(),
+            hold,
         })
     }
 
@@ -28,14 +32,10 @@ impl ManoeuvreTest {
     /// test among those ending at the latest miss or up to `hold` misses before it (the largest
     /// over the failing ones), or `None` when none fails. `one_step` holds the normalised squares
     /// (miss² / claimed variance, per axis), most recent last.
-    pub(crate) fn excess(
-        &self,
-        one_step: &VecDeque<Vector2<f64>>,
-        hold: usize,
-    ) -> Option<Vector2<f64>> {
+    pub(crate) fn excess(&self, one_step: &VecDeque<Vector2<f64>>) -> Option<Vector2<f64>> {
         let n = one_step.len();
         let mut worst: Option<Vector2<f64>> = None;
-        for end in (n.saturating_sub(hold + 1)..n).rev() {
+        for end in (n.saturating_sub(self.hold + 1)..n).rev() {
             let mut sum = Vector2::zeros();
             for (s, threshold) in self.thresholds.iter().enumerate() {
                 let Some(k) = end.checked_sub(s) else { break };
@@ -91,19 +91,19 @@ mod tests {
 
     #[test]
     fn a_run_of_moderate_misses_fails_where_each_alone_passes() {
-        let test = ManoeuvreTest::new(3, 0.01).unwrap();
+        let test = |hold| ManoeuvreTest::new(3, 0.01, hold).unwrap();
         // Each 5 + 1 = 6 is under χ²(2)'s 9.21; three sum to 18 > χ²(6)'s 16.81.
         let mut misses: VecDeque<_> = std::iter::repeat_n(Vector2::new(0.5, 0.5), 10).collect();
         misses.push_back(Vector2::new(5.0, 1.0));
-        assert_eq!(test.excess(&misses, 0), None);
+        assert_eq!(test(0).excess(&misses), None);
         misses.push_back(Vector2::new(5.0, 1.0));
         misses.push_back(Vector2::new(5.0, 1.0));
-        assert_eq!(test.excess(&misses, 0), Some(Vector2::new(5.0, 1.0)));
+        assert_eq!(test(0).excess(&misses), Some(Vector2::new(5.0, 1.0)));
         // Calm misses after it: the failure is held for `hold` misses, then forgotten.
         for _ in 0..3 {
             misses.push_back(Vector2::new(0.5, 0.5));
         }
-        assert_eq!(test.excess(&misses, 3), Some(Vector2::new(5.0, 1.0)));
-        assert_eq!(test.excess(&misses, 2), None);
+        assert_eq!(test(3).excess(&misses), Some(Vector2::new(5.0, 1.0)));
+        assert_eq!(test(2).excess(&misses), None);
     }
 }
