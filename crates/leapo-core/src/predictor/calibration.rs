@@ -49,10 +49,11 @@ pub enum Calibration {
     /// sec. 11.2): when the normalised squares of the latest s = 1..=`manoeuvre_window`
     /// misses, summed over the s periods and the two axes (χ² with 2s degrees of freedom for a
     /// model that is right), exceed the (1 − `manoeuvre_significance`) quantile, the obstacle
-    /// manoeuvred, and for the next `manoeuvre_hold` periods every step is widened at once by r, their
-    /// mean normalised square per axis: to the model's variance times r, and to it plus
-    /// i² (r − 1) times the model's one-step variance (a velocity error not yet absorbed by
-    /// the model, whose miss grows as i), whichever is larger.
+    /// manoeuvred, and until `manoeuvre_hold` periods after that window every step is widened
+    /// at once by r, their mean normalised square per axis: to the model's variance times r,
+    /// and to it plus i² (r − 1) times the model's one-step variance (a velocity error not yet
+    /// absorbed by the model, whose miss grows as i), whichever is larger. The hold is in
+    /// periods, not tied to H: it stands for the time a model takes to absorb a manoeuvre.
     MissRatio {
         /// Misses kept per horizon step (25 when not given).
         #[serde(default = "default_miss_window")]
@@ -212,13 +213,15 @@ const fn default_manoeuvre_hold() -> usize {
 }
 
 impl Default for Calibration {
-    /// `MissRatio { window: 25, manoeuvre_significance: 0.1, manoeuvre_window: 3 }`: the model
-    /// variance alone under-covers soon after a detection and after a manoeuvre, and the miss
-    /// floor over-covers (0.98-0.99 at γ = 0.95). With the one-step test alone at 0.001 the
+    /// `MissRatio { window: 25, manoeuvre_significance: 0.1, manoeuvre_window: 3,
+    /// manoeuvre_hold: 7 }`: the model variance alone under-covers soon after a detection and
+    /// after a manoeuvre, and the miss floor over-covers (0.98-0.99 at γ = 0.95). With the one-step test alone at 0.001 the
     /// ratio covered 0.82-0.94 on the generated manoeuvre family and its boxes collided there in
     /// 11 of 500 closed-loop runs (family seed 1); the test over 3 misses at 0.1 covers
     /// 0.93-0.97 there with every predictor and collides in 2 (figures and their cost in
-    /// tracking in `docs/results/prediction.md`).
+    /// tracking in `docs/results/prediction.md`). A hold of 7 periods is H − 1 at H = 8; at
+    /// H = 20 it covers 0.948 with `lds` on the family where H − 1 covered 0.970 with 17 % wider
+    /// step-8 boxes (`docs/results/calibration-sweep.md`).
     fn default() -> Self {
         Self::MissRatio {
             window: default_miss_window(),
