@@ -40,6 +40,8 @@ SCRIPTS = [
     ("crowd-pairs-table.py", "crowd-pairs.md",
      "| scene | build | episodes | success | collision episodes |"),
     ("latency-table.py", "latency.md", "| benchmark | median | mean |"),
+    ("calibration-sweep-table.py", "calibration-sweep.md",
+     "| H | setting | lds family / circle | gru family / circle |"),
     ("look-ahead-table.py", "look-ahead.md",
      "| pedestrian look-ahead | predictor | success | collision | timeout |"),
 ]
