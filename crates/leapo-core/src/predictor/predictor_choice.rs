@@ -40,16 +40,14 @@ impl PredictorKind {
         Self::Ct,
         Self::Bank,
     ];
+}
 
-    /// The GP's mean function of a GP-based kind.
-    fn mean(self) -> Option<MeanFunction> {
-        match self {
-            Self::Lds => Some(MeanFunction::LinearDynamics),
-            Self::Gru => Some(MeanFunction::Gru),
-            Self::Gp => Some(MeanFunction::Constant),
-            Self::Cv | Self::Ct | Self::Bank => None,
-        }
-    }
+/// The chosen member's settings (a GP-based kind's with its mean function).
+enum Member<'a> {
+    Gp(PredictorSettings),
+    Cv(&'a ConstantVelocitySettings),
+    Ct(&'a CoordinatedTurnSettings),
+    Bank(&'a PredictorBankSettings),
 }
 
 /// The predictor of every track, with its complete settings: the catalogue's members' settings
@@ -146,10 +144,28 @@ impl PredictorChoice {
     /// The settings of the GP-based predictor with the kind's mean function, for a GP-based
     /// kind.
     pub fn gp_settings(&self) -> Option<PredictorSettings> {
-        self.kind.mean().map(|mean| PredictorSettings {
-            mean,
-            ..self.leapo.clone()
-        })
+        match self.member() {
+            Member::Gp(settings) => Some(settings),
+            _ => None,
+        }
+    }
+
+    /// The chosen kind's settings: the one map from a kind to its member.
+    fn member(&self) -> Member<'_> {
+        let gp = |mean| {
+            Member::Gp(PredictorSettings {
+                mean,
+                ..self.leapo.clone()
+            })
+        };
+        match self.kind {
+            PredictorKind::Lds => gp(MeanFunction::LinearDynamics),
+            PredictorKind::Gru => gp(MeanFunction::Gru),
+            PredictorKind::Gp => gp(MeanFunction::Constant),
+            PredictorKind::Cv => Member::Cv(&self.cv),
+            PredictorKind::Ct => Member::Ct(&self.ct),
+            PredictorKind::Bank => Member::Bank(&self.bank),
+        }
     }
 
     /// Horizon H, in steps.
@@ -164,11 +180,11 @@ impl PredictorChoice {
 
     /// γ_i of the boxes of the chosen predictor.
     pub fn confidence(&self) -> ConfidenceSchedule {
-        match self.kind {
-            PredictorKind::Lds | PredictorKind::Gru | PredictorKind::Gp => self.leapo.confidence,
-            PredictorKind::Cv => self.cv.confidence,
-            PredictorKind::Ct => self.ct.confidence,
-            PredictorKind::Bank => self.bank.confidence,
+        match self.member() {
+            Member::Gp(settings) => settings.confidence,
+            Member::Cv(settings) => settings.confidence,
+            Member::Ct(settings) => settings.confidence,
+            Member::Bank(settings) => settings.confidence,
         }
     }
 
@@ -227,31 +243,20 @@ impl PredictorChoice {
     /// [`PredictorError::InvalidSetting`] naming the first bad field by its path in these
     /// settings (`leapo.window`, `ct.velocity_noise`).
     pub fn build(&self) -> Result<Box<dyn Predictor>, PredictorError> {
-        let leapo = |mean| -> Result<Box<dyn Predictor>, PredictorError> {
-            let settings = PredictorSettings {
-                mean,
-                ..self.leapo.clone()
-            };
-            Ok(Box::new(ObstaclePredictor::new(settings).map_err(
-                nested("leapo", PredictorError::InvalidSetting),
-            )?))
-        };
-        match self.kind {
-            PredictorKind::Lds => leapo(MeanFunction::LinearDynamics),
-            PredictorKind::Gru => leapo(MeanFunction::Gru),
-            PredictorKind::Gp => leapo(MeanFunction::Constant),
-            PredictorKind::Cv => Ok(Box::new(
-                ConstantVelocityPredictor::new(self.cv.clone())
-                    .map_err(nested("cv", PredictorError::InvalidSetting))?,
-            )),
-            PredictorKind::Ct => Ok(Box::new(
-                CoordinatedTurnPredictor::new(self.ct.clone())
-                    .map_err(nested("ct", PredictorError::InvalidSetting))?,
-            )),
-            PredictorKind::Bank => Ok(Box::new(
-                PredictorBank::new(self.bank.clone())
-                    .map_err(nested("bank", PredictorError::InvalidSetting))?,
-            )),
-        }
+        let invalid = |path| nested(path, PredictorError::InvalidSetting);
+        Ok(match self.member() {
+            Member::Gp(settings) => {
+                Box::new(ObstaclePredictor::new(settings).map_err(invalid("leapo"))?)
+            }
+            Member::Cv(settings) => {
+                Box::new(ConstantVelocityPredictor::new(settings.clone()).map_err(invalid("cv"))?)
+            }
+            Member::Ct(settings) => {
+                Box::new(CoordinatedTurnPredictor::new(settings.clone()).map_err(invalid("ct"))?)
+            }
+            Member::Bank(settings) => {
+                Box::new(PredictorBank::new(settings.clone()).map_err(invalid("bank"))?)
+            }
+        })
     }
 }
