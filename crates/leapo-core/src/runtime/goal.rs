@@ -1,18 +1,18 @@
 //! Where the robot is going, for a stack that has a goal or a global path rather than the
-//! reference r_1..r_H.
+//! reference r_1..r_N.
 
 use nalgebra::Vector2;
 
 use super::RuntimeError;
 
 /// A goal, optionally reached along a path: [`Navigator::step_to_goal`](super::Navigator::step_to_goal)
-/// builds the reference r_1..r_H from it every period and values the plan's end by its
+/// builds the reference r_1..r_N from it every period and values the plan's end by its
 /// cost-to-go towards a look-ahead point on the way.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Goal {
     /// The goal \[m\].
     pub position: Vector2<f64>,
-    /// The speed along the way \[m/s\], > 0: r_i lies i τ x speed along the way from the robot.
+    /// The speed along the way \[m/s\], > 0: r_i lies p_i τ x speed along the way from the robot (p_i τ: the step's time).
     pub speed: f64,
     /// Way points before the goal \[m\] (empty: straight to the goal). The way is the polyline
     /// through them and the goal, entered at its point nearest the robot.

@@ -209,8 +209,9 @@ impl<P: ?Sized + Predictor> Navigator<P> {
     }
 
     /// One control period at time `now` \[s\]: takes the objects observed since the last call
-    /// (each stamped at or before `now`), plans from `state` along `reference` (r_1..r_H at
-    /// now + iτ) and decides the input to apply now.
+    /// (each stamped at or before `now`), plans from `state` along `reference` (r_1..r_N at
+    /// now plus [`Self::step_times`]: now + iτ without coarse steps) and decides the input to
+    /// apply now.
     ///
     /// Objects may be stamped off the τ grid and late: every track's prediction is re-timed
     /// to now + iτ. A track missing from `objects` keeps its last prediction (re-timed) until
@@ -225,7 +226,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
     /// before the last call's, a duplicate id, an object with a non-finite (or beyond
     /// [`MAX_COORDINATE`]) position, a non-finite time or a bad radius, stamped after `now` or
     /// before its track's last observation, or a new track's predictor that cannot be built;
-    /// [`PlannerError`] for a non-finite state or a reference that is not H finite points.
+    /// [`PlannerError`] for a non-finite state or a reference that is not N finite points.
     pub fn step(
         &mut self,
         now: f64,
@@ -236,10 +237,10 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         self.step_with(now, state, reference, None, objects)
     }
 
-    /// As [`Self::step`], towards `goal`: the reference r_1..r_H is the way to the goal
+    /// As [`Self::step`], towards `goal`: the reference r_1..r_N is the way to the goal
     /// from its point nearest the robot, at the goal's speed and capped at the goal, and the
     /// plan's end is valued by its cost-to-go towards the point
-    /// [`extension`](crate::planner::LookAheadSettings::extension) steps further on.
+    /// [`extension`](crate::planner::LookAheadSettings::extension) periods past the plan's end.
     ///
     /// # Errors
     /// As [`Self::step`], and [`RuntimeError::InvalidGoal`] for a bad goal.
