@@ -12,7 +12,8 @@ use super::RuntimeError;
 pub struct Goal {
     /// The goal \[m\].
     pub position: Vector2<f64>,
-    /// The speed along the way \[m/s\], > 0: r_i lies p_i τ x speed along the way from the robot (p_i τ: the step's time).
+    /// The speed along the way \[m/s\], > 0: r_i lies p_i τ x speed along the way from the
+    /// robot (p_i τ: step i's time).
     pub speed: f64,
     /// Way points before the goal \[m\] (empty: straight to the goal). The way is the polyline
     /// through them and the goal, entered at its point nearest the robot.
