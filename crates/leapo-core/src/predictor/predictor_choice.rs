@@ -42,9 +42,9 @@ impl PredictorKind {
     ];
 }
 
-/// The chosen member's settings (a GP-based kind's with its mean function).
+/// The chosen member's settings (a GP-based kind's with the mean function it sets).
 enum Member<'a> {
-    Gp(PredictorSettings),
+    Gp(&'a PredictorSettings, MeanFunction),
     Cv(&'a ConstantVelocitySettings),
     Ct(&'a CoordinatedTurnSettings),
     Bank(&'a PredictorBankSettings),
@@ -145,19 +145,17 @@ impl PredictorChoice {
     /// kind.
     pub fn gp_settings(&self) -> Option<PredictorSettings> {
         match self.member() {
-            Member::Gp(settings) => Some(settings),
+            Member::Gp(settings, mean) => Some(PredictorSettings {
+                mean,
+                ..settings.clone()
+            }),
             _ => None,
         }
     }
 
     /// The chosen kind's settings: the one map from a kind to its member.
     fn member(&self) -> Member<'_> {
-        let gp = |mean| {
-            Member::Gp(PredictorSettings {
-                mean,
-                ..self.leapo.clone()
-            })
-        };
+        let gp = |mean| Member::Gp(&self.leapo, mean);
         match self.kind {
             PredictorKind::Lds => gp(MeanFunction::LinearDynamics),
             PredictorKind::Gru => gp(MeanFunction::Gru),
@@ -181,7 +179,7 @@ impl PredictorChoice {
     /// γ_i of the boxes of the chosen predictor.
     pub fn confidence(&self) -> ConfidenceSchedule {
         match self.member() {
-            Member::Gp(settings) => settings.confidence,
+            Member::Gp(settings, _) => settings.confidence,
             Member::Cv(settings) => settings.confidence,
             Member::Ct(settings) => settings.confidence,
             Member::Bank(settings) => settings.confidence,
@@ -245,7 +243,11 @@ impl PredictorChoice {
     pub fn build(&self) -> Result<Box<dyn Predictor>, PredictorError> {
         let invalid = |path| nested(path, PredictorError::InvalidSetting);
         Ok(match self.member() {
-            Member::Gp(settings) => {
+            Member::Gp(settings, mean) => {
+                let settings = PredictorSettings {
+                    mean,
+                    ..settings.clone()
+                };
                 Box::new(ObstaclePredictor::new(settings).map_err(invalid("leapo"))?)
             }
             Member::Cv(settings) => {
