@@ -227,7 +227,7 @@ impl<'a> Problem<'a> {
             c += w(i + 1) * (r[0] * u.steer.powi(2) + r[1] * u.accel.powi(2));
         }
         for (i, pair) in inputs.windows(2).enumerate() {
-            let rate = 2.0 / (w(i + 1) + w(i + 2));
+            let rate = cfg.change_weight(i + 1);
             c += rate
                 * (rd[0] * (pair[1].steer - pair[0].steer).powi(2)
                     + rd[1] * (pair[1].accel - pair[0].accel).powi(2));

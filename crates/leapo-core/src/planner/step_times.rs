@@ -45,12 +45,18 @@ impl PlannerConfig {
 
     /// τ_i \[s\]: the length of step i (from s_{i−1} to s_i), i = 1..=N.
     pub fn dt_into(&self, i: usize) -> f64 {
-        (self.period_of(i) - self.period_of(i.saturating_sub(1))) as f64 * self.dt
+        self.step_weight(i) * self.dt
     }
 
     /// The weight of step i in time-integrated costs, τ_i / τ: 1 for a fine step.
     pub(crate) fn step_weight(&self, i: usize) -> f64 {
         (self.period_of(i) - self.period_of(i.saturating_sub(1))) as f64
+    }
+
+    /// The weight of the input change from u_{i−1} to u_i, i = 1..N−1: τ over the time between
+    /// the two inputs' midpoints (1 between fine steps).
+    pub(crate) fn change_weight(&self, i: usize) -> f64 {
+        2.0 / (self.step_weight(i) + self.step_weight(i + 1))
     }
 
     /// The states' times p_i τ \[s\], i = 1..=N.

@@ -22,8 +22,7 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
     }
     let rw = cfg.input_weight;
     let rd = cfg.rate_weight(pb.obstacles.len());
-    // Rate weight between u_{i−1} and u_i, i = 1..h−1.
-    let rate = |i: usize| 2.0 / (cfg.step_weight(i) + cfg.step_weight(i + 1));
+    let rate = |i: usize| cfg.change_weight(i);
     for i in 0..h {
         for k in 0..2 {
             let diag = 2.0 * rw[k] * cfg.step_weight(i + 1)
