@@ -7,8 +7,9 @@
 //! goal test is made; each person within the detection range is observed by the navigator (a
 //! person no longer observed is forgotten at once, as by a perception that reports lost
 //! tracks); the navigator plans along the task's reference (H steps of the scenario's plan step
-//! τ); then the robot moves by RK4 on the continuous model for one period while ORCA people
-//! take one ORCA step, seeing the robot (when visible) where it was at t.
+//! τ); then the robot moves by RK4 on the continuous model for one period, following its plan
+//! when τ is shorter ([`follow_decision`]), while ORCA people take one ORCA step, seeing the
+//! robot (when visible) where it was at t.
 
 use std::{
     collections::BTreeMap,
@@ -27,7 +28,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{
     CollisionKind, CrowdOracle, CrowdScenario, EpisodeSetup, People, Person, RobotDisc,
-    SharedFutures, Task,
+    SharedFutures, Task, follow_decision,
 };
 use crate::{
     closed_loop::{LoopConfig, RunError},
@@ -359,6 +360,7 @@ pub fn run_episode(
         }
         let reference = task.reference(state.position(), scenario.speed, tau, &step_periods);
         let decision = navigator.step(t, &state, &reference, &observed)?;
+        let next = follow_decision(&model, &state, &decision, tau, dt, config.rk4_substeps);
         for person in &mut step.people {
             person.2 = decision
                 .obstacles
@@ -372,7 +374,6 @@ pub fn run_episode(
         step.boxes = decision.obstacles;
         step.reference = reference;
         steps.push(step);
-        let next = model.step_rk4(&state, &decision.input, dt, config.rk4_substeps);
         m.path_length += (next.position() - state.position()).norm();
         people_now.advance(dt, &robot);
         state = next;

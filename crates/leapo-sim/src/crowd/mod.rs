@@ -12,7 +12,7 @@
 //! [`CrowdScenario`] (TOML) holds the robot ([`RobotSpec`], [`Footprint`]), perception and
 //! judging, [`Task`] is one start and goal, [`place_episodes`] draws a recording's tasks,
 //! [`setup_episodes`] a scenario's [`EpisodeSetup`]s, [`CrowdScenario::loop_config`] gives the
-//! robot's settings, [`run_episode`] runs one,
+//! robot's settings, [`run_episode`] runs one (the robot moving by [`follow_decision`]),
 //! [`run_episodes`] many in parallel ([`CrowdOracle`] for the oracle), and [`CrowdReport`]
 //! summarises them.
 
@@ -34,6 +34,7 @@ mod person;
 mod placement;
 mod recording;
 mod report;
+mod robot_motion;
 mod robot_spec;
 mod task;
 mod walker;
@@ -55,6 +56,7 @@ pub use person::Person;
 pub use placement::{place_episode, place_episodes};
 pub use recording::{Bounds, RecordedTrack, Recording};
 pub use report::CrowdReport;
+pub use robot_motion::follow_decision;
 pub use robot_spec::{RobotPreset, RobotSpec};
 pub use task::Task;
 pub use walker::Walker;

@@ -9,6 +9,7 @@ mod loop_config;
 mod orca_crowd;
 mod placement;
 mod recording;
+mod robot_motion;
 
 use std::path::PathBuf;
 
