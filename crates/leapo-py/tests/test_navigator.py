@@ -117,7 +117,7 @@ def test_the_pedestrian_preset_with_a_chosen_confidence():
     assert s["predictor"]["cv"]["prior_speed_std"] < car.settings["predictor"]["cv"]["prior_speed_std"]
     # A person 3 m ahead, walking across: the boxes are the 99 % ones, wider than 95 %.
     state = [0.0, 0.0, 0.0, 0.5]
-    ref = np.array([[0.1 * (i + 1), 0.0] for i in range(walker.horizon)])
+    ref = np.array([[t, 0.0] for t in walker.step_times])
     widths = {}
     for gamma in (0.95, 0.99):
         nav = leapo.Navigator(preset="pedestrian", predictor="cv", confidence=gamma)

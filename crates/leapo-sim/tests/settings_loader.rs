@@ -226,7 +226,13 @@ fn settings_show_round_trips() {
         // Loaded over the other preset, so that every value must come from the text.
         let other = NavigatorSettings::pedestrian(PredictorKind::Gp);
         let loaded: NavigatorSettings = settings_from_toml(&other, &text, "shown").unwrap();
-        assert_eq!(loaded, expected, "{preset}");
+        // The predictors' horizon and step are not in the text: the navigator sets them from
+        // the planner's look-ahead and τ (`track_predictor`).
+        let timed = |s: NavigatorSettings| NavigatorSettings {
+            predictor: s.track_predictor(),
+            ..s
+        };
+        assert_eq!(timed(loaded), timed(expected), "{preset}");
     }
 }
 

@@ -388,7 +388,11 @@ impl PlannerConfig {
     /// ([`exact_obstacles`](Self::exact_obstacles) = 1: the half diagonal is within 0.14 m of
     /// this robot's extent; chosen on a generated dense crowd, CrowdNav's circle crossing with
     /// 20 people, 70 episodes: 11 goals against 7 with K = 5 and 36 collision episodes against
-    /// 37, with a planner p99 of 57-59 ms against 130-152 ms). The rest is
+    /// 37, with a planner p99 of 57-59 ms against 130-152 ms). It looks 3 s ahead: the 8
+    /// steps of 0.1 s, then 11 coarse steps of 0.2 s ([`coarse_steps`](Self::coarse_steps));
+    /// chosen on CrowdNav's circle crossing planned at 0.1 s, 100 episodes, where 0.8 s
+    /// without coarse steps reached 0.86 of the goals with `lds` and 0.67 with the recorded
+    /// future, and 3 s reached 0.98 with both (`docs/results/look-ahead.md`). The rest is
     /// [`PlannerConfig::default`].
     ///
     /// ```
@@ -422,6 +426,8 @@ impl PlannerConfig {
                 alpha_min: 0.1,
             },
             exact_obstacles: 1,
+            coarse_steps: 11,
+            coarse_stride: 2,
             ..Self::default()
         }
     }

@@ -123,6 +123,8 @@ mod tests {
     fn chosen(people: &[(f64, f64)]) -> Vec<(u64, u64)> {
         let cfg = PlannerConfig {
             exact_obstacles: 3,
+            // The fine steps only: the people below are H boxes long.
+            coarse_steps: 0,
             ..PlannerConfig::pedestrian()
         };
         let obstacles: Vec<_> = people
@@ -141,6 +143,8 @@ mod tests {
     fn the_nearest_to_the_coming_path_are_exact_and_the_rest_half_planes() {
         let cfg = PlannerConfig {
             exact_obstacles: 5,
+            // The fine steps only: the people below are H boxes long.
+            coarse_steps: 0,
             ..PlannerConfig::pedestrian()
         };
         let h = cfg.horizon;
@@ -173,6 +177,8 @@ mod tests {
     fn with_at_most_k_obstacles_every_kept_pair_is_exact() {
         let cfg = PlannerConfig {
             exact_obstacles: 2,
+            // The fine steps only: the people below are H boxes long.
+            coarse_steps: 0,
             ..PlannerConfig::pedestrian()
         };
         let obstacles: Vec<_> = [(1.5, 0.2), (0.5, -1.0)]

@@ -192,6 +192,11 @@ impl PredictorChoice {
         (self.cv.horizon, self.cv.dt) = (horizon, dt);
         (self.ct.horizon, self.ct.dt) = (horizon, dt);
         (self.bank.horizon, self.bank.dt) = (horizon, dt);
+        // The bank sets its members' from its own when it is built; set here too, so that
+        // equal settings compare equal.
+        (self.bank.lds.horizon, self.bank.lds.dt) = (horizon, dt);
+        (self.bank.cv.horizon, self.bank.cv.dt) = (horizon, dt);
+        (self.bank.ct.horizon, self.bank.ct.dt) = (horizon, dt);
         self
     }
 

@@ -45,12 +45,14 @@ fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
         },
         ..PlannerConfig::pedestrian()
     };
-    let h = cfg.horizon;
+    let h = cfg.steps();
     let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
-    let reference: Vec<_> = (1..=h)
-        .map(|i| Vector2::new(1.2 * cfg.dt * i as f64, 0.6))
+    let reference: Vec<_> = cfg
+        .step_times()
+        .map(|t| Vector2::new(1.2 * t, 0.6))
         .collect();
-    let wall: Vec<_> = (0..6)
+    // Along the whole look-ahead: 3 s at up to 1.5 m/s.
+    let wall: Vec<_> = (0..14)
         .map(|k| standing(0.2 + 0.4 * k as f64, 1.1, h))
         .collect();
     let plan = Planner::new(cfg)
@@ -67,7 +69,9 @@ fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
     let rho = cfg.shape.half_length.hypot(cfg.shape.half_width);
     let half_plane_limit = 1.1 - 0.1 - 0.3 - alpha_min - rho;
     let highest = |states: &[RobotState]| states.iter().map(|s| s.y).fold(f64::MIN, f64::max);
-    assert!(highest(&plan.states) <= half_plane_limit + 1e-3);
+    // Between two people the nearest point is a corner and the half-plane tilts: up to a
+    // centimetre more there.
+    assert!(highest(&plan.states) <= half_plane_limit + 1e-2);
     assert!(
         highest(&plan.states) >= half_plane_limit - 0.05,
         "the wall does not bind"
@@ -88,10 +92,11 @@ fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
 #[test]
 fn with_at_most_k_obstacles_the_plan_is_the_exact_one() {
     let base = PlannerConfig::pedestrian();
-    let h = base.horizon;
+    let h = base.steps();
     let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
-    let reference: Vec<_> = (1..=h)
-        .map(|i| Vector2::new(1.2 * base.dt * i as f64, 0.0))
+    let reference: Vec<_> = base
+        .step_times()
+        .map(|t| Vector2::new(1.2 * t, 0.0))
         .collect();
     let people = [standing(1.3, 0.1, h), standing(0.8, -0.9, h)];
     let plan = |k: usize| {
@@ -122,19 +127,18 @@ proptest! {
         v0 in 0.0f64..1.5,
     ) {
         let cfg = PlannerConfig::pedestrian();
-        let h = cfg.horizon;
+        let times: Vec<f64> = cfg.step_times().collect();
         let s0 = RobotState::new(0.0, 0.0, 0.0, v0);
-        let reference: Vec<_> = (1..=h)
-            .map(|i| Vector2::new(1.2 * cfg.dt * i as f64, 0.0))
-            .collect();
+        let reference: Vec<_> = times.iter().map(|t| Vector2::new(1.2 * t, 0.0)).collect();
         let obstacles: Vec<_> = people
             .iter()
             .filter(|(x, y, _)| x.hypot(*y) > 1.0)
             .map(|&(x, y, a)| InflatedObstacle {
-                centers: (1..=h)
-                    .map(|i| Vector2::new(x, y) + 1.3 * cfg.dt * i as f64 * Vector2::new(a.cos(), a.sin()))
+                centers: times
+                    .iter()
+                    .map(|t| Vector2::new(x, y) + 1.3 * t * Vector2::new(a.cos(), a.sin()))
                     .collect(),
-                half_widths: (1..=h).map(|i| Vector2::repeat(0.05 * i as f64)).collect(),
+                half_widths: times.iter().map(|t| Vector2::repeat(0.5 * t)).collect(),
                 radius: 0.3,
             })
             .collect();

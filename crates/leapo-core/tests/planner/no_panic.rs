@@ -101,16 +101,17 @@ proptest! {
         k in 1usize..8,
     ) {
         let cfg = PlannerConfig { exact_obstacles: k, ..PlannerConfig::pedestrian() };
-        let h = cfg.horizon;
+        let times: Vec<f64> = cfg.step_times().collect();
         let state = RobotState::new(0.0, 0.0, 0.0, 1.0);
-        let r: Vec<_> = (1..=h).map(|i| Vector2::new(0.12 * i as f64, 0.0)).collect();
+        let r: Vec<_> = times.iter().map(|t| Vector2::new(1.2 * t, 0.0)).collect();
         let obstacles: Vec<_> = people
             .iter()
             .map(|&(x, y, a)| InflatedObstacle {
-                centers: (1..=h)
-                    .map(|i| Vector2::new(x, y) + 0.13 * i as f64 * Vector2::new(a.cos(), a.sin()))
+                centers: times
+                    .iter()
+                    .map(|t| Vector2::new(x, y) + 1.3 * t * Vector2::new(a.cos(), a.sin()))
                     .collect(),
-                half_widths: vec![Vector2::repeat(0.2); h],
+                half_widths: vec![Vector2::repeat(0.2); times.len()],
                 radius: 0.3,
             })
             .collect();

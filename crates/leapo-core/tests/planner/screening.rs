@@ -8,10 +8,19 @@ use leapo_core::{
 use nalgebra::Vector2;
 use proptest::prelude::*;
 
-fn straight_reference(h: usize, dt: f64, speed: f64) -> Vec<Vector2<f64>> {
-    (1..=h)
-        .map(|i| Vector2::new(speed * dt * i as f64, 0.0))
+/// Along +x at `speed`, at the plan's step times.
+fn straight_reference(cfg: &PlannerConfig, speed: f64) -> Vec<Vector2<f64>> {
+    cfg.step_times()
+        .map(|t| Vector2::new(speed * t, 0.0))
         .collect()
+}
+
+/// The pedestrian robot with its fine steps only: the reach below is that of 0.8 s.
+fn fine_pedestrian() -> PlannerConfig {
+    PlannerConfig {
+        coarse_steps: 0,
+        ..PlannerConfig::pedestrian()
+    }
 }
 
 fn person(x: f64, y: f64, h: usize) -> InflatedObstacle {
@@ -24,10 +33,10 @@ fn person(x: f64, y: f64, h: usize) -> InflatedObstacle {
 
 #[test]
 fn an_obstacle_beyond_reach_gives_the_plan_without_it_and_still_reports_its_clearance() {
-    let cfg = PlannerConfig::pedestrian();
-    let h = cfg.horizon;
+    let cfg = fine_pedestrian();
+    let h = cfg.steps();
     let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
-    let r = straight_reference(h, cfg.dt, 1.2);
+    let r = straight_reference(&cfg, 1.2);
     // 1.2 m/s for 0.8 s reaches at most about 1.1 m; this person is 6 m ahead.
     let far = person(6.0, 0.0, h);
     let alone = Planner::new(cfg).unwrap().plan(&s0, &r, &[]).unwrap();
@@ -44,10 +53,10 @@ fn an_obstacle_beyond_reach_gives_the_plan_without_it_and_still_reports_its_clea
 
 #[test]
 fn an_obstacle_within_reach_is_kept_and_avoided() {
-    let cfg = PlannerConfig::pedestrian();
-    let h = cfg.horizon;
+    let cfg = fine_pedestrian();
+    let h = cfg.steps();
     let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
-    let r = straight_reference(h, cfg.dt, 1.2);
+    let r = straight_reference(&cfg, 1.2);
     // Standing 1.3 m ahead, on the path: the reference runs into the person by step 6.
     let near = person(1.3, 0.0, h);
     let plan = Planner::new(cfg)
@@ -71,9 +80,9 @@ proptest! {
         v0 in 0.0f64..1.5,
     ) {
         let cfg = PlannerConfig::pedestrian();
-        let h = cfg.horizon;
+        let h = cfg.steps();
         let s0 = RobotState::new(0.0, 0.0, 0.0, v0);
-        let r = straight_reference(h, cfg.dt, 1.2);
+        let r = straight_reference(&cfg, 1.2);
         let obstacles: Vec<_> = people
             .iter()
             .filter(|(x, y)| x.hypot(*y) > 1.0)

@@ -91,7 +91,7 @@ fn a_robot_at_rest_beside_its_goal_reaches_it() {
     {
         let mut nav = Navigator::new(settings.clone()).unwrap();
         let dt = nav.dt();
-        let h = nav.settings().planner.horizon;
+        let times = nav.step_times();
         let mut state = RobotState::new(x, y, heading, 0.0);
         let mut closest = f64::INFINITY;
         for k in 0..100 {
@@ -99,8 +99,9 @@ fn a_robot_at_rest_beside_its_goal_reaches_it() {
             let d = if reanchored {
                 let to_goal = goal.position - state.position();
                 let (length, dir) = (to_goal.norm(), to_goal.normalize());
-                let reference: Vec<_> = (1..=h)
-                    .map(|i| state.position() + dir * (goal.speed * dt * i as f64).min(length))
+                let reference: Vec<_> = times
+                    .iter()
+                    .map(|t| state.position() + dir * (goal.speed * t).min(length))
                     .collect();
                 nav.step(t, &state, &reference, &[]).unwrap()
             } else {

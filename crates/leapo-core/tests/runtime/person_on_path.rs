@@ -43,18 +43,20 @@ fn closest_approach(
         Box::new(move |_| {
             Ok(Box::new(Line {
                 variance: 0.01,
+                horizon: planner.look_ahead_periods(),
                 ..Line::new(velocity, false)
             }))
         }),
     )
     .unwrap();
-    let (h, dt) = (nav.horizon(), nav.dt());
+    let (times, dt) = (nav.step_times(), nav.dt());
     let mut state = RobotState::new(0.0, 0.0, 0.0, speed);
     let mut closest = f64::INFINITY;
     for k in 0..(seconds / dt).round() as usize {
         let now = k as f64 * dt;
-        let reference: Vec<Vector2<f64>> = (1..=h)
-            .map(|i| Vector2::new(speed * (now + i as f64 * dt), 0.0))
+        let reference: Vec<Vector2<f64>> = times
+            .iter()
+            .map(|t| Vector2::new(speed * (now + t), 0.0))
             .collect();
         let seen = TrackedObject {
             id: 1,

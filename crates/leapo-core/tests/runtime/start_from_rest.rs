@@ -30,7 +30,7 @@ fn time_to_goal(planner: PlannerConfig, form: Form, heading_deg: f64, limit: f64
         ..NavigatorSettings::default()
     };
     let mut nav = Navigator::new(settings).unwrap();
-    let (h, dt) = (nav.horizon(), nav.dt());
+    let (times, dt) = (nav.step_times(), nav.dt());
     let model = planner.model;
     let mut state = RobotState::new(0.0, 0.0, heading_deg.to_radians(), 0.0);
     let goal = Goal::new(GOAL, SPEED);
@@ -45,8 +45,9 @@ fn time_to_goal(planner: PlannerConfig, form: Form, heading_deg: f64, limit: f64
             Form::Reference => {
                 let to_goal = GOAL - state.position();
                 let (d, dir) = (to_goal.norm(), to_goal.normalize());
-                let reference: Vec<Vector2<f64>> = (1..=h)
-                    .map(|i| state.position() + dir * (SPEED * i as f64 * dt).min(d))
+                let reference: Vec<Vector2<f64>> = times
+                    .iter()
+                    .map(|t| state.position() + dir * (SPEED * t).min(d))
                     .collect();
                 nav.step(now, &state, &reference, &[])
             }

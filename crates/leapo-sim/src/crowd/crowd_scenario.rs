@@ -119,11 +119,14 @@ fn default_discomfort_distance() -> f64 {
 /// The name `crowd --input` takes for the built-in circle crossing.
 pub const CIRCLE_CROSSING: &str = "circle_crossing";
 
-/// The built-in circle crossing: CrowdNav's layout and step (0.25 s), a disc robot of 0.3 m
-/// (the pedestrian preset's model capped at CrowdNav's 1 m/s) with reference speed 1 m/s.
+/// The built-in circle crossing: CrowdNav's layout and step (0.25 s, the control period), a
+/// disc robot of 0.3 m (the pedestrian preset's model capped at CrowdNav's 1 m/s) with reference
+/// speed 1 m/s, planned at the preset's step of 0.1 s (at 0.25 s its coarse steps would look
+/// 7.5 s ahead, through boxes held for seconds).
 const CIRCLE_CROSSING_TOML: &str = r#"
 name = "circle_crossing"
 dt = 0.25
+plan_step = 0.1
 speed = 1.0
 
 [robot]

@@ -89,11 +89,13 @@ fn a_crowd_episode_log_shows_every_person_present_and_the_plan() {
     );
     let plans = &by_topic["/robot/plan"];
     assert_eq!(plans.len(), record.steps.len() - 1);
-    // Each plan line starts at the robot and has H more points.
+    // Each plan line starts at the robot and has a point per plan step (N = H + coarse).
+    let steps = scenario.robot.planner_config().steps();
+    assert!(steps > 8);
     assert!(
         plans
             .iter()
-            .all(|u| u.entities[0].lines[0].points.len() == 9)
+            .all(|u| u.entities[0].lines[0].points.len() == steps + 1)
     );
     let boxes = &by_topic["/obstacles/prediction"];
     assert!(
