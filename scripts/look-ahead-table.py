@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """docs/results/look-ahead.md: the plan's coarse steps beyond H (issue 23 part 2), measured on
 generated families only: CrowdNav's circle crossing for the pedestrian robot (`crowd --input
-circle_crossing`, `lds` and `oracle`) and the manoeuvre family, family seed 1, for the car
-(`batch --family manoeuvre`, `lds`). Each row is a settings file over the defaults
+circle_crossing`, planned at 0.1 s, `lds` and `oracle`) and the manoeuvre family, family seed
+1, for the car (`batch --family manoeuvre`, `lds`). Each row is a settings file over the defaults
 (`--settings`); the budget is lifted in both commands, so outcomes are seeded and do not depend
 on the machine. Usage, from the repository root:
 
@@ -18,11 +18,11 @@ from pathlib import Path
 
 from cargo_target import sim_binary
 
-CROWD = [("none (0.8 s)", ""),
-         ("11 x 0.2 s (3.0 s), held", "coarse_steps = 11\ncoarse_stride = 2\n"),
-         ("11 x 0.2 s (3.0 s), predicted", "coarse_steps = 11\ncoarse_stride = 2\n",
-          "predicted"),
-         ("6 x 0.4 s (3.2 s), held", "coarse_steps = 6\ncoarse_stride = 4\n")]
+CROWD = [("none (0.8 s)", "coarse_steps = 0\n"),
+         ("11 x 0.2 s (3.0 s), held: the preset", ""),
+         ("11 x 0.2 s (3.0 s), predicted", "", "predicted"),
+         ("6 x 0.4 s (3.2 s), held", "coarse_steps = 6\ncoarse_stride = 4\n"),
+         ("16 x 0.2 s (4.0 s), held", "coarse_steps = 16\n")]
 CAR = [("none (0.8 s)", ""),
        ("6 x 0.2 s (2.0 s), held", "coarse_steps = 6\ncoarse_stride = 2\n"),
        ("6 x 0.2 s (2.0 s), predicted", "coarse_steps = 6\ncoarse_stride = 2\n", "predicted"),

@@ -117,8 +117,8 @@ pub fn planner_setting(arg: &str) -> Result<PlannerConfig, String> {
 /// 1.2 m/s along a straight reference at 1.2 m/s from the origin, at the reference's point of
 /// period `period`, and `n` people placed uniformly in the 8 m detection disc around the origin
 /// (none within 1 m), each walking at 1.3 m/s in a uniform direction from period 0 on,
-/// predicted as constant velocity with boxes growing by 0.05 m per step from 0.05 m, radius
-/// 0.3 m. Scene `seed`, drawn from its own ChaCha8 stream: the first `n` people of a scene are
+/// predicted as constant velocity at the plan's step times with boxes growing by 0.5 m per
+/// second from 0.05 m at the first step, radius 0.3 m. Scene `seed`, drawn from its own ChaCha8 stream: the first `n` people of a scene are
 /// the same for every `n`, and period 1 is period 0 one step later.
 pub fn crowd_period(
     seed: u64,
@@ -133,7 +133,9 @@ pub fn crowd_period(
     use rand::SeedableRng;
     use rand_distr::{Distribution, StandardUniform};
     let cfg = PlannerConfig::pedestrian();
-    let (h, dt) = (cfg.horizon, cfg.dt);
+    let dt = cfg.dt;
+    // Seconds from period 0 of the plan's steps: the fine ones, then the coarse ones.
+    let times: Vec<f64> = cfg.step_times().map(|t| dt * period as f64 + t).collect();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut u = || -> f64 { StandardUniform.sample(&mut rng) };
     let mut people = Vec::with_capacity(n);
@@ -146,15 +148,15 @@ pub fn crowd_period(
         let p = Vector2::new(r * a.cos(), r * a.sin());
         let v = 1.3 * Vector2::new(heading.cos(), heading.sin());
         people.push(InflatedObstacle {
-            centers: (1..=h)
-                .map(|i| p + v * (dt * (period + i) as f64))
+            centers: times.iter().map(|&t| p + v * t).collect(),
+            half_widths: times
+                .iter()
+                .map(|&t| Vector2::repeat(0.5 * (t - dt * period as f64)))
                 .collect(),
-            half_widths: (1..=h).map(|i| Vector2::repeat(0.05 * i as f64)).collect(),
             radius: 0.3,
         });
     }
-    let at = |k: usize| 1.2 * dt * k as f64;
-    let reference = (1..=h).map(|i| Vector2::new(at(period + i), 0.0)).collect();
-    let state = RobotState::new(at(period), 0.0, 0.0, 1.2);
+    let reference = times.iter().map(|&t| Vector2::new(1.2 * t, 0.0)).collect();
+    let state = RobotState::new(1.2 * dt * period as f64, 0.0, 0.0, 1.2);
     (cfg, state, reference, people)
 }

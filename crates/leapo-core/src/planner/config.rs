@@ -391,8 +391,8 @@ impl PlannerConfig {
     /// 37, with a planner p99 of 57-59 ms against 130-152 ms). It looks 3 s ahead: the 8
     /// steps of 0.1 s, then 11 coarse steps of 0.2 s ([`coarse_steps`](Self::coarse_steps));
     /// chosen on CrowdNav's circle crossing planned at 0.1 s, 100 episodes, where 0.8 s
-    /// without coarse steps reached 0.86 of the goals with `lds` and 0.67 with the recorded
-    /// future, and 3 s reached 0.98 with both (`docs/results/look-ahead.md`). The rest is
+    /// without coarse steps succeeded in 0.84 of the episodes with `lds` and 0.69 with the
+    /// recorded future, and 3 s in 0.99 with both (`docs/results/look-ahead.md`). The rest is
     /// [`PlannerConfig::default`].
     ///
     /// ```
