@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """docs/results/crowds.md: CrowdNav's circle crossing (invisible and visible robot) and the
-ETH/UCY scenes with reacting people (`--people orca`), per predictor, from
+ETH/UCY scenes, replayed (`--people replay`, non-reactive) and with reacting people
+(`--people orca`), per predictor, from
 `leapo-sim crowd --json`, beside CrowdNav's published rows. Usage, from the repository root:
 
     cargo build --release -p leapo-sim && python3 scripts/crowds-table.py > docs/results/crowds.md
@@ -69,20 +70,23 @@ def main():
             ("circle crossing, visible robot", ["--input", "circle_crossing", "--robot-visible",
                                                 "--episodes", circle])]
     if ETHUCY.exists():
-        runs += [(f"{name[:-4]}, ORCA people",
-                  ["--input", str(ETHUCY / name), "--people", "orca", "--episodes",
-                   str(args.univ if name.startswith("students") else args.scene)])
-                 for name in SCENES]
+        for people in ["replay", "orca"]:
+            runs += [(f"{name[:-4]}, {'replayed' if people == 'replay' else 'ORCA'} people",
+                      ["--input", str(ETHUCY / name), "--people", people, "--episodes",
+                       str(args.univ if name.startswith("students") else args.scene)])
+                     for name in SCENES]
     else:
         print(f"skipped the scenes: {ETHUCY} is absent", file=sys.stderr)
-    print("# Crowd benchmarks: CrowdNav's circle crossing and ETH/UCY with reacting people\n")
+    print("# Crowd benchmarks: CrowdNav's circle crossing and ETH/UCY, replayed and reacting\n")
     flags = " ".join(sys.argv[1:])
     print("**Regenerate:** `cargo build --release -p leapo-sim && python3 scripts/crowds-table.py "
-          f"{flags} > docs/results/crowds.md` (seed 0, H = 8, 2 threads, predictors "
+          f"{flags} > docs/results/crowds.md` (seed 0, 2 threads, predictors "
           f"`{PREDICTORS}`, the default settings).\n".replace("  ", " "))
     print("Ours is a kinematic car-like (non-holonomic) robot: a 0.3 m disc planned as its "
           "0.6 m square, at most 1 m/s, reference speed 1 m/s, deciding every 0.25 s on the "
-          "circle crossing; CrowdNav's robot is holonomic, the easier one. Rates: success = "
+          "circle crossing (every 0.1 s on the scenes) and planning 3 s ahead in steps of "
+          "0.1 s and then 0.2 s (the pedestrian preset); CrowdNav's robot is holonomic, the "
+          "easier one. Rates: success = "
           "reached the goal within 25 s without a collision; collision = any contact (the "
           "episode goes on); timeout = neither. Discomfort = share of steps closer than 0.2 m "
           "to a person's disc.\n")
