@@ -118,7 +118,9 @@ mod tests {
         let mut pending = PendingPredictions::new(0.1, 8);
         let mut out = Vec::new();
         let truth = |t: f64| Vector2::new(2.0 * t, 0.0);
-        pending.realize(0.0, truth(0.0), |_, _, _| unreachable!("nothing is pending"));
+        pending.realize(0.0, truth(0.0), |_, _, _| {
+            unreachable!("nothing is pending")
+        });
         let mean: Vec<_> = (1..=8).map(|i| Vector2::new(0.1 * i as f64, 0.0)).collect();
         pending.push(0.0, &mean, &[]);
         for &t in times {
@@ -129,7 +131,10 @@ mod tests {
     }
 
     fn close(a: &[(usize, f64)], b: &[(usize, f64)]) -> bool {
-        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.0 == y.0 && (x.1 - y.1).abs() < 1e-12)
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| x.0 == y.0 && (x.1 - y.1).abs() < 1e-12)
     }
 
     #[test]
