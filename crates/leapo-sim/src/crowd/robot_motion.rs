@@ -8,12 +8,16 @@ use leapo_core::{
     runtime::{Decision, InputSource},
 };
 
+/// Pieces of a period at most.
+const MAX_PIECES: f64 = 1000.0;
+
 /// The state after `period` seconds of `decision` from `state`, by RK4 with `substeps` per
 /// piece. The period is cut into pieces of at most `tau`; piece j applies the plan's input j
 /// when the decision is the plan's own (piece 0 the decision's input), else the decision's
 /// input throughout. In each piece the acceleration is cut so that the speed ends within
 /// [v_min, v_max]: an input planned for τ and held longer must not reverse a forward-only robot
-/// or drive it past its top speed.
+/// or drive it past its top speed. A period that is not positive and finite leaves `state` as
+/// it is; a `tau` that is not is taken as the period.
 pub fn follow_decision(
     model: &BicycleModel,
     state: &RobotState,
@@ -22,6 +26,16 @@ pub fn follow_decision(
     period: f64,
     substeps: usize,
 ) -> RobotState {
+    if !(period.is_finite() && period > 0.0) {
+        return *state;
+    }
+    // A step that is not positive and finite counts as the whole period, and one too short for
+    // MAX_PIECES pieces as the period's share.
+    let tau = if tau.is_finite() && tau > 0.0 {
+        tau.max(period / MAX_PIECES)
+    } else {
+        period
+    };
     let follows_plan = decision.source == InputSource::Plan && !decision.passive_safety;
     let mut s = *state;
     let mut elapsed = 0.0;

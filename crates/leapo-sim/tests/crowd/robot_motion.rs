@@ -61,3 +61,23 @@ fn an_input_held_past_its_step_neither_reverses_nor_overspeeds_the_robot() {
     let capped = follow_decision(&m, &fast, &d, cfg.dt, 0.25, 4);
     assert!((capped.v - m.v_max).abs() < 1e-12, "{}", capped.v);
 }
+
+#[test]
+fn a_bad_step_or_period_neither_hangs_nor_moves_the_robot_wildly() {
+    let start = RobotState::new(0.0, 0.0, 0.0, 0.5);
+    let (cfg, d) = decision(&start);
+    let m = cfg.model;
+    let held = follow_decision(&m, &start, &d, 0.25, 0.25, 4);
+    for tau in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        let moved = follow_decision(&m, &start, &d, tau, 0.25, 4);
+        assert!(
+            (moved.to_vector() - held.to_vector()).norm() < 1e-12,
+            "τ {tau}"
+        );
+    }
+    // A step of 1e-300 s is cut into at most 1000 pieces.
+    assert!(follow_decision(&m, &start, &d, 1e-300, 0.25, 1).is_finite());
+    for period in [0.0, -1.0, f64::NAN] {
+        assert_eq!(follow_decision(&m, &start, &d, cfg.dt, period, 4), start);
+    }
+}
