@@ -118,8 +118,9 @@ pub fn planner_setting(arg: &str) -> Result<PlannerConfig, String> {
 /// period `period`, and `n` people placed uniformly in the 8 m detection disc around the origin
 /// (none within 1 m), each walking at 1.3 m/s in a uniform direction from period 0 on,
 /// predicted as constant velocity at the plan's step times with boxes growing by 0.5 m per
-/// second from 0.05 m at the first step, radius 0.3 m. Scene `seed`, drawn from its own ChaCha8 stream: the first `n` people of a scene are
-/// the same for every `n`, and period 1 is period 0 one step later.
+/// second from 0.05 m at the first step, radius 0.3 m. Scene `seed`, drawn from its own ChaCha8
+/// stream: the first `n` people of a scene are the same for every `n`, and period 1 is period 0
+/// one step later.
 pub fn crowd_period(
     seed: u64,
     n: usize,
