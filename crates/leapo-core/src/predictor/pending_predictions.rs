@@ -75,7 +75,10 @@ impl PendingPredictions {
             let Some((t0, p0)) = between else {
                 continue;
             };
-            for i in 1..=self.horizon {
+            // Only the steps between the two observations, not all H.
+            let first = ((t0 - made) / self.dt).floor().max(0.0) as usize + 1;
+            let last = (((time - made) / self.dt).ceil() as usize).min(self.horizon);
+            for i in first..=last {
                 let at = made + i as f64 * self.dt;
                 if at > t0 + tolerance && at < time - tolerance {
                     score_step(i, p0 + (position - p0) * ((at - t0) / (time - t0)));
