@@ -59,6 +59,27 @@ def test_non_increasing_time():
         pred.observe(1.0, [0.1, 0.0])
 
 
+def test_a_failed_update_is_a_solver_error_at_predict():
+    # A jump of 1e9 m in 1e-300 s passes the position checks, but its velocity is not finite:
+    # the model update fails, the observation is kept, and no stale prediction is handed out.
+    pred = leapo.ObstaclePredictor()
+    pred.observe(0.0, [0.0, 0.0])
+    with pytest.raises(leapo.InvalidInputError, match="not finite"):
+        pred.observe(1e-300, [1e9, 0.0])
+    assert pred.n_observations == 2
+    try:
+        pred.predict()
+    except leapo.SolverError as e:
+        assert isinstance(e, leapo.LeapoError)
+        assert not isinstance(e, ValueError)
+        assert "observe again" in str(e)
+    else:
+        pytest.fail("predict() after a failed update returned a prediction")
+    pred.reset()
+    pred.observe(0.0, [0.0, 0.0])
+    assert len(pred.predict()) == pred.horizon
+
+
 @pytest.mark.parametrize(
     "kwargs, field",
     [

@@ -29,3 +29,9 @@ def test_readme_python_block_runs(index):
     # A failing assert in the block raises AssertionError here and fails the test.
     exec(compile(source, f"README.md python block {index}", "exec"), namespace)
     assert "leapo" in namespace, "the block does not import leapo"
+
+
+def test_the_readme_stays_short():
+    # The README is for users: at most 200 lines; results and details live in docs/.
+    lines = (ROOT / "README.md").read_text(encoding="utf-8").count("\n")
+    assert lines <= 200, f"README.md has {lines} lines; move detail to docs/"

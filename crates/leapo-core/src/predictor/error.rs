@@ -43,7 +43,7 @@ pub enum PredictorError {
     /// Two observations so close in time that the displacement per nominal step between them
     /// overflows.
     #[error(
-        "observations at {previous} s and {time} s are too close for their displacement to be represented"
+        "observations at {previous:?} s and {time:?} s are too close for their displacement to be represented"
     )]
     UnrepresentableDisplacement {
         /// The previous observation's time.
