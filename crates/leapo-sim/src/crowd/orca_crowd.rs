@@ -3,6 +3,12 @@
 //!
 //! `dodgy_2d`'s own `Simulator` is not used: its neighbour query keeps the agents *beyond* the
 //! query distance (0.5.5), so the neighbours are chosen here, nearest first.
+//!
+//! People who see the robot do not step into it: a walker whose time to appear has come waits
+//! while their first position is within `ENTRY_SECONDS` of the robot's travel (or overlaps it
+//! at rest), and enters once it is clear. A recorded person who appears on top of the robot is
+//! an artefact of replaying a recording the robot was not in; as a reactive person they would
+//! wait at the door. An invisible robot does not hold anyone back.
 
 use std::borrow::Cow;
 
@@ -13,6 +19,11 @@ use super::{OrcaSettings, Person, Recording, Walker};
 
 /// A walker within this of their goal has reached it \[m\].
 const AT_GOAL: f64 = 0.05;
+
+/// A visible robot holds a walker back while their first position is within this many seconds
+/// of its travel, beyond contact (the crowd's `appeared` label counts contacts within 1 s of
+/// being seen as unavoidable) \[s\].
+const ENTRY_SECONDS: f64 = 1.0;
 
 /// The robot as the people see it: a disc moving at a constant velocity.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,7 +84,7 @@ impl OrcaCrowd {
             settings,
             robot_visible,
         };
-        crowd.appear();
+        crowd.appear(None);
         crowd
     }
 
@@ -142,9 +153,16 @@ impl OrcaCrowd {
             .collect()
     }
 
-    fn appear(&mut self) {
+    /// Walkers whose time has come enter, unless `robot` (visible, now) stands on their way in.
+    fn appear(&mut self, robot: Option<&RobotDisc>) {
+        let blocked = |w: &Walker| {
+            robot.is_some_and(|r| {
+                let gap = (w.start - r.position).norm() - r.radius - w.radius;
+                gap < ENTRY_SECONDS * r.velocity.norm() || gap <= 0.0
+            })
+        };
         for (w, phase) in self.walkers.iter().zip(&mut self.phases) {
-            if *phase == Phase::Waiting && w.appear <= self.time + 1e-9 {
+            if *phase == Phase::Waiting && w.appear <= self.time + 1e-9 && !blocked(w) {
                 *phase = Phase::Walking(agent(w.start, Vector2::zeros(), w.radius));
             }
         }
@@ -152,7 +170,8 @@ impl OrcaCrowd {
 
     /// Moves every walker by `dt` seconds: each takes ORCA's velocity nearest its preferred one
     /// (towards the goal at its speed, slowing to arrive), avoiding its nearest neighbours and
-    /// `robot` when visible. Walkers appear and leave at the new time.
+    /// `robot` when visible. Walkers appear (where a visible robot, moved on at its velocity,
+    /// leaves room) and leave at the new time.
     pub fn step(&mut self, dt: f64, robot: &RobotDisc) {
         let robot_agent = agent(robot.position, robot.velocity, robot.radius);
         let options = AvoidanceOptions {
@@ -222,7 +241,11 @@ impl OrcaCrowd {
                 }
             }
         }
-        self.appear();
+        let moved = RobotDisc {
+            position: robot.position + robot.velocity * dt,
+            ..*robot
+        };
+        self.appear(self.robot_visible.then_some(&moved));
     }
 
     /// The positions of the walkers present now at times iτ, i = 1..=`horizon`, from a copy

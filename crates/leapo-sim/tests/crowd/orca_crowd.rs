@@ -84,6 +84,38 @@ fn orca_people_avoid_a_visible_robot_and_walk_through_an_invisible_one() {
 }
 
 #[test]
+fn a_visible_robot_on_a_walkers_way_in_holds_them_back_and_an_invisible_one_does_not() {
+    // Due at 0.5 s, 0.5 m from the robot's centre: their discs would overlap.
+    let late = Walker {
+        appear: 0.5,
+        ..walker(0, (0.5, 0.0), (4.0, 0.0))
+    };
+    let mut robot = standing_robot();
+    let mut visible = OrcaCrowd::new(vec![late.clone()], OrcaSettings::default(), true);
+    let mut invisible = OrcaCrowd::new(vec![late], OrcaSettings::default(), false);
+    for _ in 0..4 {
+        visible.step(0.25, &robot);
+        invisible.step(0.25, &robot);
+    }
+    assert!(visible.present().is_empty(), "entered into the robot");
+    assert_eq!(invisible.present().len(), 1);
+    // The robot drives off at 1 m/s along -x: once the way in is a second of its travel clear
+    // (gap >= 1 m, centre 1.6 m from the start), the walker enters.
+    robot.velocity = Vector2::new(-1.0, 0.0);
+    let mut entered = None;
+    for k in 1..=12 {
+        visible.step(0.25, &robot);
+        robot.position += robot.velocity * 0.25;
+        if entered.is_none() && !visible.present().is_empty() {
+            entered = Some(k);
+            let gap = (Vector2::new(0.5, 0.0) - robot.position).norm() - 0.6;
+            assert!(gap >= 1.0 - 1e-9, "entered with a gap of {gap} m");
+        }
+    }
+    assert!(entered.is_some(), "never entered");
+}
+
+#[test]
 fn recorded_people_become_walkers_from_their_first_position_and_time() {
     let path = two_walkers("orca_from.txt");
     let mut text = std::fs::read_to_string(&path).unwrap();
