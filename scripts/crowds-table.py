@@ -82,11 +82,12 @@ def main():
     print("**Regenerate:** `cargo build --release -p leapo-sim && python3 scripts/crowds-table.py "
           f"{flags} > docs/results/crowds.md` (seed 0, 2 threads, predictors "
           f"`{PREDICTORS}`, the default settings).\n".replace("  ", " "))
-    print("Ours is a kinematic car-like (non-holonomic) robot: a 0.3 m disc planned as its "
-          "0.6 m square, at most 1 m/s, reference speed 1 m/s, deciding every 0.25 s on the "
-          "circle crossing (every 0.1 s on the scenes) and planning 3 s ahead in steps of "
-          "0.1 s and then 0.2 s (the pedestrian preset); CrowdNav's robot is holonomic, the "
-          "easier one. Rates: success = "
+    print("Ours is a kinematic car-like (non-holonomic) robot planning 3 s ahead in steps of "
+          "0.1 s and then 0.2 s (the pedestrian preset). On the circle crossing it is "
+          "CrowdNav's 0.3 m disc, planned as a disc, at most 1 m/s, reference speed 1 m/s, "
+          "deciding every 0.25 s; on the scenes it is the preset's 0.6 m x 0.5 m rectangle, at "
+          "most 1.5 m/s, reference speed 1.2 m/s, deciding every 0.1 s. CrowdNav's robot is "
+          "holonomic, the easier one. Rates: success = "
           "reached the goal within 25 s without a collision; collision = any contact (the "
           "episode goes on); timeout = neither. Discomfort = share of steps closer than 0.2 m "
           "to a person's disc.\n")
@@ -106,7 +107,9 @@ def main():
             print(row(setting, r))
     print("\nA timeout is a robot that did not reach its goal within the limit. The cost-to-go's "
           "pull towards a goal that ends the reference (CHANGELOG, Unreleased) removed the most "
-          "common one, a robot parked 0.3-0.6 m beside its goal.")
+          "common one, a robot parked 0.3-0.6 m beside its goal. ORCA people who see the robot "
+          "wait to enter while their first position is within a second of its travel (a "
+          "recorded person would otherwise appear on top of it).")
     print("\nWall time per setting (all predictors; machine shared with other builds): "
           + ", ".join(f"{s} {t:.0f} s" for s, t in timings) + ".")
 

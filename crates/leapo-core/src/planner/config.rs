@@ -324,7 +324,8 @@ pub struct PlannerConfig {
     /// of a subproblem, stop growing with the crowd. With at most K the subproblem is
     /// unchanged. The half-plane stands the robot's half diagonal in for its extent, which
     /// costs the paper's 5 m x 2 m car 1.7 m of clearance sideways: its default keeps the
-    /// exact rows for every obstacle of a road scene.
+    /// exact rows for every obstacle of a road scene. A disc robot ([`RobotShape::disc`]) has
+    /// no exact rows: for a disc the half-plane is exact at the iterate.
     pub exact_obstacles: usize,
     /// SCP settings.
     pub scp: ScpSettings,
@@ -419,6 +420,7 @@ impl PlannerConfig {
             shape: RobotShape {
                 half_length: 0.3,
                 half_width: 0.25,
+                disc: false,
             },
             risk: RiskCost::Hinge {
                 weight: 10.0,

@@ -9,7 +9,8 @@
 //! lower than its distance to the robot's reachable set would say. The K lowest scores are
 //! exact, ties broken by the obstacles' data (centres, half widths, radius) and only then by
 //! index, so that the chosen set does not depend on the order of the obstacle list. Every other
-//! kept pair becomes a half-plane (see [`HalfPlane`](super::half_plane::HalfPlane)).
+//! kept pair becomes a half-plane (see [`HalfPlane`](super::half_plane::HalfPlane)), and so does
+//! every pair of a disc robot.
 //!
 //! [`PlannerConfig::exact_obstacles`]: super::PlannerConfig::exact_obstacles
 
@@ -22,13 +23,17 @@ use crate::chance::InflatedObstacle;
 use crate::robot::RobotState;
 
 /// The kept pairs split into (exact, half-plane), each in `kept`'s order (obstacle-major, steps
-/// ascending); `states` is the warm start's roll-out s_1..s_H.
+/// ascending); `states` is the warm start's roll-out s_1..s_H. A disc robot's are all
+/// half-planes: for a disc the half-plane is exact at the iterate.
 pub(crate) fn split_pairs(
     cfg: &PlannerConfig,
     states: &[RobotState],
     obstacles: &[InflatedObstacle],
     kept: Vec<PairIndex>,
 ) -> (Vec<PairIndex>, Vec<PairIndex>) {
+    if cfg.shape.disc {
+        return (Vec::new(), kept);
+    }
     let chosen = exact_obstacles(cfg, states, obstacles, &kept);
     kept.into_iter()
         .partition(|p| chosen.binary_search(&p.obstacle).is_ok())

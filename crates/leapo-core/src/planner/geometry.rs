@@ -1,4 +1,4 @@
-//! Exact distance between the robot rectangle and an axis-aligned obstacle box.
+//! Exact distance between the robot (a rectangle or a disc) and an axis-aligned obstacle box.
 
 use nalgebra::Vector2;
 
@@ -28,6 +28,38 @@ fn closest_on_segment(p: Vector2<f64>, a: Vector2<f64>, b: Vector2<f64>) -> Vect
     a + ab * t
 }
 
+/// Signed distance from `point` to the box [center − half, center + half], and its gradient in
+/// `point`: from the box's nearest point to `point`; inside the box, out through the face with
+/// the least penetration.
+pub(crate) fn point_separation(
+    point: Vector2<f64>,
+    center: Vector2<f64>,
+    half: Vector2<f64>,
+) -> Separation {
+    let d = point - center;
+    let outside = d - d.zip_zip_map(&(-half), &half, |v, lo, hi| v.clamp(lo, hi));
+    let norm = outside.norm();
+    if norm > 0.0 {
+        return Separation {
+            distance: norm,
+            normal: outside / norm,
+        };
+    }
+    let sign = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
+    let (depth_x, depth_y) = (half.x - d.x.abs(), half.y - d.y.abs());
+    if depth_x <= depth_y {
+        Separation {
+            distance: -depth_x,
+            normal: Vector2::new(sign(d.x), 0.0),
+        }
+    } else {
+        Separation {
+            distance: -depth_y,
+            normal: Vector2::new(0.0, sign(d.y)),
+        }
+    }
+}
+
 /// Separation of the robot at `state` from the box [center − half, center + half].
 pub(crate) fn separation(
     shape: &RobotShape,
@@ -35,6 +67,14 @@ pub(crate) fn separation(
     center: &Vector2<f64>,
     half: &Vector2<f64>,
 ) -> Separation {
+    if shape.disc {
+        // Growing the centre by the radius lowers every support value by it.
+        let at_centre = point_separation(state.position(), *center, *half);
+        return Separation {
+            distance: at_centre.distance - shape.half_length,
+            ..at_centre
+        };
+    }
     let robot = shape.corners(state);
     let boxc = [
         Vector2::new(center.x - half.x, center.y - half.y),
@@ -106,7 +146,7 @@ pub(crate) fn separation(
     }
 }
 
-/// Exact signed distance between the robot rectangle at `state` and the obstacle box
+/// Exact signed distance between the robot (rectangle or disc) at `state` and the obstacle box
 /// [center − half_width, center + half_width] grown by `radius` (a rounded box) \[m\].
 ///
 /// Positive when apart, negative (minus the penetration depth) when overlapping. Growing a convex

@@ -1,8 +1,9 @@
 //! The half-plane that stands in for an (obstacle, step) pair's exact OBCA rows when the
 //! obstacle is not among the K that matter (see [`PlannerConfig::exact_obstacles`]).
 //!
-//! For any unit direction n̄ the robot rectangle lies within the disc of its half diagonal ρ
-//! about its centre p, so every point z of the robot has n̄ᵀz >= n̄ᵀp − ρ, and every point y of
+//! For any unit direction n̄ the robot lies within the disc of radius ρ about its centre p (a
+//! rectangle's half diagonal, a disc robot's own radius: [`RobotShape::bounding_radius`]), so
+//! every point z of the robot has n̄ᵀz >= n̄ᵀp − ρ, and every point y of
 //! the box [c − d, c + d] has n̄ᵀy <= n̄ᵀc + h(n̄), with h(n̄) = |n̄_x| d_x + |n̄_y| d_y its
 //! support. The row n̄ᵀ(p − c) >= h(n̄) + ρ + c_r + α therefore separates the robot from the box
 //! by c_r + α along n̄, and so by at least c_r + α in distance: the robot is outside the box
@@ -15,12 +16,14 @@
 //! The direction is the gradient of the signed distance from the robot's centre to the box at
 //! the iterate (from the box's nearest point to the centre; inside the box, out through the
 //! nearest face): the signed distance is convex in p, so the row is its linearisation there,
-//! and at the iterate it equals the disc's exact clearance.
+//! and at the iterate it equals the disc's exact clearance. For a disc robot the row is therefore
+//! exact at the iterate, and every pair of a disc robot is a half-plane.
 //!
 //! [`PlannerConfig::exact_obstacles`]: super::PlannerConfig::exact_obstacles
 
 use nalgebra::Vector2;
 
+use super::geometry::point_separation;
 use crate::robot::RobotShape;
 
 /// The row n̄ᵀp − offset >= α of one half-plane pair.
@@ -42,25 +45,11 @@ impl HalfPlane {
         half: Vector2<f64>,
         radius: f64,
     ) -> Self {
-        let d = position - center;
-        let outside = d - d.zip_zip_map(&(-half), &half, |v, lo, hi| v.clamp(lo, hi));
-        let norm = outside.norm();
-        let normal = if norm > 0.0 {
-            outside / norm
-        } else {
-            // Inside (or on) the box: out through the face with the least penetration.
-            let sign = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
-            if half.x - d.x.abs() <= half.y - d.y.abs() {
-                Vector2::new(sign(d.x), 0.0)
-            } else {
-                Vector2::new(0.0, sign(d.y))
-            }
-        };
+        let normal = point_separation(position, center, half).normal;
         let support = normal.x.abs() * half.x + normal.y.abs() * half.y;
-        let half_diagonal = shape.half_length.hypot(shape.half_width);
         Self {
             normal,
-            offset: normal.dot(&center) + support + half_diagonal + radius,
+            offset: normal.dot(&center) + support + shape.bounding_radius() + radius,
         }
     }
 
@@ -82,6 +71,7 @@ mod tests {
         let shape = RobotShape {
             half_length: 0.3,
             half_width: 0.25,
+            disc: false,
         };
         let (center, half, radius) = (Vector2::new(0.4, -0.2), Vector2::new(0.3, 0.1), 0.3);
         for k in 0..400 {
@@ -102,6 +92,7 @@ mod tests {
         let shape = RobotShape {
             half_length: 0.3,
             half_width: 0.4,
+            disc: false,
         };
         let (center, half) = (Vector2::new(0.0, 0.0), Vector2::new(0.5, 0.2));
         let hp = HalfPlane::new(&shape, Vector2::new(2.0, 1.0), center, half, 0.1);

@@ -3,8 +3,8 @@
 //! At step i the robot's centre is within the distance D_i = Σ_{k<i} τ |v|_k,max of its start,
 //! where |v|_k,max is the largest speed reachable after k steps of full acceleration from |v_0|
 //! (capped at the largest speed bound, or |v_0| when it is beyond). Every point of the robot is
-//! then within D_i + ρ of the start, ρ being the rectangle's half diagonal. If the obstacle's
-//! box at step i is farther than D_i + ρ + c_r + α_max from the start (α_max: α's upper bound),
+//! then within D_i + ρ of the start, ρ being the footprint's bounding radius (a rectangle's half
+//! diagonal). If the obstacle's box at step i is farther than D_i + ρ + c_r + α_max from the start (α_max: α's upper bound),
 //! every plan keeps a clearance above α_max from it: the pair's margin sits at its upper bound
 //! whatever the plan, its risk cost is a constant and its collision row cannot bind. Dropping
 //! it leaves the subproblem's optimum unchanged (for the hinge risk cost the constant is 0; for
@@ -61,14 +61,14 @@ pub(crate) fn active_pairs(
         return all.collect();
     }
     let reach = reach(cfg, state0);
-    let half_diagonal = cfg.shape.half_length.hypot(cfg.shape.half_width);
+    let extent = cfg.shape.bounding_radius();
     let (_, alpha_max) = cfg.risk.bounds();
     let start = state0.position();
     all.filter(|p| {
         let o = &obstacles[p.obstacle];
         let k = p.step - 1;
         let distance = point_box_distance(start, o.centers[k], o.half_widths[k]);
-        distance <= reach[k] + half_diagonal + o.radius + alpha_max
+        distance <= reach[k] + extent + o.radius + alpha_max
     })
     .collect()
 }

@@ -1,4 +1,4 @@
-//! The robot's footprint: a rectangle about its reference point, as a polytope.
+//! The robot's footprint: a rectangle about its reference point, as a polytope, or a disc.
 
 use nalgebra::{Matrix4x2, Rotation2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
@@ -10,14 +10,22 @@ use crate::InvalidSetting;
 /// A = [1 0; −1 0; 0 1; 0 −1] and b = (half_length, half_length, half_width, half_width),
 /// placed in the world as M(s) = R(θ) P + p (3).
 ///
+/// A disc robot ([`Self::disc`]) is the disc of radius `half_length` inscribed in that square:
+/// the planner keeps it at its distance from every box, a convex function of its position alone
+/// (see [`crate::planner::PlannerConfig::exact_obstacles`]), rather than the square's.
+///
 /// `Default` is the paper's 5 m x 2 m rectangle, b = (2.5, 2.5, 1, 1), centred on p.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RobotShape {
-    /// Half of the length along the body x axis \[m\], > 0.
+    /// Half of the length along the body x axis \[m\], > 0 (a disc's radius).
     pub half_length: f64,
-    /// Half of the width along the body y axis \[m\], > 0.
+    /// Half of the width along the body y axis \[m\], > 0 (a disc's radius).
     pub half_width: f64,
+    /// Whether the footprint is the disc of radius `half_length` = `half_width` (default
+    /// false: the rectangle).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub disc: bool,
 }
 
 impl Default for RobotShape {
@@ -25,11 +33,40 @@ impl Default for RobotShape {
         Self {
             half_length: 2.5,
             half_width: 1.0,
+            disc: false,
         }
     }
 }
 
 impl RobotShape {
+    /// The disc of radius `radius`.
+    ///
+    /// ```
+    /// use leapo_core::robot::RobotShape;
+    /// let crowdnav = RobotShape::disc(0.3);
+    /// assert!(crowdnav.validate().is_ok());
+    /// assert_eq!(crowdnav.bounding_radius(), 0.3);
+    /// let square = RobotShape { disc: false, ..crowdnav };
+    /// assert!((square.bounding_radius() - 0.3 * 2f64.sqrt()).abs() < 1e-12);
+    /// ```
+    pub fn disc(radius: f64) -> Self {
+        Self {
+            half_length: radius,
+            half_width: radius,
+            disc: true,
+        }
+    }
+
+    /// The radius of the smallest disc about p that holds the footprint \[m\]: a disc's radius,
+    /// a rectangle's half diagonal.
+    pub fn bounding_radius(&self) -> f64 {
+        if self.disc {
+            self.half_length
+        } else {
+            self.half_length.hypot(self.half_width)
+        }
+    }
+
     /// Checks the parameters.
     ///
     /// # Errors
@@ -42,6 +79,14 @@ impl RobotShape {
             if !(value.is_finite() && value > 0.0) {
                 return Err(InvalidSetting::new(field, value, "must be finite and > 0").into());
             }
+        }
+        if self.disc && self.half_width != self.half_length {
+            return Err(InvalidSetting::new(
+                "half_width",
+                self.half_width,
+                "must equal half_length (the radius) for a disc",
+            )
+            .into());
         }
         Ok(())
     }

@@ -188,7 +188,7 @@ fn score(
     let mut worst = f64::INFINITY;
     let mut tracking = 0.0;
     let mut safe_steps = inputs.len() + 1;
-    let half_diagonal = cfg.shape.half_length.hypot(cfg.shape.half_width);
+    let extent = cfg.shape.bounding_radius();
     // A clearance known to be at least this counts as it: capped, and not an overlap.
     let enough = cap.max(0.0);
     for (i, (u, r)) in inputs.iter().zip(reference).enumerate() {
@@ -199,7 +199,7 @@ fn score(
             // The centres' distance less both shapes' circumradii bounds the clearance from
             // below; where that is enough the exact separation changes nothing, and it is most
             // of the cost (most pairs are far apart).
-            let bound = (s.position() - c).norm() - half_diagonal - d.norm() - o.radius;
+            let bound = (s.position() - c).norm() - extent - d.norm() - o.radius;
             let clearance = if bound >= enough {
                 enough
             } else {

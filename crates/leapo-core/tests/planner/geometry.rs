@@ -68,3 +68,55 @@ proptest! {
         prop_assert!(sampled - exact < 0.02, "exact {} sampled {}", exact, sampled);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    /// A disc robot's clearance is its centre's sampled distance to the box less its radius,
+    /// whatever its heading, and never below the square around it.
+    #[test]
+    fn a_disc_is_its_centres_distance_less_its_radius(
+        theta in -3.2f64..3.2,
+        cx in -3.0f64..3.0,
+        cy in -3.0f64..3.0,
+        dx in 0.0f64..1.0,
+        dy in 0.0f64..1.0,
+    ) {
+        let disc = RobotShape::disc(0.3);
+        let square = RobotShape { disc: false, ..disc };
+        let s = RobotState::new(0.0, 0.0, theta, 0.0);
+        let (c, d) = (Vector2::new(cx, cy), Vector2::new(dx, dy));
+        let exact = box_clearance(&disc, &s, &c, &d, 0.2);
+        // The centre's distance to the box, sampled on a fine grid of the box.
+        let n = 200;
+        let sampled = (0..=n)
+            .flat_map(|i| (0..=n).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let y = c + Vector2::new(
+                    d.x * (2.0 * i as f64 / n as f64 - 1.0),
+                    d.y * (2.0 * j as f64 / n as f64 - 1.0),
+                );
+                y.norm()
+            })
+            .fold(f64::INFINITY, f64::min);
+        let inside = (c.x.abs() <= d.x) && (c.y.abs() <= d.y);
+        if inside {
+            // Minus the penetration: the nearer face's distance.
+            let depth = (d.x - c.x.abs()).min(d.y - c.y.abs());
+            prop_assert!((exact - (-depth - 0.3 - 0.2)).abs() < 1e-12, "{}", exact);
+        } else {
+            prop_assert!(exact <= sampled - 0.5 + 1e-9);
+            prop_assert!(sampled - 0.5 - exact < 0.02, "exact {} sampled {}", exact, sampled);
+        }
+        prop_assert!(exact >= box_clearance(&square, &s, &c, &d, 0.2) - 1e-12);
+    }
+}
+
+#[test]
+fn a_disc_needs_its_radius_as_half_width() {
+    let lopsided = RobotShape {
+        half_width: 0.2,
+        ..RobotShape::disc(0.3)
+    };
+    let err = lopsided.validate().unwrap_err().to_string();
+    assert!(err.contains("half_width"), "{err}");
+}

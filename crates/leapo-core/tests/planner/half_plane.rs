@@ -4,7 +4,7 @@
 use leapo_core::{
     chance::InflatedObstacle,
     planner::{Planner, PlannerConfig, RiskCost, box_clearance},
-    robot::RobotState,
+    robot::{RobotShape, RobotState},
 };
 use nalgebra::Vector2;
 use proptest::prelude::*;
@@ -90,6 +90,49 @@ fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
 }
 
 #[test]
+fn a_disc_robot_keeps_its_own_margin_from_the_wall_not_its_squares() {
+    // The wall of the test above, for a disc of radius 0.3 m: every pair is a half-plane, and
+    // for a disc it is exact at the iterate. Its centre may come to 1.1 − 0.1 − 0.3 − 0.1 − 0.3
+    // = 0.3 m of the people's line (the 0.6 m square's half-plane: 0.18 m).
+    let cfg = PlannerConfig {
+        shape: RobotShape::disc(0.3),
+        risk: RiskCost::Hinge {
+            weight: 0.0,
+            desired: 0.5,
+            alpha_min: 0.1,
+        },
+        ..PlannerConfig::pedestrian()
+    };
+    let h = cfg.steps();
+    let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+    let reference: Vec<_> = cfg
+        .step_times()
+        .map(|t| Vector2::new(1.2 * t, 0.6))
+        .collect();
+    let wall: Vec<_> = (0..14)
+        .map(|k| standing(0.2 + 0.4 * k as f64, 1.1, h))
+        .collect();
+    let plan = Planner::new(cfg)
+        .unwrap()
+        .plan(&s0, &reference, &wall)
+        .unwrap();
+    assert!(plan.ok(), "{:?}", plan.status);
+    let (alpha_min, _) = cfg.risk.bounds();
+    assert!(min_exact_clearance(&cfg, &plan.states, &wall) >= alpha_min - 1e-4);
+    let limit = 1.1 - 0.1 - 0.3 - alpha_min - 0.3;
+    let highest = plan.states.iter().map(|s| s.y).fold(f64::MIN, f64::max);
+    assert!(highest <= limit + 1e-2, "{highest}");
+    assert!(highest >= limit - 0.05, "the wall does not bind: {highest}");
+    // The claimed clearance is the disc's own.
+    let claimed = plan.min_clearance();
+    let exact = min_exact_clearance(&cfg, &plan.states, &wall);
+    assert!(
+        (claimed - exact).abs() < 1e-3,
+        "claimed {claimed}, exact {exact}"
+    );
+}
+
+#[test]
 fn with_at_most_k_obstacles_the_plan_is_the_exact_one() {
     let base = PlannerConfig::pedestrian();
     let h = base.steps();
@@ -118,15 +161,22 @@ fn with_at_most_k_obstacles_the_plan_is_the_exact_one() {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(16))]
-    /// Among up to 40 walking people (most of them half-plane pairs), a plan that says it is ok
-    /// keeps every (obstacle, step) clear of its inflated box by the exact geometry.
+    /// Among up to 40 walking people (most of them half-plane pairs; every one for a disc robot),
+    /// a plan that says it is ok keeps every (obstacle, step) clear of its inflated box by the
+    /// exact geometry.
     #[test]
     fn an_ok_plan_in_a_crowd_keeps_every_margin(
         people in prop::collection::vec(
             (-4.0f64..6.0, -4.0f64..4.0, 0.0f64..std::f64::consts::TAU), 10..40),
         v0 in 0.0f64..1.5,
+        disc in any::<bool>(),
     ) {
-        let cfg = PlannerConfig::pedestrian();
+        let walker = PlannerConfig::pedestrian();
+        let cfg = if disc {
+            PlannerConfig { shape: RobotShape::disc(0.3), ..walker }
+        } else {
+            walker
+        };
         let times: Vec<f64> = cfg.step_times().collect();
         let s0 = RobotState::new(0.0, 0.0, 0.0, v0);
         let reference: Vec<_> = times.iter().map(|t| Vector2::new(1.2 * t, 0.0)).collect();

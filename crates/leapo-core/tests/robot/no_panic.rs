@@ -59,7 +59,7 @@ proptest! {
 
     #[test]
     fn any_shape_no_panic(l in wild_f64(), w in wild_f64(), x in wild_f64(), th in wild_f64()) {
-        let shape = RobotShape { half_length: l, half_width: w };
+        let shape = RobotShape { half_length: l, half_width: w, disc: false };
         let corners = shape.corners(&RobotState::new(x, 0.0, th, 0.0));
         if shape.validate().is_ok() && x.is_finite() && th.is_finite() && x.abs() < 1e300 {
             prop_assert!(corners.iter().all(|c| c.x.is_finite() && c.y.is_finite()));

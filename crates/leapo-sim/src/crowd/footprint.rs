@@ -1,5 +1,4 @@
-//! The robot's footprint as the world measures it: the planner's rectangle, or a disc the
-//! planner plans as its circumscribing square.
+//! The robot's footprint as the world measures it: the planner's rectangle, or a disc.
 
 use leapo_core::robot::{RobotShape, RobotState};
 use nalgebra::Vector2;

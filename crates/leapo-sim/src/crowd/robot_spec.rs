@@ -1,5 +1,5 @@
 //! The robot of a crowd scenario: a preset, with its model and shape overridable in the TOML,
-//! or a disc (CrowdNav's robot) that the planner plans as its circumscribing square.
+//! or a disc (CrowdNav's robot), planned as a disc.
 
 use leapo_core::{
     planner::PlannerConfig,
@@ -33,8 +33,8 @@ pub struct RobotSpec {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shape: Option<RobotShape>,
     /// A disc robot of this radius \[m\] instead of a rectangle (CrowdNav's is 0.3 m): the world
-    /// measures collisions and distances to the disc, the planner plans the square of side
-    /// 2 r around it. It stays kinematic (car-like), not holonomic. Not with `shape`.
+    /// measures collisions and distances to the disc, and the planner plans the disc
+    /// ([`RobotShape::disc`]). It stays kinematic (car-like), not holonomic. Not with `shape`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub disc_radius: Option<f64>,
 }
@@ -64,10 +64,7 @@ impl RobotSpec {
             cfg.shape = shape;
         }
         if let Some(r) = self.disc_radius {
-            cfg.shape = RobotShape {
-                half_length: r,
-                half_width: r,
-            };
+            cfg.shape = RobotShape::disc(r);
         }
         cfg
     }
