@@ -3,7 +3,7 @@
 
 use leapo_core::{
     chance::InflatedObstacle,
-    planner::{Planner, PlannerConfig, RiskCost, box_clearance},
+    planner::{Plan, Planner, PlannerConfig, RiskCost, box_clearance},
     robot::{RobotShape, RobotState},
 };
 use nalgebra::Vector2;
@@ -32,11 +32,11 @@ fn min_exact_clearance(
         .fold(f64::INFINITY, f64::min)
 }
 
-#[test]
-fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
-    // Only the hard margin counts (no risk cost), and only one person is exact: the robot is
-    // drawn by its reference (0.6 m to the left) towards a row of people 1.1 m to its left.
-    let cfg = PlannerConfig {
+/// The pedestrian robot of `shape` with only the hard margin (no risk cost) and one exact
+/// person.
+fn hard_margin(shape: RobotShape) -> PlannerConfig {
+    PlannerConfig {
+        shape,
         exact_obstacles: 1,
         risk: RiskCost::Hinge {
             weight: 0.0,
@@ -44,17 +44,21 @@ fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
             alpha_min: 0.1,
         },
         ..PlannerConfig::pedestrian()
-    };
-    let h = cfg.steps();
-    let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+    }
+}
+
+/// The robot at 1.2 m/s drawn by its reference (0.6 m to the left) towards a row of people
+/// 1.1 m to its left, along the whole look-ahead (3 s at up to 1.5 m/s): the plan, checked ok
+/// and clear of every person by the exact geometry, and the people.
+fn plan_along_wall(cfg: PlannerConfig) -> (Plan, Vec<InflatedObstacle>) {
     let reference: Vec<_> = cfg
         .step_times()
         .map(|t| Vector2::new(1.2 * t, 0.6))
         .collect();
-    // Along the whole look-ahead: 3 s at up to 1.5 m/s.
     let wall: Vec<_> = (0..14)
-        .map(|k| standing(0.2 + 0.4 * k as f64, 1.1, h))
+        .map(|k| standing(0.2 + 0.4 * k as f64, 1.1, cfg.steps()))
         .collect();
+    let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
     let plan = Planner::new(cfg)
         .unwrap()
         .plan(&s0, &reference, &wall)
@@ -62,31 +66,38 @@ fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
     assert!(plan.ok(), "{:?}", plan.status);
     let (alpha_min, _) = cfg.risk.bounds();
     assert!(min_exact_clearance(&cfg, &plan.states, &wall) >= alpha_min - 1e-4);
+    (plan, wall)
+}
+
+/// The plan's largest y: how near it comes to the wall.
+fn highest(plan: &Plan) -> f64 {
+    plan.states.iter().map(|s| s.y).fold(f64::MIN, f64::max)
+}
+
+#[test]
+fn a_wall_of_half_plane_people_is_kept_clear_of_conservatively() {
+    let cfg = hard_margin(PlannerConfig::pedestrian().shape);
+    let (plan, wall) = plan_along_wall(cfg);
+    let (alpha_min, _) = cfg.risk.bounds();
     // A half-plane keeps the centre 1.1 − 0.1 − 0.3 − 0.1 − ρ = 0.21 m off the people's line
     // (ρ = 0.39 m, the robot's half diagonal), an exact pair lets it reach about
     // 1.1 − 0.1 − 0.3 − 0.1 − 0.25 = 0.35 m when parallel: the half-planes bind, and
     // conservatively.
     let rho = cfg.shape.half_length.hypot(cfg.shape.half_width);
     let half_plane_limit = 1.1 - 0.1 - 0.3 - alpha_min - rho;
-    let highest = |states: &[RobotState]| states.iter().map(|s| s.y).fold(f64::MIN, f64::max);
     // Between two people the nearest point is a corner and the half-plane tilts: up to a
     // centimetre more there.
-    assert!(highest(&plan.states) <= half_plane_limit + 1e-2);
+    assert!(highest(&plan) <= half_plane_limit + 1e-2);
     assert!(
-        highest(&plan.states) >= half_plane_limit - 0.05,
+        highest(&plan) >= half_plane_limit - 0.05,
         "the wall does not bind"
     );
     let exact = PlannerConfig {
         exact_obstacles: wall.len(),
         ..cfg
     };
-    let exact_plan = Planner::new(exact)
-        .unwrap()
-        .plan(&s0, &reference, &wall)
-        .unwrap();
-    assert!(exact_plan.ok(), "{:?}", exact_plan.status);
-    assert!(highest(&exact_plan.states) > half_plane_limit + 0.05);
-    assert!(min_exact_clearance(&cfg, &exact_plan.states, &wall) >= alpha_min - 1e-4);
+    let (exact_plan, _) = plan_along_wall(exact);
+    assert!(highest(&exact_plan) > half_plane_limit + 0.05);
 }
 
 #[test]
@@ -94,35 +105,12 @@ fn a_disc_robot_keeps_its_own_margin_from_the_wall_not_its_squares() {
     // The wall of the test above, for a disc of radius 0.3 m: every pair is a half-plane, and
     // for a disc it is exact at the iterate. Its centre may come to 1.1 − 0.1 − 0.3 − 0.1 − 0.3
     // = 0.3 m of the people's line (the 0.6 m square's half-plane: 0.18 m).
-    let cfg = PlannerConfig {
-        shape: RobotShape::disc(0.3),
-        risk: RiskCost::Hinge {
-            weight: 0.0,
-            desired: 0.5,
-            alpha_min: 0.1,
-        },
-        ..PlannerConfig::pedestrian()
-    };
-    let h = cfg.steps();
-    let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
-    let reference: Vec<_> = cfg
-        .step_times()
-        .map(|t| Vector2::new(1.2 * t, 0.6))
-        .collect();
-    let wall: Vec<_> = (0..14)
-        .map(|k| standing(0.2 + 0.4 * k as f64, 1.1, h))
-        .collect();
-    let plan = Planner::new(cfg)
-        .unwrap()
-        .plan(&s0, &reference, &wall)
-        .unwrap();
-    assert!(plan.ok(), "{:?}", plan.status);
+    let cfg = hard_margin(RobotShape::disc(0.3));
+    let (plan, wall) = plan_along_wall(cfg);
     let (alpha_min, _) = cfg.risk.bounds();
-    assert!(min_exact_clearance(&cfg, &plan.states, &wall) >= alpha_min - 1e-4);
     let limit = 1.1 - 0.1 - 0.3 - alpha_min - 0.3;
-    let highest = plan.states.iter().map(|s| s.y).fold(f64::MIN, f64::max);
-    assert!(highest <= limit + 1e-2, "{highest}");
-    assert!(highest >= limit - 0.05, "the wall does not bind: {highest}");
+    assert!(highest(&plan) <= limit + 1e-2, "{}", highest(&plan));
+    assert!(highest(&plan) >= limit - 0.05, "the wall does not bind");
     // The claimed clearance is the disc's own.
     let claimed = plan.min_clearance();
     let exact = min_exact_clearance(&cfg, &plan.states, &wall);
