@@ -71,9 +71,11 @@ impl RobotSpec {
 
     /// What the world measures people against.
     pub fn footprint(&self) -> Footprint {
-        match self.disc_radius {
-            Some(r) => Footprint::Disc(r),
-            None => Footprint::Rectangle(self.planner_config().shape),
+        let shape = self.planner_config().shape;
+        if shape.disc {
+            Footprint::Disc(shape.half_length)
+        } else {
+            Footprint::Rectangle(shape)
         }
     }
 

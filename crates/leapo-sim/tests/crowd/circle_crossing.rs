@@ -19,7 +19,22 @@ fn the_built_in_scenario_has_crowdnav_s_parameters() {
     assert_eq!((c.time_limit, c.robot_visible), (25.0, false));
     assert_eq!((s.dt, s.speed, s.discomfort_distance), (0.25, 1.0, 0.2));
     assert_eq!(s.robot.footprint(), Footprint::Disc(0.3));
+    assert!(s.robot.planner_config().shape.disc);
     assert_eq!(s.robot.planner_config().model.v_max, 1.0);
+}
+
+#[test]
+fn a_disc_shape_is_a_disc_to_the_world_and_to_the_planner() {
+    let text =
+        "[robot.shape]\nhalf_length = 0.4\nhalf_width = 0.4\ndisc = true\n[circle_crossing]\n";
+    let s = CrowdScenario::parse("t", text).unwrap();
+    assert_eq!(s.robot.footprint(), Footprint::Disc(0.4));
+    assert!(s.robot.planner_config().shape.disc);
+    let lopsided = text.replace("half_width = 0.4", "half_width = 0.3");
+    let err = CrowdScenario::parse("t", &lopsided)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("half_width"), "{err}");
 }
 
 #[test]
