@@ -4,12 +4,12 @@
 //! where |v|_k,max is the largest speed reachable after k steps of full acceleration from |v_0|
 //! (capped at the largest speed bound, or |v_0| when it is beyond). Every point of the robot is
 //! then within D_i + ρ of the start, ρ being the footprint's bounding radius (a rectangle's half
-//! diagonal). If the obstacle's box at step i is farther than D_i + ρ + c_r + α_max from the start (α_max: α's upper bound),
-//! every plan keeps a clearance above α_max from it: the pair's margin sits at its upper bound
-//! whatever the plan, its risk cost is a constant and its collision row cannot bind. Dropping
-//! it leaves the subproblem's optimum unchanged (for the hinge risk cost the constant is 0; for
-//! the linear one it shifts the objective only), and shrinks it: among pedestrians, most pairs
-//! of a crowd are screened.
+//! diagonal). If the obstacle's box at step i is farther than D_i + ρ + c_r + α_max from the start
+//! (α_max: α's upper bound), every plan keeps a clearance above α_max from it: the pair's margin
+//! sits at its upper bound whatever the plan, its risk cost is a constant and its collision row
+//! cannot bind. Dropping it leaves the subproblem's optimum unchanged (for the hinge risk cost the
+//! constant is 0; for the linear one it shifts the objective only), and shrinks it: among
+//! pedestrians, most pairs of a crowd are screened.
 
 use nalgebra::Vector2;
 
