@@ -1,5 +1,5 @@
-//! Exact collision geometry of the simulated world (parry2d-f64): the robot's rectangle against an
-//! obstacle's disc at its true centre.
+//! Exact collision geometry of the simulated world (parry2d-f64): the robot's rectangle (or disc)
+//! against an obstacle's disc at its true centre.
 //!
 //! parry 0.31 works in glam types; the conversion from nalgebra happens here and nowhere else.
 
@@ -21,9 +21,9 @@ fn robot_pose(state: &RobotState) -> Pose {
     Pose::new(to_glam(&state.position()), state.theta)
 }
 
-/// Signed clearance between the robot rectangle at `state` and the disc of `radius` centred at
-/// `center` \[m\]: the distance between the shapes when apart, minus the penetration depth when
-/// they overlap (so < 0 means a collision, 0 touching).
+/// Signed clearance between the robot (rectangle or disc) at `state` and the disc of `radius`
+/// centred at `center` \[m\]: the distance between the shapes when apart, minus the penetration
+/// depth when they overlap (so < 0 means a collision, 0 touching).
 ///
 /// `query::distance` gives the gap when apart (it is 0 for any overlap), and `query::contact`
 /// the depth when they overlap. Non-finite input gives NaN.
@@ -35,6 +35,9 @@ pub fn robot_disc_clearance(
 ) -> f64 {
     if !(state.is_finite() && center.iter().all(|v| v.is_finite()) && radius.is_finite()) {
         return f64::NAN;
+    }
+    if shape.disc {
+        return (center - state.position()).norm() - shape.half_length - radius.max(0.0);
     }
     let robot = Cuboid::new(Vector::new(shape.half_length, shape.half_width));
     let disc = Ball::new(radius.max(0.0));

@@ -50,3 +50,16 @@ fn overlap_is_negative_with_the_penetration_depth() {
     // Non-finite input is NaN (never a panic), and never counts as a collision by itself.
     assert!(robot_disc_clearance(&shape, &robot, &Vector2::new(f64::NAN, 0.0), 2.0).is_nan());
 }
+
+#[test]
+fn a_disc_robot_is_measured_as_a_disc_at_any_heading() {
+    let disc = RobotShape::disc(0.3);
+    for theta in [0.0, 0.7, FRAC_PI_2] {
+        let s = RobotState::new(0.0, 0.0, theta, 0.0);
+        // Diagonally, where the square around it would reach 0.42 m.
+        let c = Vector2::new(0.5, 0.5);
+        let gap = robot_disc_clearance(&disc, &s, &c, 0.1);
+        assert!((gap - (0.5_f64.hypot(0.5) - 0.4)).abs() < 1e-12, "{gap}");
+        assert!(collides(&disc, &s, &Vector2::new(0.35, 0.0), 0.1));
+    }
+}

@@ -28,7 +28,7 @@ impl Footprint {
     /// the ORCA people see it.
     pub fn outer_radius(&self) -> f64 {
         match self {
-            Self::Rectangle(shape) => shape.half_length.hypot(shape.half_width),
+            Self::Rectangle(shape) => shape.bounding_radius(),
             Self::Disc(r) => *r,
         }
     }
