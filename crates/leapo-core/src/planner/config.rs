@@ -387,13 +387,12 @@ impl PlannerConfig {
     /// e ∈ [−2, 1] m/s², and a hinge risk cost that wants 0.5 m of clearance (personal
     /// space) beyond a person's disc and box, with at least 0.1 m, and one exact obstacle
     /// ([`exact_obstacles`](Self::exact_obstacles) = 1: the half diagonal is within 0.14 m of
-    /// this robot's extent; chosen on a generated dense crowd, CrowdNav's circle crossing with
-    /// 20 people, 70 episodes: 11 goals against 7 with K = 5 and 36 collision episodes against
-    /// 37, with a planner p99 of 57-59 ms against 130-152 ms). It looks 3 s ahead: the 8
-    /// steps of 0.1 s, then 11 coarse steps of 0.2 s ([`coarse_steps`](Self::coarse_steps));
-    /// chosen on CrowdNav's circle crossing planned at 0.1 s, 100 episodes, where 0.8 s
-    /// without coarse steps succeeded in 0.84 of the episodes with `lds` and 0.69 with the
-    /// recorded future, and 3 s in 0.99 with both (`docs/results/look-ahead.md`). The rest is
+    /// this robot's extent, and on a dense generated crowd more exact obstacles reached fewer
+    /// goals at more than twice the planner's p99; `docs/results/crowd-pairs.md`). It looks 3 s
+    /// ahead: 8 steps of 0.1 s, then 11 coarse steps of 0.2 s
+    /// ([`coarse_steps`](Self::coarse_steps)), because within 0.8 s a robot among walkers
+    /// cannot see that it stands where they will walk, nor get out in time (chosen on
+    /// CrowdNav's circle crossing: `docs/results/look-ahead.md`). The rest is
     /// [`PlannerConfig::default`].
     ///
     /// ```
