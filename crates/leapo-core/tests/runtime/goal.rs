@@ -8,6 +8,8 @@ use leapo_core::{
 };
 use nalgebra::Vector2;
 
+use super::reanchored;
+
 #[test]
 fn a_bad_goal_names_its_field_and_changes_nothing() {
     let mut nav = Navigator::new(NavigatorSettings::default()).unwrap();
@@ -85,7 +87,7 @@ fn a_robot_at_rest_beside_its_goal_reaches_it() {
         (0.4, 3.9, 1.7),
         (-0.3, 3.7, std::f64::consts::FRAC_PI_2),
     ];
-    for (reanchored, (x, y, heading)) in [false, true]
+    for (as_reference, (x, y, heading)) in [false, true]
         .into_iter()
         .flat_map(|r| starts.map(|s| (r, s)))
     {
@@ -96,13 +98,8 @@ fn a_robot_at_rest_beside_its_goal_reaches_it() {
         let mut closest = f64::INFINITY;
         for k in 0..100 {
             let t = k as f64 * dt;
-            let d = if reanchored {
-                let to_goal = goal.position - state.position();
-                let (length, dir) = (to_goal.norm(), to_goal.normalize());
-                let reference: Vec<_> = times
-                    .iter()
-                    .map(|t| state.position() + dir * (goal.speed * t).min(length))
-                    .collect();
+            let d = if as_reference {
+                let reference = reanchored(state.position(), goal.position, goal.speed, &times);
                 nav.step(t, &state, &reference, &[]).unwrap()
             } else {
                 nav.step_to_goal(t, &state, &goal, &[]).unwrap()
@@ -112,7 +109,7 @@ fn a_robot_at_rest_beside_its_goal_reaches_it() {
         }
         assert!(
             closest < 0.15,
-            "from ({x}, {y}, {heading}), reference form {reanchored}: {closest}"
+            "from ({x}, {y}, {heading}), reference form {as_reference}: {closest}"
         );
     }
 }

@@ -20,6 +20,22 @@ use leapo_core::{
 };
 use nalgebra::Vector2;
 
+/// The reference r_i = position + min(t_i v, d) towards `goal` at `speed` (d the distance to
+/// it), at the plan's step times `times`: a goal given as a reference re-anchored every period.
+pub fn reanchored(
+    position: Vector2<f64>,
+    goal: Vector2<f64>,
+    speed: f64,
+    times: &[f64],
+) -> Vec<Vector2<f64>> {
+    let to_goal = goal - position;
+    let (length, dir) = (to_goal.norm(), to_goal.normalize());
+    times
+        .iter()
+        .map(|t| position + dir * (speed * t).min(length))
+        .collect()
+}
+
 /// A predictor that knows its object moves at `velocity`: it predicts the line through the last
 /// observation exactly, with `variance` per step (1 from [`Line::new`]); with `fail` every
 /// refit fails.

@@ -8,6 +8,8 @@ use leapo_core::{
 };
 use nalgebra::Vector2;
 
+use super::reanchored;
+
 const GOAL: Vector2<f64> = Vector2::new(20.0, 0.0);
 const SPEED: f64 = 3.0;
 /// Within this of the goal counts as there \[m\].
@@ -43,12 +45,7 @@ fn time_to_goal(planner: PlannerConfig, form: Form, heading_deg: f64, limit: f64
         let decision = match form {
             Form::Goal => nav.step_to_goal(now, &state, &goal, &[]),
             Form::Reference => {
-                let to_goal = GOAL - state.position();
-                let (d, dir) = (to_goal.norm(), to_goal.normalize());
-                let reference: Vec<Vector2<f64>> = times
-                    .iter()
-                    .map(|t| state.position() + dir * (SPEED * t).min(d))
-                    .collect();
+                let reference = reanchored(state.position(), GOAL, SPEED, &times);
                 nav.step(now, &state, &reference, &[])
             }
         }
