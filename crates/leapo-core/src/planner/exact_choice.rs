@@ -9,8 +9,9 @@
 //! lower than its distance to the robot's reachable set would say. The K lowest scores are
 //! exact, ties broken by the obstacles' data (centres, half widths, radius) and only then by
 //! index, so that the chosen set does not depend on the order of the obstacle list. Every other
-//! kept pair becomes a half-plane (see [`HalfPlane`](super::half_plane::HalfPlane)), and so does
-//! every pair of a disc robot.
+//! kept pair becomes a half-plane (see [`HalfPlane`](super::half_plane::HalfPlane)), and so do
+//! a chosen obstacle's steps at which the warm start overlaps its box, and every pair of a disc
+//! robot.
 //!
 //! [`PlannerConfig::exact_obstacles`]: super::PlannerConfig::exact_obstacles
 
@@ -23,7 +24,8 @@ use crate::chance::InflatedObstacle;
 use crate::robot::RobotState;
 
 /// The kept pairs split into (exact, half-plane), each in `kept`'s order (obstacle-major, steps
-/// ascending); `states` is the warm start's roll-out s_1..s_H. A disc robot's are all
+/// ascending); `states` is the warm start's roll-out s_1..s_H. The exact pairs are the chosen
+/// obstacles' steps at which the roll-out is apart from the box. A disc robot's are all
 /// half-planes: for a disc the half-plane is exact at the iterate.
 pub(crate) fn split_pairs(
     cfg: &PlannerConfig,
@@ -35,8 +37,27 @@ pub(crate) fn split_pairs(
         return (Vec::new(), kept);
     }
     let chosen = exact_obstacles(cfg, states, obstacles, &kept);
-    kept.into_iter()
-        .partition(|p| chosen.binary_search(&p.obstacle).is_ok())
+    kept.into_iter().partition(|p| {
+        chosen.binary_search(&p.obstacle).is_ok() && apart(cfg, states, obstacles, p)
+    })
+}
+
+/// Whether the robot at the warm start's step is apart from the pair's (unrounded) box. The
+/// exact rows bound the distance by a dual value that is at least 0 whatever the overlap (the
+/// duals scale to zero), so at an overlapping iterate the subproblem would count a penetration
+/// as a touch and predict a decrease that no step delivers: the SCP would reject every step and
+/// shrink its trust region to nothing. The half-plane measures the penetration.
+fn apart(
+    cfg: &PlannerConfig,
+    states: &[RobotState],
+    obstacles: &[InflatedObstacle],
+    p: &PairIndex,
+) -> bool {
+    let o = &obstacles[p.obstacle];
+    let k = p.step - 1;
+    states
+        .get(k)
+        .is_some_and(|s| separation(&cfg.shape, s, &o.centers[k], &o.half_widths[k]).distance > 0.0)
 }
 
 /// The indices of the obstacles whose pairs are exact, ascending: every obstacle with a kept
@@ -167,15 +188,22 @@ mod tests {
         let obstacles: Vec<_> = spots.iter().map(|&(x, y)| person(x, y, h)).collect();
         let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
         let kept = active_pairs(&cfg, &s0, &obstacles);
-        let (exact, half) = split_pairs(&cfg, &coasting(&cfg), &obstacles, kept.clone());
+        let states = coasting(&cfg);
+        let (exact, half) = split_pairs(&cfg, &states, &obstacles, kept.clone());
         assert_eq!(exact.len() + half.len(), kept.len());
-        let mut exact_ids: Vec<_> = exact.iter().map(|p| p.obstacle).collect();
-        exact_ids.dedup();
         assert_eq!(kept.iter().map(|p| p.obstacle).max(), Some(6));
         // The five ahead are exact; the one right behind the robot is not, although it is the
         // nearest to the start.
-        assert_eq!(exact_ids, [0, 2, 3, 4, 6]);
-        assert!(half.iter().all(|p| [1, 5].contains(&p.obstacle)));
+        let chosen = exact_obstacles(&cfg, &states, &obstacles, &kept);
+        assert_eq!(chosen, [0, 2, 3, 4, 6]);
+        assert!(exact.iter().all(|p| chosen.contains(&p.obstacle)));
+        // A chosen obstacle's pair is a half-plane only where the coasting robot overlaps it.
+        let overlapping = |p: &PairIndex| !apart(&cfg, &states, &obstacles, p);
+        assert!(
+            half.iter()
+                .all(|p| [1, 5].contains(&p.obstacle) || overlapping(p))
+        );
+        assert!(half.iter().any(overlapping), "the test should overlap");
     }
 
     #[test]
@@ -186,7 +214,8 @@ mod tests {
             coarse_steps: 0,
             ..PlannerConfig::pedestrian()
         };
-        let obstacles: Vec<_> = [(1.5, 0.2), (0.5, -1.0)]
+        // Both beside the path: the coasting robot is apart from every box.
+        let obstacles: Vec<_> = [(1.5, 0.9), (0.5, -1.0)]
             .iter()
             .map(|&(x, y)| person(x, y, cfg.horizon))
             .collect();
@@ -195,6 +224,32 @@ mod tests {
         let (exact, half) = split_pairs(&cfg, &coasting(&cfg), &obstacles, kept.clone());
         assert_eq!(exact, kept);
         assert!(half.is_empty());
+    }
+
+    #[test]
+    fn the_steps_at_which_the_warm_start_overlaps_a_chosen_box_are_half_planes() {
+        let cfg = PlannerConfig {
+            exact_obstacles: 1,
+            coarse_steps: 0,
+            ..PlannerConfig::pedestrian()
+        };
+        // A person standing 0.5 m ahead: the coasting robot (half length 0.3 m) reaches their
+        // box (half width 0.1 m) at step 1 and is past it after step 7.
+        let standing = InflatedObstacle {
+            centers: vec![Vector2::new(0.5, 0.0); cfg.horizon],
+            half_widths: vec![Vector2::repeat(0.1); cfg.horizon],
+            radius: 0.3,
+        };
+        let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
+        let kept = active_pairs(&cfg, &s0, std::slice::from_ref(&standing));
+        assert_eq!(kept.len(), cfg.horizon);
+        let states = coasting(&cfg);
+        let (exact, half) = split_pairs(&cfg, &states, &[standing], kept);
+        let steps = |pairs: &[PairIndex]| pairs.iter().map(|p| p.step).collect::<Vec<_>>();
+        // x_i = 0.12 i: apart while the front 0.12 i + 0.3 is short of 0.4 and once the back
+        // 0.12 i - 0.3 is beyond 0.6.
+        assert_eq!(steps(&half), [1, 2, 3, 4, 5, 6, 7]);
+        assert_eq!(steps(&exact), [8]);
     }
 
     proptest! {
