@@ -6,6 +6,7 @@ use foxglove::{
     messages::{FrameTransform, PoseInFrame, SceneUpdate},
     prost_types::FileDescriptorSet,
 };
+use leapo_core::robot::RobotShape;
 use leapo_sim::{
     PredictorKind,
     closed_loop::{LoopConfig, PlannerPreset, RunRecord, run_closed_loop},
@@ -193,6 +194,37 @@ fn the_scene_holds_what_the_run_did() {
         };
         assert!(u.entities.is_empty() && u.deletions[0].id == "prediction_0");
     }
+}
+
+#[test]
+fn the_footprint_is_drawn_as_the_robots_shape() {
+    let (record, config) = short_run();
+    let footprint = |shape: &RobotShape| {
+        let messages = run_messages(&record, shape);
+        let m = messages
+            .iter()
+            .find(|m| m.topic == "/robot/footprint")
+            .unwrap();
+        let Payload::SceneUpdate(u) = &m.payload else {
+            panic!("scene update")
+        };
+        u.entities[0].clone()
+    };
+    let rectangle = footprint(&config.settings.planner.shape);
+    assert_eq!((rectangle.cubes.len(), rectangle.cylinders.len()), (1, 0));
+    assert_eq!(rectangle.lines[0].points.len(), 4);
+    let disc = footprint(&RobotShape::disc(0.3));
+    assert_eq!((disc.cubes.len(), disc.cylinders.len()), (0, 1));
+    let size = disc.cylinders[0].size.as_ref().unwrap();
+    assert_eq!((size.x, size.y), (0.6, 0.6));
+    let s = &record.steps[0].state;
+    let outline = &disc.lines[0].points;
+    assert_eq!(outline.len(), RobotShape::DISC_OUTLINE_POINTS);
+    assert!(
+        outline
+            .iter()
+            .all(|p| ((p.x - s.x).hypot(p.y - s.y) - 0.3).abs() < 1e-9)
+    );
 }
 
 #[test]

@@ -106,7 +106,37 @@ impl RobotShape {
         )
     }
 
-    /// The footprint's corners in the world at `state`, counter-clockwise starting rear-right.
+    /// The footprint's outline in the world at `state`, counter-clockwise, for drawing: a
+    /// rectangle's [`corners`](Self::corners); a disc's circle as a regular polygon of
+    /// [`DISC_OUTLINE_POINTS`](Self::DISC_OUTLINE_POINTS) vertices on it, the first straight
+    /// ahead.
+    ///
+    /// ```
+    /// use leapo_core::robot::{RobotShape, RobotState};
+    /// let at = RobotState::new(1.0, 2.0, 0.5, 0.0);
+    /// let outline = RobotShape::disc(0.3).outline(&at);
+    /// assert_eq!(outline.len(), RobotShape::DISC_OUTLINE_POINTS);
+    /// assert!(outline.iter().all(|p| ((p - at.position()).norm() - 0.3).abs() < 1e-12));
+    /// assert_eq!(RobotShape::default().outline(&at).len(), 4);
+    /// ```
+    pub fn outline(&self, state: &RobotState) -> Vec<Vector2<f64>> {
+        if !self.disc {
+            return self.corners(state).to_vec();
+        }
+        let n = Self::DISC_OUTLINE_POINTS;
+        (0..n)
+            .map(|k| {
+                let a = state.theta + std::f64::consts::TAU * k as f64 / n as f64;
+                state.position() + self.half_length * Vector2::new(a.cos(), a.sin())
+            })
+            .collect()
+    }
+
+    /// Vertices of a disc's [`outline`](Self::outline).
+    pub const DISC_OUTLINE_POINTS: usize = 32;
+
+    /// The corners of the rectangle in the world at `state`, counter-clockwise starting
+    /// rear-right (a disc's: of the square around it).
     pub fn corners(&self, state: &RobotState) -> [Vector2<f64>; 4] {
         let r = Rotation2::new(state.theta);
         let p = state.position();

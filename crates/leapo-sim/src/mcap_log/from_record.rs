@@ -323,18 +323,30 @@ fn line(points: Vec<Point3>, color: Color, thickness: f64, line_type: LineType) 
 
 fn footprint(stamp: Timestamp, s: &RobotState, shape: &RobotShape) -> SceneUpdate {
     let mut e = entity(stamp, "robot");
-    e.cubes.push(CubePrimitive {
-        pose: pose(s.x, s.y, 0.5 * SLAB, s.theta),
-        size: v3(2.0 * shape.half_length, 2.0 * shape.half_width, SLAB),
-        color: Some(ROBOT_COLOR),
-    });
-    let corners = shape
-        .corners(s)
+    let size = v3(2.0 * shape.half_length, 2.0 * shape.half_width, SLAB);
+    let pose = pose(s.x, s.y, 0.5 * SLAB, s.theta);
+    if shape.disc {
+        e.cylinders.push(CylinderPrimitive {
+            pose,
+            size,
+            bottom_scale: 1.0,
+            top_scale: 1.0,
+            color: Some(ROBOT_COLOR),
+        });
+    } else {
+        e.cubes.push(CubePrimitive {
+            pose,
+            size,
+            color: Some(ROBOT_COLOR),
+        });
+    }
+    let outline = shape
+        .outline(s)
         .iter()
         .map(|c| p3(c.x, c.y, SLAB))
         .collect();
     e.lines
-        .push(line(corners, ROBOT_COLOR, 0.08, LineType::LineLoop));
+        .push(line(outline, ROBOT_COLOR, 0.08, LineType::LineLoop));
     scene(vec![e])
 }
 

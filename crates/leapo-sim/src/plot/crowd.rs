@@ -79,10 +79,10 @@ pub fn crowd_svg(
             .round()
             .max(1.0) as usize;
         for s in record.steps.iter().step_by(every_second) {
-            let corners: Vec<(f64, f64)> =
-                shape.corners(&s.state).iter().map(|c| (c.x, c.y)).collect();
+            let outline: Vec<(f64, f64)> =
+                shape.outline(&s.state).iter().map(|c| (c.x, c.y)).collect();
             chart
-                .draw_series(std::iter::once(Polygon::new(corners, ROBOT.mix(0.3))))
+                .draw_series(std::iter::once(Polygon::new(outline, ROBOT.mix(0.3))))
                 .map_err(draw_err(what))?;
             let plan: Vec<(f64, f64)> = s
                 .plan

@@ -81,8 +81,9 @@ fn min_clearance(s: &StepRecord) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-fn corners(shape: &RobotShape, s: &RobotState) -> Vec<(f64, f64)> {
-    shape.corners(s).iter().map(|c| (c.x, c.y)).collect()
+/// The robot's outline: a rectangle's corners, a disc's circle.
+fn outline(shape: &RobotShape, s: &RobotState) -> Vec<(f64, f64)> {
+    shape.outline(s).iter().map(|c| (c.x, c.y)).collect()
 }
 
 fn disc(centre: &Vector2<f64>, r: f64) -> Vec<(f64, f64)> {
@@ -116,7 +117,7 @@ fn bounds(record: &RunRecord, shape: &RobotShape, highlights: &[usize]) -> (f64,
         }
     };
     for s in &record.steps {
-        for (x, y) in corners(shape, &s.state) {
+        for (x, y) in outline(shape, &s.state) {
             add(x, y);
         }
         add(s.reference.x, s.reference.y);
@@ -270,7 +271,7 @@ fn draw<'a>(
                 steps
                     .iter()
                     .step_by(options.footprint_every)
-                    .map(|s| Polygon::new(corners(shape, &s.state), ROBOT.mix(0.12).filled())),
+                    .map(|s| Polygon::new(outline(shape, &s.state), ROBOT.mix(0.12).filled())),
             )?
             .label("robot footprint")
             .legend(|(x, y)| {
@@ -280,7 +281,7 @@ fn draw<'a>(
             steps
                 .iter()
                 .step_by(options.footprint_every)
-                .map(|s| PathElement::new(closed(corners(shape, &s.state)), ROBOT.mix(0.6))),
+                .map(|s| PathElement::new(closed(outline(shape, &s.state)), ROBOT.mix(0.6))),
         )?;
     }
     let path: Vec<(f64, f64)> = steps.iter().map(|s| (s.state.x, s.state.y)).collect();
@@ -345,7 +346,7 @@ fn draw<'a>(
             });
         }
         chart.draw_series(std::iter::once(Polygon::new(
-            corners(shape, &s.state),
+            outline(shape, &s.state),
             ROBOT.mix(0.5).filled(),
         )))?;
         if let Some(plan) = &s.plan {
