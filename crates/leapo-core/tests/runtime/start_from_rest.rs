@@ -55,10 +55,7 @@ fn time_to_goal(planner: PlannerConfig, form: Form, heading_deg: f64, limit: f64
     None
 }
 
-fn check_all_headings(name: &str, mut planner: PlannerConfig) {
-    if let Ok(w) = std::env::var("C2G_W") {
-        planner.look_ahead.weight = w.parse().unwrap();
-    }
+fn check_all_headings(name: &str, planner: PlannerConfig) {
     for form in [Form::Goal, Form::Reference] {
         let straight = time_to_goal(planner, form, 0.0, 60.0)
             .unwrap_or_else(|| panic!("{name} {form:?}: not there from heading 0"));

@@ -23,7 +23,7 @@ use super::{
 };
 
 /// The Foxglove messages of one navigator period, at log time `now` \[ns\]: `/tf`,
-/// `/robot/pose`, `/robot/footprint` (the robot, rectangle `shape`), `/reference` (r_1..r_H),
+/// `/robot/pose`, `/robot/footprint` (the robot's `shape`), `/reference` (r_1..r_H),
 /// `/robot/plan`, `/obstacles/prediction` (entity `prediction_<id>` per track, and deletions of
 /// the ids in `gone`), `/planner/stats` and `/predictor/stats` (named `predictor`, a track's
 /// model statistics from `stats`). `period` numbers the period. The robot does not know the
