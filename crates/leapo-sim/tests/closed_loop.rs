@@ -110,23 +110,22 @@ fn recovery_avoids_a_collision(name: &str, seed: u64) -> (RunMetrics, RunMetrics
     (without, with)
 }
 
-/// Issue 3: the recovery mode is what gets sine seed 19 through. Without it the planner's
-/// plans follow the obstacle's upward drift and the robot collides (8 periods in contact,
-/// 16.3 m tracking error); with it the robot passes (2.0 m clearance, 0.4 m). With the
-/// one-step manoeuvre test alone (before the sliding-window one), seed 10 was the case.
+/// Issue 3: the recovery mode is what gets sine seed 2 through: without it the planner alone
+/// collides. (Seed 19 was the case until the SCP's model measured an overlap; with the one-step
+/// manoeuvre test alone, before the sliding-window one, seed 10.)
 #[test]
 fn issue_3_recovery_avoids_the_sine_collision() {
-    let (without, with) = recovery_avoids_a_collision("sine", 19);
+    let (without, with) = recovery_avoids_a_collision("sine", 2);
     assert!(with.tracking_error_mean < without.tracking_error_mean);
 }
 
 /// Issue 3: two obstacles closing in at H = 8, where the planner alone collides and the recovery
-/// mode keeps a clearance: scenario 3 (`two`) seed 108 (with the one-step manoeuvre test alone
-/// it was seed 17, with the miss floor's boxes `converging` seed 6); with the recovery mode it
-/// keeps 1.8 m.
+/// mode keeps a clearance: scenario 3 (`two`) seed 333, the first of 1000 seeds whose planner
+/// alone collides since the SCP's model measured an overlap (before, seed 108; with the one-step
+/// manoeuvre test alone seed 17, with the miss floor's boxes `converging` seed 6).
 #[test]
 fn issue_3_recovery_avoids_the_two_obstacle_collision() {
-    let (_, with) = recovery_avoids_a_collision("two", 108);
+    let (_, with) = recovery_avoids_a_collision("two", 333);
     assert!(with.min_clearance > 0.5, "{with:?}");
 }
 
