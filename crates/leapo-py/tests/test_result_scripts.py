@@ -44,6 +44,8 @@ SCRIPTS = [
      "| H | setting | lds family / circle | gru family / circle |"),
     ("look-ahead-table.py", "look-ahead.md",
      "| pedestrian look-ahead | predictor | success | collision | timeout |"),
+    ("half-planes-table.py", "crowd-pairs.md",
+     "| robot | seed | M | success | collision episodes |"),
 ]
 
 # Scripts whose smoke run checks its own table, with the module each needs beyond leapo.

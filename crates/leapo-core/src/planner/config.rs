@@ -327,6 +327,15 @@ pub struct PlannerConfig {
     /// exact rows for every obstacle of a road scene. A disc robot ([`RobotShape::disc`]) has
     /// no exact rows: for a disc the half-plane is exact at the iterate.
     pub exact_obstacles: usize,
+    /// M: the most half-plane rows a subproblem holds per step (default 3, at least 1). At
+    /// each linearisation a step's M half-plane pairs with the least clearance at the iterate
+    /// get rows, so that a subproblem's size, and with it the cost of an SCP iteration, stops
+    /// growing with the crowd. Every kept pair still counts in the true merit that accepts or
+    /// rejects a step and in a plan's [`max_violation`](super::Plan::max_violation), so a step
+    /// into a pair left out is rejected, and the next linearisation gives that pair a row.
+    /// Chosen on a generated crowd (docs/results/crowd-pairs.md): outcomes did not depend on
+    /// M from 3 to every pair, and 3 plans fastest.
+    pub half_planes_per_step: usize,
     /// SCP settings.
     pub scp: ScpSettings,
     /// The look-ahead beyond H (default: on).
@@ -353,6 +362,7 @@ impl Default for PlannerConfig {
             },
             screening: true,
             exact_obstacles: 5,
+            half_planes_per_step: 3,
             scp: ScpSettings::default(),
             look_ahead: LookAheadSettings::default(),
         }
@@ -476,6 +486,9 @@ impl PlannerConfig {
         }
         if self.exact_obstacles == 0 {
             return Err(bad("exact_obstacles", 0.0, "must be >= 1"));
+        }
+        if self.half_planes_per_step == 0 {
+            return Err(bad("half_planes_per_step", 0.0, "must be >= 1"));
         }
         self.risk.validate()?;
         self.look_ahead.validate()?;

@@ -2,10 +2,11 @@
 //!
 //! Variables: states s_1..s_H (4 each), inputs u_0..u_{H−1} (2 each), then per kept
 //! exact (obstacle j, step i) pair (see the screening) the block (λ_ij ∈ R⁴, μ_ij ∈ R⁴, α_ij,
-//! σ_ij) where σ_ij is the collision row's slack, then per half-plane pair the block (α_ij, σ_ij).
+//! σ_ij) where σ_ij is the collision row's slack, then per half-plane slot (steps ascending;
+//! each linearisation puts one of the step's half-plane pairs in it) the block (α_ij, σ_ij).
 //! Rows, in cone order: zero cone (dynamics, then the (17) equalities), nonnegative cone (box
 //! rows of every speed and input, then per exact pair λ >= 0, μ >= 0, σ >= 0, the two α bounds
-//! and the collision row, then per half-plane pair σ >= 0, the two α bounds and the half-plane
+//! and the collision row, then per half-plane slot σ >= 0, the two α bounds and the half-plane
 //! row), then one 3-row second-order cone ||Eᵀμ|| <= 1 per exact pair. Without half-plane pairs
 //! the layout is the exact-only one.
 
@@ -13,13 +14,13 @@
 const PAIR_VARS: usize = 10;
 /// Nonnegative rows per pair: λ (4), μ (4), σ, α upper, α lower, collision.
 const PAIR_NONNEG: usize = 12;
-/// Variables per half-plane pair: α, σ.
+/// Variables per half-plane slot: α, σ.
 const HALF_PLANE_VARS: usize = 2;
-/// Nonnegative rows per half-plane pair: σ, α upper, α lower, half-plane.
+/// Nonnegative rows per half-plane slot: σ, α upper, α lower, half-plane.
 const HALF_PLANE_NONNEG: usize = 4;
 
 /// Index arithmetic for horizon `h`, `pairs` exact (obstacle, step) pairs and `half_planes`
-/// half-plane pairs.
+/// half-plane slots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Layout {
     pub h: usize,

@@ -22,8 +22,13 @@ pub(crate) struct Problem<'a> {
     pub obstacles: &'a [InflatedObstacle],
     /// The exact (obstacle, step) pairs of the subproblem, in subproblem order.
     pub pairs: Vec<PairIndex>,
-    /// The half-plane pairs of the subproblem, in subproblem order.
+    /// The half-plane pairs, obstacle-major: all of them count in the merit, and each
+    /// linearisation gives rows to those of an iterate's [`slots`](Iterate::slots).
     pub half_planes: Vec<PairIndex>,
+    /// The step of each half-plane slot of the subproblem, ascending: step i has
+    /// min(M, its half-plane pairs) slots
+    /// ([`half_planes_per_step`](PlannerConfig::half_planes_per_step)).
+    pub slot_steps: Vec<usize>,
     /// Speed bounds of s_1..s_H. They are the model's, widened only when the current speed is
     /// outside them, to what full braking (or full acceleration) reaches by each step, so that
     /// every subproblem stays feasible.
@@ -53,6 +58,9 @@ pub(crate) struct Iterate {
     pub states: Vec<RobotState>,
     pub inputs: Vec<RobotInput>,
     pub pairs: Vec<PairState>,
+    /// The half-plane pair (an index into [`Problem::half_planes`]) of each slot: per step,
+    /// those with the least clearance at this iterate, least first (ties by index).
+    pub slots: Vec<usize>,
     /// NLP objective without the slack penalty.
     pub cost: f64,
     pub max_violation: f64,
@@ -105,6 +113,7 @@ impl<'a> Problem<'a> {
             obstacles,
             pairs: Vec::new(),
             half_planes: Vec::new(),
+            slot_steps: Vec::new(),
             v_bounds,
             cost_to_go,
         };
@@ -113,8 +122,17 @@ impl<'a> Problem<'a> {
         let states = problem.rollout_states(&inputs);
         let kept = active_pairs(cfg, &state0, obstacles);
         let (pairs, half_planes) = split_pairs(cfg, &states, obstacles, kept);
+        let mut per_step = vec![0usize; cfg.steps() + 1];
+        for p in &half_planes {
+            per_step[p.step] += 1;
+        }
+        problem.slot_steps = per_step
+            .iter()
+            .enumerate()
+            .flat_map(|(step, &n)| std::iter::repeat_n(step, n.min(cfg.half_planes_per_step)))
+            .collect();
         problem.layout.pairs = pairs.len();
-        problem.layout.half_planes = half_planes.len();
+        problem.layout.half_planes = problem.slot_steps.len();
         problem.pairs = pairs;
         problem.half_planes = half_planes;
         problem
@@ -188,14 +206,39 @@ impl<'a> Problem<'a> {
         let cost = self.cost(&states, &inputs, &pairs);
         let max_violation = pairs.iter().fold(0.0_f64, |a, p| a.max(p.violation));
         let total: f64 = pairs.iter().map(|p| p.violation).sum();
+        let slots = self.slots(&pairs[self.pairs.len()..]);
         Iterate {
             merit: cost + self.cfg.scp.slack_penalty * total,
             states,
             inputs,
             pairs,
+            slots,
             cost,
             max_violation,
         }
+    }
+
+    /// The slots' half-plane pairs at an iterate whose half-plane pair states are `states`:
+    /// per step, the least clearance first, as many as the step has slots.
+    fn slots(&self, states: &[PairState]) -> Vec<usize> {
+        let mut by_step = vec![Vec::new(); self.cfg.steps() + 1];
+        for (q, p) in self.half_planes.iter().enumerate() {
+            by_step[p.step].push(q);
+        }
+        let m = self.cfg.half_planes_per_step;
+        by_step
+            .into_iter()
+            .flat_map(|mut pairs| {
+                pairs.sort_by(|&a, &b| {
+                    states[a]
+                        .clearance
+                        .total_cmp(&states[b].clearance)
+                        .then(a.cmp(&b))
+                });
+                pairs.truncate(m);
+                pairs
+            })
+            .collect()
     }
 
     /// The half-plane of pair `pair` around the iterate's `states`.
@@ -267,9 +310,9 @@ impl<'a> Problem<'a> {
             x[l.alpha(p)] = ps.alpha;
             x[l.sigma(p)] = ps.violation;
         }
-        for (q, ps) in half_planes.iter().enumerate() {
-            x[l.half_plane_alpha(q)] = ps.alpha;
-            x[l.half_plane_sigma(q)] = ps.violation;
+        for (q, &h) in it.slots.iter().enumerate() {
+            x[l.half_plane_alpha(q)] = half_planes[h].alpha;
+            x[l.half_plane_sigma(q)] = half_planes[h].violation;
         }
         x
     }
@@ -339,3 +382,69 @@ pub(crate) fn shift<T: Copy>(cfg: &PlannerConfig, v: &[T], periods: usize) -> Ve
 
 /// Multipliers of the dynamics rows, per step.
 pub(crate) type DynDuals = Vec<Vector4<f64>>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::RobotShape;
+
+    #[test]
+    fn a_subproblem_holds_each_steps_m_nearest_half_planes() {
+        let cfg = PlannerConfig {
+            shape: RobotShape::disc(0.3),
+            half_planes_per_step: 2,
+            coarse_steps: 0,
+            ..PlannerConfig::pedestrian()
+        };
+        let h = cfg.steps();
+        // Five people standing beside the path, 0.8-1.6 m off it; the robot coasts past them.
+        // Screening keeps the nearer ones, more of them at the later steps.
+        let people: Vec<_> = [1.6, 0.8, 1.2, 1.4, 1.0]
+            .iter()
+            .map(|&y| InflatedObstacle {
+                centers: vec![Vector2::new(0.5, y); h],
+                half_widths: vec![Vector2::repeat(0.1); h],
+                radius: 0.3,
+            })
+            .collect();
+        let s0 = RobotState::new(0.0, 0.0, 0.0, 1.0);
+        let reference: Vec<_> = cfg.step_times().map(|t| Vector2::new(t, 0.0)).collect();
+        let warm = vec![RobotInput::default(); h];
+        let problem = Problem::new(&cfg, s0, &reference, None, &people, &warm);
+        let it = problem.iterate(warm);
+        let mut slotted = 0;
+        for step in 1..=h {
+            // The step's kept people, nearest (least y) first.
+            let mut kept: Vec<usize> = problem
+                .half_planes
+                .iter()
+                .filter(|p| p.step == step)
+                .map(|p| p.obstacle)
+                .collect();
+            kept.sort_by(|&a, &b| people[a].centers[0].y.total_cmp(&people[b].centers[0].y));
+            kept.truncate(2);
+            let chosen: Vec<usize> = it
+                .slots
+                .iter()
+                .map(|&q| problem.half_planes[q])
+                .filter(|p| p.step == step)
+                .map(|p| p.obstacle)
+                .collect();
+            assert_eq!(chosen, kept, "step {step}");
+            slotted += kept.len();
+        }
+        assert_eq!(problem.layout.half_planes, slotted);
+        assert_eq!(problem.slot_steps.len(), slotted);
+        // M binds: some step keeps more people than it has rows for.
+        let kept_at = |step| {
+            problem
+                .half_planes
+                .iter()
+                .filter(|p| p.step == step)
+                .count()
+        };
+        assert!((1..=h).any(|step| kept_at(step) > 2));
+        // The merit counts every pair, slotted or not.
+        assert_eq!(it.pairs.len(), problem.half_planes.len());
+    }
+}

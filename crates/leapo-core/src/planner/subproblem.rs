@@ -35,8 +35,8 @@ fn pair_steps<'p>(problem: &'p Problem<'_>) -> impl Iterator<Item = usize> + 'p 
     problem
         .pairs
         .iter()
-        .chain(&problem.half_planes)
         .map(|p| p.step)
+        .chain(problem.slot_steps.iter().copied())
 }
 
 /// A solved subproblem.
@@ -51,7 +51,7 @@ pub(crate) struct Solution {
 /// A subproblem with a fixed pattern and its Clarabel instance.
 pub(crate) struct Subproblem {
     layout: Layout,
-    /// The step of each exact pair, then of each half-plane pair: with the layout, what fixes
+    /// The step of each exact pair, then of each half-plane slot: with the layout, what fixes
     /// the sparsity pattern.
     pair_steps: Vec<usize>,
     a_pat: Pattern,

@@ -46,6 +46,13 @@ fn validate_names_the_bad_field() {
     let mut c = d;
     c.model.wheelbase = 0.0;
     assert_eq!(field_of(c), Some("model.wheelbase".into()));
+    assert_eq!(
+        field_of(PlannerConfig {
+            half_planes_per_step: 0,
+            ..d
+        }),
+        Some("half_planes_per_step".into())
+    );
     let c = PlannerConfig {
         risk: RiskCost::Linear {
             weight: 10.0,

@@ -121,6 +121,27 @@ fn a_disc_robot_keeps_its_own_margin_from_the_wall_not_its_squares() {
 }
 
 #[test]
+fn with_one_half_plane_row_per_step_the_wall_is_still_kept_clear() {
+    // The disc beside the wall of the tests above, its subproblems holding one half-plane row
+    // per step (of up to 14 people): the merit still counts every person, so the plan keeps
+    // its margin from all of them and comes as near the wall as with a row for each.
+    let cfg = hard_margin(RobotShape::disc(0.3));
+    let (all, _) = plan_along_wall(cfg);
+    let (one, wall) = plan_along_wall(PlannerConfig {
+        half_planes_per_step: 1,
+        ..cfg
+    });
+    let (alpha_min, _) = cfg.risk.bounds();
+    assert!(min_exact_clearance(&cfg, &one.states, &wall) >= alpha_min - 1e-4);
+    assert!(
+        (highest(&one) - highest(&all)).abs() < 0.05,
+        "{} against {}",
+        highest(&one),
+        highest(&all)
+    );
+}
+
+#[test]
 fn with_at_most_k_obstacles_the_plan_is_the_exact_one() {
     let base = PlannerConfig::pedestrian();
     let h = base.steps();

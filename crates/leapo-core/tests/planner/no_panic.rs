@@ -26,6 +26,7 @@ fn config() -> impl Strategy<Value = PlannerConfig> {
             7 => c.scp.max_iterations = n,
             8 => c.scp.solver_tolerance = value,
             9 => c.exact_obstacles = n,
+            10 => c.half_planes_per_step = n,
             _ => {}
         }
         c

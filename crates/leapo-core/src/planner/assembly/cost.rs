@@ -61,7 +61,7 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
     let rho = cfg.scp.slack_penalty;
     let exact = (0..l.n_pairs()).map(|p| (l.alpha(p), l.sigma(p), pb.pairs[p].step));
     let half_planes = (0..l.half_planes).map(|q| {
-        let step = pb.half_planes[q].step;
+        let step = pb.slot_steps[q];
         (l.half_plane_alpha(q), l.half_plane_sigma(q), step)
     });
     for (alpha, sigma, step) in exact.chain(half_planes) {

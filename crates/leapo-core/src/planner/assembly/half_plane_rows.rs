@@ -1,4 +1,4 @@
-//! The rows of every half-plane pair: σ >= 0, α's bounds, and the half-plane
+//! The rows of every half-plane slot's pair: σ >= 0, α's bounds, and the half-plane
 //! n̄ᵀp − α + σ >= offset around the iterate (see [`HalfPlane`](super::super::half_plane::HalfPlane)).
 
 use super::super::layout::half_plane_rows;
@@ -8,7 +8,8 @@ pub(super) fn push(lin: &Linearisation<'_>, d: &mut Data) {
     let pb = lin.problem;
     let l = pb.layout;
     let bounds = pb.cfg.risk.bounds();
-    for (q, pair) in pb.half_planes.iter().enumerate() {
+    for (q, &h) in lin.iterate.slots.iter().enumerate() {
+        let pair = &pb.half_planes[h];
         let margin = Margin {
             alpha: l.half_plane_alpha(q),
             sigma: l.half_plane_sigma(q),

@@ -7,7 +7,8 @@
 //! speeds and inputs merged with their bounds (positions and headings follow the inputs through
 //! the dynamics rows; box rows on them too cost 11% of a subproblem's instructions and measured
 //! no better); an L1-penalised slack on each collision row; one linear half-plane row, with its
-//! own margin and slack, per half-plane pair.
+//! own margin and slack, per half-plane slot: at most M per step, for the step's half-plane pairs
+//! nearest at the iterate.
 
 mod box_rows;
 mod collision_rows;
