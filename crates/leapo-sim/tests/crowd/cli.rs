@@ -206,3 +206,24 @@ fn crowd_settings_reach_the_episodes_and_a_bad_key_is_named() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("`planner.exact_obstacle`"), "{err}");
 }
+
+#[test]
+fn crowd_takes_the_planners_time_budget_and_rejects_a_bad_one_by_name() {
+    let crowd = |budget: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_leapo-sim"))
+            .args(["crowd", "--input", "circle_crossing", "--episodes", "1"])
+            .args(["--json", "--time-budget-ms", budget])
+            .output()
+            .unwrap()
+    };
+    let ok = crowd("50");
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let bad = crowd("0");
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("scp.time_budget_ms"), "{err}");
+}

@@ -60,6 +60,11 @@ pub struct CrowdArgs {
     /// Confidence γ of every person's boxes, in (0, 1) [default: 0.95].
     #[arg(long)]
     pub confidence: Option<f64>,
+    /// The planner's real-time budget per period, ms, as `batch --time-budget-ms`. Default:
+    /// the settings file's, else none, so that an episode's outcome does not depend on the
+    /// machine's load (a robot would use the planner's 50 ms).
+    #[arg(long, value_name = "MS")]
+    pub time_budget_ms: Option<f64>,
     /// Worker threads.
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
@@ -106,6 +111,7 @@ pub fn execute(args: CrowdArgs) -> Result<(), CliError> {
                 predictor: kind,
                 horizon: args.horizon,
                 confidence: args.confidence,
+                time_budget_ms: args.time_budget_ms,
                 ..LoopOptions::default()
             };
             scenario.loop_config(&options, args.seed)
