@@ -29,6 +29,8 @@ pub(crate) struct Problem<'a> {
     /// min(M, its half-plane pairs) slots
     /// ([`half_planes_per_step`](PlannerConfig::half_planes_per_step)).
     pub slot_steps: Vec<usize>,
+    /// Per step i (index i; 0 is empty), the indices into `half_planes` of its pairs.
+    half_planes_by_step: Vec<Vec<usize>>,
     /// Speed bounds of s_1..s_H. They are the model's, widened only when the current speed is
     /// outside them, to what full braking (or full acceleration) reaches by each step, so that
     /// every subproblem stays feasible.
@@ -114,6 +116,7 @@ impl<'a> Problem<'a> {
             pairs: Vec::new(),
             half_planes: Vec::new(),
             slot_steps: Vec::new(),
+            half_planes_by_step: Vec::new(),
             v_bounds,
             cost_to_go,
         };
@@ -122,15 +125,18 @@ impl<'a> Problem<'a> {
         let states = problem.rollout_states(&inputs);
         let kept = active_pairs(cfg, &state0, obstacles);
         let (pairs, half_planes) = split_pairs(cfg, &states, obstacles, kept);
-        let mut per_step = vec![0usize; cfg.steps() + 1];
-        for p in &half_planes {
-            per_step[p.step] += 1;
+        let mut by_step = vec![Vec::new(); cfg.steps() + 1];
+        for (q, p) in half_planes.iter().enumerate() {
+            by_step[p.step].push(q);
         }
-        problem.slot_steps = per_step
+        problem.slot_steps = by_step
             .iter()
             .enumerate()
-            .flat_map(|(step, &n)| std::iter::repeat_n(step, n.min(cfg.half_planes_per_step)))
+            .flat_map(|(step, pairs)| {
+                std::iter::repeat_n(step, pairs.len().min(cfg.half_planes_per_step))
+            })
             .collect();
+        problem.half_planes_by_step = by_step;
         problem.layout.pairs = pairs.len();
         problem.layout.half_planes = problem.slot_steps.len();
         problem.pairs = pairs;
@@ -221,24 +227,20 @@ impl<'a> Problem<'a> {
     /// The slots' half-plane pairs at an iterate whose half-plane pair states are `states`:
     /// per step, the least clearance first, as many as the step has slots.
     fn slots(&self, states: &[PairState]) -> Vec<usize> {
-        let mut by_step = vec![Vec::new(); self.cfg.steps() + 1];
-        for (q, p) in self.half_planes.iter().enumerate() {
-            by_step[p.step].push(q);
-        }
         let m = self.cfg.half_planes_per_step;
-        by_step
-            .into_iter()
-            .flat_map(|mut pairs| {
-                pairs.sort_by(|&a, &b| {
-                    states[a]
-                        .clearance
-                        .total_cmp(&states[b].clearance)
-                        .then(a.cmp(&b))
-                });
-                pairs.truncate(m);
-                pairs
-            })
-            .collect()
+        let mut slots = Vec::with_capacity(self.slot_steps.len());
+        let mut pairs = Vec::new();
+        for step_pairs in &self.half_planes_by_step {
+            pairs.clone_from(step_pairs);
+            pairs.sort_by(|&a, &b| {
+                states[a]
+                    .clearance
+                    .total_cmp(&states[b].clearance)
+                    .then(a.cmp(&b))
+            });
+            slots.extend(pairs.iter().take(m));
+        }
+        slots
     }
 
     /// The half-plane of pair `pair` around the iterate's `states`.
