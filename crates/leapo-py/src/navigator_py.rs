@@ -9,15 +9,16 @@ use leapo_core::{
     Error,
     chance::ConfidenceSchedule,
     predictor::PredictorKind,
-    runtime::{Decision, InputSource, Navigator, NavigatorSettings, TrackedObject},
+    runtime::{Decision, Goal, InputSource, Navigator, NavigatorSettings, TrackedObject},
 };
-use numpy::{PyArray1, PyReadonlyArray2};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::{prelude::*, types::PyMapping};
 
 use crate::{
     convert::{by_name, robot_state},
     errors::{invalid_input, predictor_error},
     planner_py::{ObstaclePy, PlanPy, points},
+    predictor_py::rows,
     settings_args::settings_over,
 };
 
@@ -119,6 +120,13 @@ impl DecisionPy {
     #[getter]
     fn plan(&self) -> PlanPy {
         PlanPy::from(self.inner.plan.clone())
+    }
+
+    /// The reference r_1..r_N planned along, shape (N, 2): the one given to `step`, or the
+    /// one `step_to_goal` built (along its coarse route, when it routed).
+    #[getter]
+    fn reference<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        rows(py, &self.inner.reference)
     }
 
     /// What was avoided: track id -> the boxes at now + i dt, i = 1..H.
@@ -251,6 +259,48 @@ impl NavigatorPy {
         let inner = self.inner.get_mut().unwrap_or_else(PoisonError::into_inner);
         let decision = py
             .detach(|| inner.step(now, &state, &reference, &objects))
+            .map_err(|e| core_error(py, e))?;
+        Ok(DecisionPy { inner: decision })
+    }
+
+    /// One control period towards `goal` (x, y) at `speed` m/s, through the way points `path`
+    /// (shape (K, 2)) when given: the reference is built from them every period, from the
+    /// point of the way nearest the robot, along a coarse route around the people in the way
+    /// when the settings' `route` is on (the pedestrian preset's default). Otherwise as `step`.
+    ///
+    /// Bad input raises InvalidInputError and changes nothing.
+    #[pyo3(signature = (now, state, goal, speed, objects=Vec::new(), *, path=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn step_to_goal(
+        &mut self,
+        py: Python<'_>,
+        now: f64,
+        state: Vec<f64>,
+        goal: Vec<f64>,
+        speed: f64,
+        objects: Vec<PyRef<'_, TrackedObjectPy>>,
+        path: Option<PyReadonlyArray2<'_, f64>>,
+    ) -> PyResult<DecisionPy> {
+        let state = robot_state(py, &state)?;
+        let [x, y] = goal[..] else {
+            return Err(invalid_input(
+                py,
+                format!("goal must be (x, y), got {} numbers", goal.len()),
+            ));
+        };
+        let path = match &path {
+            Some(p) => points(py, "path", p)?,
+            None => Vec::new(),
+        };
+        let goal = Goal {
+            position: nalgebra::Vector2::new(x, y),
+            speed,
+            path,
+        };
+        let objects: Vec<TrackedObject> = objects.iter().map(|o| o.inner).collect();
+        let inner = self.inner.get_mut().unwrap_or_else(PoisonError::into_inner);
+        let decision = py
+            .detach(|| inner.step_to_goal(now, &state, &goal, &objects))
             .map_err(|e| core_error(py, e))?;
         Ok(DecisionPy { inner: decision })
     }

@@ -142,3 +142,35 @@ def test_settings_then_keywords_and_a_round_trip():
         leapo.Navigator(settings={"predictor": {"leapo": {"windw": 3}}})
     with pytest.raises(leapo.InvalidInputError, match="confidence"):
         leapo.Navigator(confidence=1.5)
+
+
+def test_step_to_goal_builds_the_reference_towards_the_goal():
+    nav = leapo.Navigator(preset="pedestrian")
+    assert nav.settings["route"]["cell"] > 0, "the pedestrian preset routes"
+    state = [0.0, 0.0, 0.0, 0.0]
+    d = nav.step_to_goal(0.0, state, [20.0, 0.0], 1.0)
+    assert d.reference.shape == (nav.steps, 2)
+    # Nobody in the way: straight towards the goal at 1 m/s, r_i at t_i along x.
+    np.testing.assert_allclose(d.reference[:, 0], nav.step_times, atol=1e-9)
+    np.testing.assert_allclose(d.reference[:, 1], 0.0, atol=1e-9)
+    # Along a path, entered at its point nearest the robot, (0, 5).
+    d = nav.step_to_goal(0.1, state, [20.0, 10.0], 1.0, path=np.array([[0.0, 5.0], [0.0, 10.0]]))
+    np.testing.assert_allclose(d.reference[:, 0], 0.0, atol=1e-9)
+    np.testing.assert_allclose(d.reference[:, 1], 5.0 + np.array(nav.step_times), atol=1e-9)
+    # `step` gives back its own reference.
+    car = leapo.Navigator()
+    assert np.array_equal(car.step(0.0, [0.0, 2.0, 0.0, 6.0], reference(0.0)).reference,
+                          reference(0.0))
+
+
+@pytest.mark.parametrize("goal, speed, fragment", [
+    ([1.0, 2.0, 3.0], 1.0, "goal must be (x, y)"),
+    ([1.0, 2.0], 0.0, "speed"),
+    ([math.nan, 2.0], 1.0, "position.x"),
+])
+def test_a_bad_goal_raises_naming_it(goal, speed, fragment):
+    nav = leapo.Navigator(preset="pedestrian")
+    with pytest.raises(leapo.InvalidInputError, match=fragment.replace("(", r"\(").replace(")", r"\)")):
+        nav.step_to_goal(0.0, [0.0, 0.0, 0.0, 0.0], goal, speed)
+    # Nothing changed: the first valid call is the first period.
+    nav.step_to_goal(0.0, [0.0, 0.0, 0.0, 0.0], [5.0, 0.0], 1.0)

@@ -46,6 +46,8 @@ SCRIPTS = [
      "| pedestrian look-ahead | predictor | success | collision | timeout |"),
     ("half-planes-table.py", "crowd-pairs.md",
      "| robot | seed | M | success | collision episodes |"),
+    ("route-table.py", "route.md",
+     "| crowd | route | predictor | episodes | success | collision episodes |"),
 ]
 
 # Scripts whose smoke run checks its own table, with the module each needs beyond leapo.

@@ -1,5 +1,7 @@
 //! What the navigator decided in one period.
 
+use nalgebra::Vector2;
+
 use crate::{
     chance::InflatedObstacle, planner::Plan, predictor::PredictorError, robot::RobotInput,
 };
@@ -40,6 +42,10 @@ pub struct Decision {
     pub deadline_hit: bool,
     /// This period's plan (its status says what kind of plan it is).
     pub plan: Plan,
+    /// The reference r_1..r_N it planned along: the caller's, or the one built towards the
+    /// goal by [`Navigator::step_to_goal`](super::Navigator::step_to_goal) (along its coarse
+    /// route, when it has one).
+    pub reference: Vec<Vector2<f64>>,
     /// What was avoided, per track id (ascending): each track's predicted boxes at now + iτ,
     /// i = 1..H, grown by its radius. The order of `plan.clearance`.
     pub obstacles: Vec<(u64, InflatedObstacle)>,

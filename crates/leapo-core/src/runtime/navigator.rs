@@ -12,13 +12,14 @@ use super::{
     Decision, Goal, InputSource, NavigatorMessages, NavigatorSettings, NavigatorSink, Recovery,
     RuntimeError, TrackMessage, TrackedObject,
     period_grid::{boxes_at_steps, hold_beyond_horizon, reference_at_period},
+    route::{Occupancy, route},
     track::Track,
 };
 use crate::{
     Error,
     chance::InflatedObstacle,
     nested,
-    planner::{FallbackReason, Planner, PlannerError, ScpStatus},
+    planner::{FallbackReason, Plan, Planner, PlannerError, ScpStatus},
     predictor::{Prediction, Predictor, PredictorError},
     robot::{RobotInput, RobotState},
 };
@@ -85,6 +86,9 @@ pub struct Navigator<P: ?Sized + Predictor = dyn Predictor> {
     period_boxes: Vec<InflatedObstacle>,
     /// The same at the plan's steps.
     boxes: Vec<InflatedObstacle>,
+    /// Whether the reference to the goal follows the coarse route: from a period whose plan
+    /// stopped short of the goal, until the route is the straight way again.
+    routing: bool,
 }
 
 impl<P: ?Sized + Predictor> fmt::Debug for Navigator<P> {
@@ -140,6 +144,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             last_now: None,
             period_boxes: Vec::new(),
             boxes: Vec::new(),
+            routing: false,
             settings,
         })
     }
@@ -200,12 +205,13 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         self.tracks.remove(&id).is_some()
     }
 
-    /// Forgets every track, the warm start, the recovery manoeuvre and the time.
+    /// Forgets every track, the warm start, the recovery manoeuvre, the route and the time.
     pub fn reset(&mut self) {
         self.tracks.clear();
         self.planner.reset();
         self.recovery.reset();
         self.last_now = None;
+        self.routing = false;
     }
 
     /// One control period at time `now` \[s\]: takes the objects observed since the last call
@@ -234,13 +240,17 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         reference: &[Vector2<f64>],
         objects: &[TrackedObject],
     ) -> Result<Decision, Error> {
-        self.step_with(now, state, reference, None, objects)
+        self.step_with(now, state, Target::Reference(reference), objects)
     }
 
     /// As [`Self::step`], towards `goal`: the reference r_1..r_N is the way to the goal
     /// from its point nearest the robot, at the goal's speed and capped at the goal, and the
     /// plan's end is valued by its cost-to-go towards the point
     /// [`extension`](crate::planner::LookAheadSettings::extension) periods past the plan's end.
+    /// With [`route`](NavigatorSettings::route) on and a goal without a path, the way is the
+    /// coarse route around this period's boxes from a period whose plan stopped short of the
+    /// goal (at rest more than two route cells from it) until the route is straight again;
+    /// [`Decision::reference`] is the reference it planned along.
     ///
     /// # Errors
     /// As [`Self::step`], and [`RuntimeError::InvalidGoal`] for a bad goal.
@@ -252,24 +262,72 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         objects: &[TrackedObject],
     ) -> Result<Decision, Error> {
         goal.validate()?;
-        if !state.is_finite() {
-            return Err(PlannerError::NonFiniteState { state: *state }.into());
-        }
+        self.step_with(now, state, Target::Goal(goal), objects)
+    }
+
+    /// The reference r_1..r_N and the look-ahead point towards `goal` from `state`, and
+    /// whether the way is routed around this period's boxes (when the navigator is routing and
+    /// the goal has no path of its own) and not straight.
+    fn reference_to(
+        &self,
+        state: &RobotState,
+        goal: &Goal,
+    ) -> (Vec<Vector2<f64>>, Vector2<f64>, bool) {
         let cfg = &self.settings.planner;
+        let routed;
+        let way = match &self.settings.route {
+            Some(settings) if self.routing && goal.path.is_empty() => {
+                let step_times: Vec<f64> = (1..=cfg.steps())
+                    .map(|i| cfg.period_of(i) as f64 * cfg.dt)
+                    .collect();
+                let occupancy = Occupancy {
+                    obstacles: &self.boxes,
+                    step_times: &step_times,
+                    robot_radius: cfg.shape.half_length.min(cfg.shape.half_width),
+                };
+                routed = Goal {
+                    path: route(
+                        settings,
+                        state.position(),
+                        goal.position,
+                        goal.speed,
+                        &occupancy,
+                    ),
+                    ..goal.clone()
+                };
+                &routed
+            }
+            _ => goal,
+        };
         let beyond = cfg.look_ahead_periods() + cfg.look_ahead.extension;
         let periods = (1..=cfg.steps()).map(|i| cfg.period_of(i)).chain([beyond]);
         let distances = periods.map(|p| goal.speed * p as f64 * cfg.dt);
-        let mut reference = goal.points_along(state.position(), distances);
-        let look_ahead = reference.pop();
-        self.step_with(now, state, &reference, look_ahead, objects)
+        let mut reference = way.points_along(state.position(), distances);
+        let look_ahead = reference.pop().unwrap_or(goal.position);
+        (
+            reference,
+            look_ahead,
+            !way.path.is_empty() && goal.path.is_empty(),
+        )
+    }
+
+    /// Whether `plan` stops short of `goal`: it ends at rest (within one step's largest
+    /// acceleration or braking of standing still) more than two route cells from the goal.
+    fn stops_short(&self, goal: &Goal, plan: &Plan) -> bool {
+        let cfg = &self.settings.planner;
+        let m = &cfg.model;
+        let cell = self.settings.route.map_or(0.0, |r| r.cell);
+        plan.states.last().is_some_and(|end| {
+            end.v.abs() <= m.accel_max.max(-m.accel_min) * cfg.dt
+                && (end.position() - goal.position).norm() > 2.0 * cell
+        })
     }
 
     fn step_with(
         &mut self,
         now: f64,
         state: &RobotState,
-        reference: &[Vector2<f64>],
-        look_ahead: Option<Vector2<f64>>,
+        target: Target<'_>,
         objects: &[TrackedObject],
     ) -> Result<Decision, Error> {
         // The clock is read only behind a budget: without one the decision does not depend on it.
@@ -278,7 +336,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             .step_budget
             .and_then(|share| Duration::try_from_secs_f64(share * self.dt()).ok())
             .and_then(|budget| Instant::now().checked_add(budget));
-        self.check(now, state, reference, objects)?;
+        self.check(now, state, target, objects)?;
         let cfg = self.settings.planner;
         let (h, dt) = (cfg.look_ahead_periods(), self.dt());
         let forget = self.settings.forget_after;
@@ -333,6 +391,15 @@ impl<P: ?Sized + Predictor> Navigator<P> {
                 predictor_failures.push((*id, e.clone()));
             }
         }
+        // A goal's reference is built from the boxes: its route goes around them.
+        let (reference, look_ahead, routed) = match target {
+            Target::Reference(reference) => (reference.to_vec(), None, false),
+            Target::Goal(goal) => {
+                let (reference, point, routed) = self.reference_to(state, goal);
+                (reference, Some(point), routed)
+            }
+        };
+        let reference = reference.as_slice();
         let periods = match self.last_now {
             // Saturates for a gap of ages: the warm start is then wholly the last input.
             Some(previous) => ((now - previous) / dt).round() as usize,
@@ -347,6 +414,12 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             deadline,
         )?;
         self.last_now = Some(now);
+        self.routing = match target {
+            Target::Goal(goal) if self.settings.route.is_some() && goal.path.is_empty() => {
+                routed || self.stops_short(goal, &plan)
+            }
+            _ => false,
+        };
         // Past the deadline the recovery search is skipped: the plan so far (or the planner's
         // fallback) is the decision.
         let spent = deadline.is_some_and(|d| Instant::now() >= d);
@@ -408,6 +481,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             passive_safety,
             deadline_hit,
             plan,
+            reference: reference.to_vec(),
             obstacles,
             predictor_failures,
         })
@@ -469,7 +543,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         &self,
         now: f64,
         state: &RobotState,
-        reference: &[Vector2<f64>],
+        target: Target<'_>,
         objects: &[TrackedObject],
     ) -> Result<(), Error> {
         if !now.is_finite() {
@@ -483,19 +557,21 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         if !state.is_finite() {
             return Err(PlannerError::NonFiniteState { state: *state }.into());
         }
-        let h = self.steps();
-        if reference.len() != h {
-            return Err(PlannerError::ReferenceLength {
-                expected: h,
-                got: reference.len(),
+        if let Target::Reference(reference) = target {
+            let h = self.steps();
+            if reference.len() != h {
+                return Err(PlannerError::ReferenceLength {
+                    expected: h,
+                    got: reference.len(),
+                }
+                .into());
             }
-            .into());
-        }
-        if let Some(k) = reference
-            .iter()
-            .position(|r| !r.iter().all(|v| v.is_finite()))
-        {
-            return Err(PlannerError::NonFiniteReference { step: k + 1 }.into());
+            if let Some(k) = reference
+                .iter()
+                .position(|r| !r.iter().all(|v| v.is_finite()))
+            {
+                return Err(PlannerError::NonFiniteReference { step: k + 1 }.into());
+            }
         }
         for (k, o) in objects.iter().enumerate() {
             let id = o.id;
@@ -538,6 +614,13 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         }
         Ok(())
     }
+}
+
+/// Where a step goes: along the caller's reference, or to a goal.
+#[derive(Clone, Copy)]
+enum Target<'a> {
+    Reference(&'a [Vector2<f64>]),
+    Goal(&'a Goal),
 }
 
 /// `input` with the largest deceleration towards standstill from `state` (never reversing).

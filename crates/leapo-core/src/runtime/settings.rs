@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{CoarseBoxes, RecoverySettings, RuntimeError};
+use super::{CoarseBoxes, RecoverySettings, RouteSettings, RuntimeError};
 use crate::{
     InvalidSetting,
     chance::ConfidenceSchedule,
@@ -58,6 +58,13 @@ pub struct NavigatorSettings {
     /// The boxes at the plan's coarse steps, if it has any (default
     /// [`CoarseBoxes::Held`]).
     pub coarse_boxes: CoarseBoxes,
+    /// The coarse route of [`step_to_goal`](super::Navigator::step_to_goal) around the
+    /// predicted occupancy, taken when a plan stops short of a goal without a path of its own
+    /// (the car's default: `None`, `route = "none"` in a settings file: straight to the goal;
+    /// the pedestrian preset's: [`RouteSettings::default`], chosen on generated crowds,
+    /// docs/results/route.md).
+    #[serde(with = "crate::explicit_none")]
+    pub route: Option<RouteSettings>,
 }
 
 impl Default for NavigatorSettings {
@@ -72,6 +79,7 @@ impl Default for NavigatorSettings {
             step_budget: Some(0.5),
             fallback_spread: 3.0,
             coarse_boxes: CoarseBoxes::default(),
+            route: None,
         }
     }
 }
@@ -107,11 +115,14 @@ impl NavigatorSettings {
     /// A pedestrian-sized robot among walkers: [`PlannerConfig::pedestrian`] and predictor
     /// `kind` with the walkers' settings ([`PredictorPreset::Pedestrian`]).
     pub fn pedestrian(kind: PredictorKind) -> Self {
-        Self::with_robot(
-            PlannerConfig::pedestrian(),
-            kind,
-            PredictorPreset::Pedestrian,
-        )
+        Self {
+            route: Some(RouteSettings::default()),
+            ..Self::with_robot(
+                PlannerConfig::pedestrian(),
+                kind,
+                PredictorPreset::Pedestrian,
+            )
+        }
     }
 
     fn with_robot(planner: PlannerConfig, kind: PredictorKind, preset: PredictorPreset) -> Self {
@@ -163,6 +174,11 @@ impl NavigatorSettings {
             && !(share.is_finite() && share > 0.0)
         {
             return Err(InvalidSetting::new("step_budget", share, "must be finite and > 0").into());
+        }
+        if let Some(route) = &self.route {
+            route
+                .validate()
+                .map_err(|e| RuntimeError::InvalidSetting(e.within("route")))?;
         }
         self.recovery_settings
             .validate()

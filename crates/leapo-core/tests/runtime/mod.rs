@@ -9,6 +9,7 @@ mod navigator;
 mod passive_safety;
 mod person_on_path;
 mod recovery;
+mod route;
 mod settings;
 mod start_from_rest;
 

@@ -181,6 +181,9 @@ class Decision:
     @property
     def plan(self) -> Plan: ...
     @property
+    def reference(self) -> npt.NDArray[np.float64]:
+        """The reference r_1..r_N planned along, shape (N, 2)."""
+    @property
     def obstacles(self) -> dict[int, Obstacle]:
         """What was avoided: track id -> its boxes at now + i dt, i = 1..H."""
     @property
@@ -218,6 +221,19 @@ class Navigator:
         objects: Sequence[TrackedObject] = ...,
     ) -> Decision:
         """Bad input raises InvalidInputError and changes nothing."""
+    def step_to_goal(
+        self,
+        now: float,
+        state: _Position,
+        goal: _Position,
+        speed: float,
+        objects: Sequence[TrackedObject] = ...,
+        *,
+        path: Optional[npt.NDArray[np.float64]] = None,
+    ) -> Decision:
+        """One period towards ``goal`` at ``speed`` (through ``path`` when given): the
+        reference is built every period, around the people in the way when ``route`` is on.
+        Bad input raises InvalidInputError and changes nothing."""
     @property
     def tracked_ids(self) -> list[int]: ...
     @property

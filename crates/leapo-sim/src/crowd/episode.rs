@@ -6,10 +6,10 @@
 //! them); the exact clearance of the robot's footprint to each person's disc is measured; the
 //! goal test is made; each person within the detection range is observed by the navigator (a
 //! person no longer observed is forgotten at once, as by a perception that reports lost
-//! tracks); the navigator plans along the task's reference (H steps of the scenario's plan step
-//! τ); then the robot moves by RK4 on the continuous model for one period, following its plan
-//! when τ is shorter ([`follow_decision`]), while ORCA people take one ORCA step, seeing the
-//! robot (when visible) where it was at t.
+//! tracks); the navigator plans towards the task's goal (H steps of the scenario's plan step
+//! τ, along its coarse route when it routes); then the robot moves by RK4 on the continuous
+//! model for one period, following its plan when τ is shorter ([`follow_decision`]), while
+//! ORCA people take one ORCA step, seeing the robot (when visible) where it was at t.
 
 use std::{
     collections::BTreeMap,
@@ -21,7 +21,7 @@ use leapo_core::{
     planner::Plan,
     predictor::Predictor,
     robot::{RobotInput, RobotState},
-    runtime::{Decision, InputSource, Navigator, PredictorFactory, TrackedObject},
+    runtime::{Decision, Goal, InputSource, Navigator, PredictorFactory, TrackedObject},
 };
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
@@ -250,9 +250,10 @@ pub fn run_episode(
     let settings = config.navigator_settings(tau);
     // The predictions cover every period up to the plan's end.
     let periods = settings.planner.look_ahead_periods();
-    let step_periods: Vec<usize> = (1..=settings.planner.steps())
-        .map(|i| settings.planner.period_of(i))
-        .collect();
+    // Re-anchored at the robot every period, not at the clock or the original line: a robot
+    // that waited or gave way is neither pulled towards a reference far ahead nor back to the
+    // line, which for a car-like robot at rest facing away from it is a local minimum.
+    let way = Goal::new(task.goal(), scenario.speed);
     let model = settings.planner.model;
     let footprint = scenario.robot.footprint();
     let futures: SharedFutures = Arc::new(RwLock::new(BTreeMap::new()));
@@ -358,8 +359,7 @@ pub fn run_episode(
                 .into_iter()
                 .collect();
         }
-        let reference = task.reference(state.position(), scenario.speed, tau, &step_periods);
-        let decision = navigator.step(t, &state, &reference, &observed)?;
+        let decision = navigator.step_to_goal(t, &state, &way, &observed)?;
         let next = follow_decision(&model, &state, &decision, tau, dt, config.rk4_substeps);
         for person in &mut step.people {
             person.2 = decision
@@ -372,7 +372,7 @@ pub fn run_episode(
         step.input = decision.input;
         step.plan = Some(decision.plan);
         step.boxes = decision.obstacles;
-        step.reference = reference;
+        step.reference = decision.reference;
         steps.push(step);
         m.path_length += (next.position() - state.position()).norm();
         people_now.advance(dt, &robot);

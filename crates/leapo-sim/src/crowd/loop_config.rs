@@ -1,7 +1,7 @@
 //! The settings a crowd's robot runs with: the scenario's robot and predictor preset as the
 //! base, under the same settings file and options as `run` and `batch`.
 
-use leapo_core::{planner::PlannerConfig, predictor::PredictorChoice};
+use leapo_core::{planner::PlannerConfig, predictor::PredictorChoice, runtime::NavigatorSettings};
 
 use super::CrowdScenario;
 use crate::{
@@ -47,6 +47,8 @@ impl CrowdScenario {
             tau,
             base.confidence(),
         );
+        // A robot among people routes around those in its way, as the pedestrian preset does.
+        base.settings.route = NavigatorSettings::pedestrian(base.settings.predictor.kind).route;
         let recovery = &mut base.settings.recovery_settings;
         recovery.lookahead = (RECOVERY_LOOKAHEAD / tau).round() as usize;
         // Among dozens of people some manoeuvre nearly always beats a plan's continuation, so

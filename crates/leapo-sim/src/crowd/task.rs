@@ -1,4 +1,4 @@
-//! A robot's task among the crowd: from a start to a goal along a straight reference.
+//! A robot's task among the crowd: from a start to a goal.
 
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
@@ -32,30 +32,5 @@ impl Task {
     pub fn heading(&self) -> f64 {
         let d = self.goal() - self.start();
         d.y.atan2(d.x)
-    }
-
-    /// The reference at `periods` periods of `dt` ahead (r_1..r_N) from the robot at `position`: the straight line from there to
-    /// the goal at `speed`, stopping at the goal (at the start, the straight line from start to
-    /// goal). Re-anchored at the robot every period, not at the clock or the original line: a
-    /// robot that waited or gave way is neither pulled towards a reference far ahead nor back
-    /// to the line, which for a car-like robot at rest facing away from it is a local minimum.
-    pub fn reference(
-        &self,
-        position: Vector2<f64>,
-        speed: f64,
-        dt: f64,
-        periods: &[usize],
-    ) -> Vec<Vector2<f64>> {
-        let to_goal = self.goal() - position;
-        let length = to_goal.norm();
-        let dir = if length > 0.0 {
-            to_goal / length
-        } else {
-            Vector2::zeros()
-        };
-        periods
-            .iter()
-            .map(|&p| position + dir * (speed * dt * p as f64).min(length))
-            .collect()
     }
 }
