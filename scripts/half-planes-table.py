@@ -17,29 +17,8 @@ import tempfile
 from pathlib import Path
 
 from cargo_target import sim_binary
+from dense_crowd import write_layouts
 
-# The built-in circle_crossing (crowd_scenario.rs), 20 people on a 5 m circle.
-LAYOUT = """name = "circle_crossing_20"
-dt = 0.25
-plan_step = 0.1
-speed = 1.0
-
-[robot]
-preset = "pedestrian"
-{disc}
-[robot.model]
-wheelbase = 0.3
-steer_max = 1.0
-accel_min = -2.0
-accel_max = 1.0
-v_min = 0.0
-v_max = 1.0
-
-[circle_crossing]
-humans = 20
-circle_radius = 5.0
-"""
-ROBOTS = [("disc 0.3 m", "disc_radius = 0.3\n"), ("rectangle", "")]
 EVERY = 1000  # more rows than any step has pairs: every half-plane pair has one
 
 
@@ -60,9 +39,7 @@ def main():
     print("| robot | seed | M | success | collision episodes | moving, avoidable | timeout "
           "| plan ms p50 | plan ms p99 |\n|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as directory:
-        for name, disc in ROBOTS:
-            layout = Path(directory) / f"layout_{len(disc)}.toml"
-            layout.write_text(LAYOUT.format(disc=disc))
+        for name, layout in write_layouts(directory):
             for seed in seeds:
                 for m in ms:
                     settings = Path(directory) / f"m{m}.toml"

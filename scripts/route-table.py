@@ -20,30 +20,10 @@ import tempfile
 from pathlib import Path
 
 from cargo_target import ROOT, sim_binary
+from dense_crowd import write_layouts
 
 ETHUCY = ROOT.parent / "shared" / "data" / "ethucy"
 SCENES = ["biwi_hotel", "crowds_zara01", "students001"]
-# The built-in circle crossing's robot and layout (crowd_scenario.rs), 20 people on 5 m.
-DENSE = """name = "circle_crossing_20"
-dt = 0.25
-plan_step = 0.1
-speed = 1.0
-
-[robot]
-preset = "pedestrian"
-{disc}
-[robot.model]
-wheelbase = 0.3
-steer_max = 1.0
-accel_min = -2.0
-accel_max = 1.0
-v_min = 0.0
-v_max = 1.0
-
-[circle_crossing]
-humans = 20
-circle_radius = 5.0
-"""
 SETTINGS = [("off", 'route = "none"\n'), ("on (the default)", "")]
 HEADER = ("| crowd | route | predictor | episodes | success | collision episodes | timeout | "
           "time to goal, mean [s] | path, mean [m] | moving, avoidable |\n"
@@ -68,9 +48,7 @@ def main():
                 ("circle crossing, visible", ["--input", "circle_crossing", "--robot-visible",
                                               "--episodes", str(circle), "--seed", "0",
                                               "--predictor", "lds"])]
-        for name, disc in [("disc", "disc_radius = 0.3\n"), ("rectangle", "")]:
-            layout = directory / f"dense_{name}.toml"
-            layout.write_text(DENSE.format(disc=disc))
+        for name, layout in write_layouts(directory):
             runs.append((f"20 people, {name}", ["--input", str(layout), "--episodes",
                                                 str(dense), "--seed", "1", "--predictor", "lds"]))
         if scene and ETHUCY.is_dir():

@@ -37,6 +37,27 @@ pub fn reanchored(
         .collect()
 }
 
+/// A navigator whose every track is predicted by a [`Line`] at `velocity`, with `variance` per
+/// step, over the plan's look-ahead.
+pub fn known_motion_navigator(
+    settings: NavigatorSettings,
+    velocity: Vector2<f64>,
+    variance: f64,
+) -> Navigator<Line> {
+    let horizon = settings.planner.look_ahead_periods();
+    Navigator::with_predictors(
+        settings,
+        Box::new(move |_| {
+            Ok(Box::new(Line {
+                variance,
+                horizon,
+                ..Line::new(velocity, false)
+            }))
+        }),
+    )
+    .unwrap()
+}
+
 /// A predictor that knows its object moves at `velocity`: it predicts the line through the last
 /// observation exactly, with `variance` per step (1 from [`Line::new`]); with `fail` every
 /// refit fails.

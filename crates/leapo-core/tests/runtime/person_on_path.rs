@@ -3,11 +3,11 @@
 use leapo_core::{
     planner::{PlannerConfig, box_clearance},
     robot::RobotState,
-    runtime::{Navigator, NavigatorSettings, TrackedObject},
+    runtime::{NavigatorSettings, TrackedObject},
 };
 use nalgebra::Vector2;
 
-use super::Line;
+use super::known_motion_navigator;
 
 /// A person: where it is at time 0, its velocity, its radius.
 #[derive(Debug, Clone, Copy)]
@@ -37,18 +37,7 @@ fn closest_approach(
         planner,
         ..NavigatorSettings::default()
     };
-    let velocity = person.velocity;
-    let mut nav = Navigator::with_predictors(
-        settings,
-        Box::new(move |_| {
-            Ok(Box::new(Line {
-                variance: 0.01,
-                horizon: planner.look_ahead_periods(),
-                ..Line::new(velocity, false)
-            }))
-        }),
-    )
-    .unwrap();
+    let mut nav = known_motion_navigator(settings, person.velocity, 0.01);
     let (times, dt) = (nav.step_times(), nav.dt());
     let mut state = RobotState::new(0.0, 0.0, 0.0, speed);
     let mut closest = f64::INFINITY;

@@ -4,11 +4,11 @@
 use leapo_core::{
     planner::box_clearance,
     robot::RobotState,
-    runtime::{Goal, Navigator, NavigatorSettings},
+    runtime::{Goal, NavigatorSettings},
 };
 use nalgebra::Vector2;
 
-use super::Line;
+use super::known_motion_navigator;
 
 /// Seconds to the goal (within 0.3 m) and the least clearance to the pair, the pedestrian robot
 /// starting at rest at the origin facing the goal 6 m ahead, or `None` when it has not arrived
@@ -16,17 +16,7 @@ use super::Line;
 fn past_a_pair(settings: NavigatorSettings) -> (Option<f64>, f64) {
     let planner = settings.planner;
     let pair = [Vector2::new(3.0, 0.4), Vector2::new(3.0, -0.4)];
-    let mut nav = Navigator::with_predictors(
-        settings,
-        Box::new(move |_| {
-            Ok(Box::new(Line {
-                variance: 0.01,
-                horizon: planner.look_ahead_periods(),
-                ..Line::new(Vector2::zeros(), false)
-            }))
-        }),
-    )
-    .unwrap();
+    let mut nav = known_motion_navigator(settings, Vector2::zeros(), 0.01);
     let dt = nav.dt();
     let goal = Goal::new(Vector2::new(6.0, 0.0), 1.0);
     let mut state = RobotState::new(0.0, 0.0, 0.0, 0.0);
