@@ -1,5 +1,5 @@
-"""The README's Python examples run as written: every ```python block is executed, and the
-asserts inside it must hold."""
+"""The README's and docs/python.md's Python examples run as written: every ```python block is
+executed, and the asserts inside it must hold."""
 
 import re
 from pathlib import Path
@@ -11,9 +11,9 @@ ROOT = Path(__file__).resolve().parents[3]
 BLOCK = re.compile(r"^```python\n(.*?)^```$", re.MULTILINE | re.DOTALL)
 
 
-def python_blocks():
-    """The source of each ```python block of README.md, in order."""
-    return BLOCK.findall((ROOT / "README.md").read_text(encoding="utf-8"))
+def python_blocks(path="README.md"):
+    """The source of each ```python block of `path` (from the repository root), in order."""
+    return BLOCK.findall((ROOT / path).read_text(encoding="utf-8"))
 
 
 def test_the_readme_has_a_python_example():
@@ -29,6 +29,13 @@ def test_readme_python_block_runs(index):
     # A failing assert in the block raises AssertionError here and fails the test.
     exec(compile(source, f"README.md python block {index}", "exec"), namespace)
     assert "leapo" in namespace, "the block does not import leapo"
+
+
+def test_the_python_guide_runs_as_one_session():
+    # docs/python.md's blocks build on each other (the first imports numpy and leapo).
+    namespace = {"__name__": "python_guide"}
+    for index, source in enumerate(python_blocks("docs/python.md")):
+        exec(compile(source, f"docs/python.md python block {index}", "exec"), namespace)
 
 
 def test_the_readme_stays_short():
