@@ -143,7 +143,10 @@ fn with_one_half_plane_row_per_step_the_wall_is_still_kept_clear() {
 
 #[test]
 fn with_at_most_k_obstacles_the_plan_is_the_exact_one() {
-    let base = PlannerConfig::pedestrian();
+    let mut base = PlannerConfig::pedestrian();
+    // Plans compared for equality must not depend on the machine's load (a budget cut one
+    // short in a loaded CI run).
+    base.scp.time_budget_ms = f64::INFINITY;
     let h = base.steps();
     let s0 = RobotState::new(0.0, 0.0, 0.0, 1.2);
     let reference: Vec<_> = base

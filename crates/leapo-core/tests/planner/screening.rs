@@ -17,10 +17,13 @@ fn straight_reference(cfg: &PlannerConfig, speed: f64) -> Vec<Vector2<f64>> {
 
 /// The pedestrian robot with its fine steps only: the reach below is that of 0.8 s.
 fn fine_pedestrian() -> PlannerConfig {
-    PlannerConfig {
+    let mut cfg = PlannerConfig {
         coarse_steps: 0,
         ..PlannerConfig::pedestrian()
-    }
+    };
+    // Its plans are compared for equality: no budget, so that the machine's load cannot cut one.
+    cfg.scp.time_budget_ms = f64::INFINITY;
+    cfg
 }
 
 fn person(x: f64, y: f64, h: usize) -> InflatedObstacle {
