@@ -277,9 +277,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         let routed;
         let way = match &self.settings.route {
             Some(settings) if self.routing && goal.path.is_empty() => {
-                let step_times: Vec<f64> = (1..=cfg.steps())
-                    .map(|i| cfg.period_of(i) as f64 * cfg.dt)
-                    .collect();
+                let step_times: Vec<f64> = cfg.step_times().collect();
                 let occupancy = Occupancy {
                     obstacles: &self.boxes,
                     step_times: &step_times,
@@ -399,7 +397,6 @@ impl<P: ?Sized + Predictor> Navigator<P> {
                 (reference, Some(point), routed)
             }
         };
-        let reference = reference.as_slice();
         let periods = match self.last_now {
             // Saturates for a gap of ages: the warm start is then wholly the last input.
             Some(previous) => ((now - previous) / dt).round() as usize,
@@ -408,7 +405,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
         let plan = self.planner.plan_towards(
             periods,
             state,
-            reference,
+            &reference,
             look_ahead,
             &self.boxes,
             deadline,
@@ -437,7 +434,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             let start = state.position();
             self.recovery
                 .choose(&cfg, state, &plan, &self.period_boxes, |j| {
-                    reference_at_period(&cfg, start, reference, j)
+                    reference_at_period(&cfg, start, &reference, j)
                 })
         } else {
             None
@@ -481,7 +478,7 @@ impl<P: ?Sized + Predictor> Navigator<P> {
             passive_safety,
             deadline_hit,
             plan,
-            reference: reference.to_vec(),
+            reference,
             obstacles,
             predictor_failures,
         })
